@@ -1,0 +1,90 @@
+# kao: offline renderer for broadcast character animation of faces (NHK 1988 face surface model).
+cmake_minimum_required(VERSION 3.20)
+project(kao VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KAO_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# --- Dependencies (Debian 12 packages, installed by tools/setup) -------------------------------
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Imath REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+# Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (DESIGN.md): pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+
+# --- Warnings for our own code only -----------------------------------------------------------
+set(KAO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+
+# A layer is a static library; it links only the layers below it (docs/ARCHITECTURE.md),
+# so a call upward fails to link.
+function(kao_layer name)
+  cmake_parse_arguments(L "" "" "USES" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(kao_${name} STATIC ${srcs})
+    target_include_directories(kao_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_compile_options(kao_${name} PRIVATE ${KAO_WARNINGS})
+    target_link_libraries(kao_${name} PUBLIC ${L_USES})
+  else()  # a header-only layer
+    add_library(kao_${name} INTERFACE)
+    target_include_directories(kao_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(kao_${name} INTERFACE ${L_USES})
+  endif()
+endfunction()
+
+kao_layer(base       USES Imath::Imath TBB::tbb)
+kao_layer(surface    USES kao_base Eigen3::Eigen)
+kao_layer(tessellate USES kao_surface TBB::tbb)
+kao_layer(scene      USES kao_surface)
+kao_layer(render     USES kao_tessellate kao_scene embree TBB::tbb)
+# shaders/ implement render's shader interface; one model per file.
+file(GLOB kao_shader_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.cpp)
+add_library(kao_shaders STATIC ${kao_shader_srcs})
+target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao_shaders PUBLIC kao_render)
+kao_layer(io         USES kao_shaders kao_render OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+                          nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+kao_layer(batch      USES kao_io)
+kao_layer(cli        USES kao_batch CLI11::CLI11)
+target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
+
+add_executable(kao src/main.cpp)
+target_compile_options(kao PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao PRIVATE kao_cli)
+
+# --- Tools --------------------------------------------------------------------------------------
+add_executable(kao_bench tools/bench.cpp)
+target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao_bench PRIVATE kao_batch)
+
+# --- Tests: tests/ mirrors src/ -----------------------------------------------------------------
+if(KAO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE kao_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+  file(GLOB kao_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
+  add_executable(kao_tests ${kao_test_srcs} ${kao_test_support})
+  target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
+  target_link_libraries(kao_tests PRIVATE kao_batch GTest::gtest_main)
+  target_compile_definitions(kao_tests PRIVATE
+    KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>")
+  add_dependencies(kao_tests kao)
+  gtest_discover_tests(kao_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,130 @@
+// The kao command line with CLI11: render, check.
+#include "cli/cli.h"
+#include "base/error.h"
+#include "batch/render_batch.h"
+#include "io/exr_writer.h"
+#include "io/frame_pattern.h"
+#include "io/frame_range.h"
+#include "io/shot_file.h"
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+
+namespace kao {
+
+namespace {
+
+// Options shared by render and check: what to render, overrides of the shot's settings.
+struct RenderRequest {
+    std::string shot_path;
+    std::string frames;
+    std::string out;
+    int samples = 0;
+    std::string resolution;
+    std::string compression;
+    double dicing_rate = 0;
+    int threads = 0;
+};
+
+void add_request_options(CLI::App& cmd, RenderRequest& r) {
+    cmd.add_option("shot", r.shot_path, "Shot file (JSON)")->required();
+    cmd.add_option("--frames", r.frames, "Frames to render: 1-100, 1-100x5, 1,5,9-12 (default: the shot's)");
+    cmd.add_option("--out", r.out, "Output pattern, #### or %04d for the frame (default: the shot's)");
+    cmd.add_option("--samples", r.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
+    cmd.add_option("--resolution", r.resolution, "Image size WxH, e.g. 1920x1080");
+    cmd.add_option("--compression", r.compression, "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab");
+    cmd.add_option("--dicing-rate", r.dicing_rate, "Tessellation edge length in pixels")->check(CLI::PositiveNumber);
+    cmd.add_option("--threads", r.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+}
+
+// Loads the shot and applies the command line; every problem is an InputError, found before
+// any frame renders.
+struct Prepared {
+    Shot shot;
+    BatchOptions batch;
+};
+
+Prepared prepare(const RenderRequest& r) {
+    Prepared p{load_shot(r.shot_path), {}};
+    Shot& shot = p.shot;
+    if (r.samples > 0) shot.settings.samples = r.samples;
+    if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
+    if (!r.resolution.empty()) {
+        static const std::regex wxh("([0-9]{1,5})x([0-9]{1,5})");
+        std::smatch m;
+        if (!std::regex_match(r.resolution, m, wxh) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
+            throw InputError("--resolution", "", "expected WIDTHxHEIGHT like 1920x1080, got \"" + r.resolution + "\"");
+        shot.format.width = std::stoi(m[1]);
+        shot.format.height = std::stoi(m[2]);
+    }
+    if (!r.compression.empty()) shot.settings.compression = r.compression;
+    parse_exr_compression(shot.settings.compression, "--compression");
+    if (r.frames.empty()) {
+        for (int f = shot.frame_start; f <= shot.frame_end; ++f) p.batch.frames.push_back(f);
+    } else {
+        p.batch.frames = parse_frame_range(r.frames, "--frames");
+    }
+    p.batch.output_pattern = r.out.empty() ? shot.output : r.out;
+    if (p.batch.frames.size() > 1 && !has_frame_token(p.batch.output_pattern))
+        throw InputError(r.out.empty() ? shot.path : "--out", r.out.empty() ? "/output" : "",
+                         "expected a frame pattern (#### or %04d) to write " +
+                             std::to_string(p.batch.frames.size()) + " frames, got \"" + p.batch.output_pattern + "\"");
+    p.batch.compression = shot.settings.compression;
+    return p;
+}
+
+int render_command(const RenderRequest& r) {
+    Prepared p = prepare(r);
+    std::optional<tbb::global_control> threads;
+    if (r.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
+    const BatchSummary s = render_batch(p.shot, p.batch, std::cout);
+    std::cout << "SUMMARY done " << s.done << " failed " << s.failed.size() << " wall " << s.wall_seconds << "s";
+    if (!s.failed.empty()) {
+        std::cout << " failed frames:";
+        for (int f : s.failed) std::cout << " " << f;
+    }
+    std::cout << std::endl;
+    return s.failed.empty() ? 0 : 1;
+}
+
+int check_command(const RenderRequest& r) {
+    const Prepared p = prepare(r);
+    std::cout << p.shot.path << ": ok (" << p.batch.frames.size() << " frames, " << p.shot.surfaces.size()
+              << " surfaces, " << p.shot.format.width << "x" << p.shot.format.height << ")" << std::endl;
+    return 0;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    CLI::App app{"kao: offline renderer for broadcast character animation of faces"};
+    app.set_version_flag("--version", std::string("kao ") + KAO_VERSION_STRING);
+    app.require_subcommand(1);
+    RenderRequest render_req, check_req;
+    CLI::App* render = app.add_subcommand("render", "Render frames of a shot to EXR");
+    add_request_options(*render, render_req);
+    CLI::App* check = app.add_subcommand("check", "Validate a shot and the command line; render nothing");
+    add_request_options(*check, check_req);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
+    try {
+        if (render->parsed()) return render_command(render_req);
+        if (check->parsed()) return check_command(check_req);
+    } catch (const InputError& e) {
+        std::cerr << "kao: " << e.what() << std::endl;
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "kao: " << e.what() << std::endl;
+        return 1;
+    }
+    return 2;
+}
+
+}  // namespace kao

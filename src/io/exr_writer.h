@@ -1,0 +1,50 @@
+// The EXR writer: one finished Film as a scanline OpenEXR file (RGBA half, Z float) with the
+// camera, frame rate and provenance in standard header attributes.
+#pragma once
+#include "base/math.h"
+#include "render/film.h"
+#include "scene/frame_rate.h"
+#include <map>
+#include <string>
+
+namespace kao {
+
+// Header metadata. The matrices follow OpenEXR's documented conventions (ImfStandardAttributes.h
+// in OpenEXR 3.1: "the same as in Pixar's RenderMan"), with Imath row vectors (p * M):
+//
+// worldToCamera: world -> camera space. Camera space is LEFT-handed: origin at the camera, +x
+//   right and +y up in the image, +z the viewing direction (objects in front have positive z).
+//   kao's CameraState looks down -Z (right-handed), so fill it with
+//   camera.world_to_camera() * scale(1, 1, -1).
+// worldToNDC: world -> Normalized Device Coordinates, "multiply the 3D point by the worldToNDC
+//   matrix and discard the z coordinate" (homogeneous: divide by w, as Imath multVecMatrix does).
+//   NDC is 2D over the image plane, +x right and +y DOWN; (0, 0) is the upper-left and (1, 1) the
+//   lower-right corner of the display window. For kao's horizontal-fit film camera (focal f and
+//   horizontal filmback W in mm, display aspect a = width * pixel_aspect / height) that is
+//   worldToNDC = worldToCamera (left-handed, above) * P with
+//       P = [ f/W   0      0  0 ]     so x_ndc = 0.5 + (f/W)     * x/z
+//           [ 0    -f*a/W  0  0 ]        y_ndc = 0.5 - (f*a/W)   * y/z
+//           [ 0.5   0.5    0  1 ]        (w = z; the third column is free: z is discarded)
+//           [ 0     0      1  0 ]
+struct ExrMetadata {
+    FrameRate rate;                              // framesPerSecond, exact
+    Mat4d world_to_camera;                       // worldToCamera (written as M44f)
+    Mat4d world_to_ndc;                          // worldToNDC (written as M44f)
+    double pixel_aspect = 1;                     // pixelAspectRatio: pixel width / pixel height
+    std::string software;                        // "software" string attribute (not an OpenEXR standard one)
+    std::map<std::string, std::string> strings;  // more string attributes, e.g. "kao/shot"
+};
+
+enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };
+
+// A compression by its lower-case name (none rle zips zip piz pxr24 b44 b44a dwaa dwab; any case
+// accepted). `source` names where the name came from, for the InputError listing the choices.
+ExrCompression parse_exr_compression(const std::string& name, const std::string& source);
+std::string exr_compression_name(ExrCompression c);
+
+// Writes the film to `path`; on failure removes what it wrote and throws RenderError with the path
+// and OpenEXR's message (also for a film whose buffers do not match its size). Frames reach their
+// final paths through batch::write_atomically (temporary file, fsync, rename).
+void write_exr(const std::string& path, const Film& film, const ExrMetadata& meta, ExrCompression c);
+
+}  // namespace kao

@@ -1,0 +1,50 @@
+// FilmCamera: horizontal-fit pinhole projection from focal length and filmback.
+#include "render/film_camera.h"
+
+namespace kao {
+
+FilmCamera::FilmCamera(const CameraState& s, const Format& format)
+    : camera_to_world_(s.camera_to_world), world_to_camera_(s.camera_to_world.inverse()),
+      format_(format), focal_px_(s.focal_mm / s.filmback_w_mm * format.width), near_(s.near) {}
+
+void FilmCamera::generate_ray(double x, double y, Vec3f& origin, Vec3f& direction) const {
+    // Camera space: the film plane at z = -1 spans x = +-width/(2 focal_px).
+    const Vec3d d_cam((x - 0.5 * format_.width) / focal_px_,
+                      -(y - 0.5 * format_.height) / (focal_px_ * format_.pixel_aspect), -1.0);
+    const Vec3d d = transform_direction(camera_to_world_, d_cam).normalized();
+    const Vec3d o(camera_to_world_[3][0], camera_to_world_[3][1], camera_to_world_[3][2]);
+    origin = to_float(o);
+    direction = to_float(d);
+}
+
+// OpenEXR's worldToNDC: a world point times this matrix, divided by w, gives NDC x right and y
+// down, (0, 0) at the display window's upper left corner and (1, 1) at its lower right; z is
+// discarded (here it holds 1/depth). Row-vector convention, like worldToCamera.
+Mat4d FilmCamera::world_to_ndc() const {
+    const double sx = focal_px_ / format_.width;
+    const double sy = focal_px_ * format_.pixel_aspect / format_.height;
+    const Mat4d projection(sx, 0, 0, 0,      //
+                           0, -sy, 0, 0,     //
+                           -0.5, -0.5, 0, -1,  //
+                           0, 0, 1, 0);
+    return world_to_camera_ * projection;
+}
+
+Mat4d FilmCamera::exr_world_to_camera() const {
+    Mat4d flip_z;
+    flip_z[2][2] = -1.0;
+    return world_to_camera_ * flip_z;
+}
+
+DicingCamera FilmCamera::dicing_camera() const {
+    DicingCamera d;
+    d.world_to_camera = world_to_camera_;
+    d.focal_px = focal_px_;
+    d.pixel_aspect = format_.pixel_aspect;
+    d.width = format_.width;
+    d.height = format_.height;
+    d.near = near_;
+    return d;
+}
+
+}  // namespace kao

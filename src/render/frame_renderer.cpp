@@ -1,0 +1,48 @@
+// FrameRenderer: evaluate -> dice -> Embree -> integrate, timed.
+#include "render/frame_renderer.h"
+#include "tessellate/dice.h"
+#include <chrono>
+
+namespace kao {
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders)
+    : shot_(shot), shaders_(std::move(shaders)), world_(build_world_surfaces(shot)) {}
+
+FrameResult FrameRenderer::render(int frame) const {
+    FrameResult r;
+    auto t0 = std::chrono::steady_clock::now();
+    const FrameState state = evaluate(shot_, world_, frame);
+    const FilmCamera camera(state.camera, shot_.format);
+    r.world_to_camera = camera.exr_world_to_camera();
+    r.world_to_ndc = camera.world_to_ndc();
+    r.seconds.evaluate = since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    DicingRate rate;
+    rate.pixels = shot_.settings.dicing_rate_px;
+    rate.offscreen_scale = shot_.settings.offscreen_dicing_scale;
+    TriangleMesh mesh = dice(*state.network, camera.dicing_camera(), rate);
+    r.triangles = mesh.triangle_count();
+    r.seconds.tessellate = since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    const RayScene scene(device_, std::move(mesh), *state.patch_surface);
+    r.seconds.bvh = since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    IntegratorSettings is;
+    is.samples = shot_.settings.samples;
+    is.filter_width_px = shot_.settings.filter_width_px;
+    is.frame_key = frame;
+    r.film = render_image(scene, camera, shot_.format, shaders_, shot_.light, shot_.sky, is, &r.stats);
+    r.seconds.trace = since(t0);
+    return r;
+}
+
+}  // namespace kao

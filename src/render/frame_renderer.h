@@ -1,0 +1,40 @@
+// FrameRenderer: one frame's way through the code (docs/ARCHITECTURE.md): the shot evaluated at
+// the frame, the patch network diced for that frame's camera, the Embree scene built, the image
+// integrated. Each stage is timed for tools/bench. A plain function of its inputs: any frame can
+// be rendered alone and comes out the same.
+#pragma once
+#include "render/film.h"
+#include "render/film_camera.h"
+#include "render/integrator.h"
+#include "render/ray_scene.h"
+#include "scene/shot.h"
+
+namespace kao {
+
+struct FrameTimings {
+    double evaluate = 0, tessellate = 0, bvh = 0, trace = 0;
+};
+
+struct FrameResult {
+    Film film;
+    Mat4d world_to_camera, world_to_ndc;  // as OpenEXR's header attributes define them
+    FrameTimings seconds;
+    size_t triangles = 0;
+    RenderStats stats;
+};
+
+class FrameRenderer {
+public:
+    // `shaders`: one per shot surface, owned by the caller.
+    FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders);
+    FrameResult render(int frame) const;
+    const Shot& shot() const { return shot_; }
+
+private:
+    const Shot& shot_;
+    std::vector<const SurfaceShader*> shaders_;
+    WorldSurfaces world_;
+    RayDevice device_;
+};
+
+}  // namespace kao

@@ -1,0 +1,75 @@
+// Deterministic sampling: every random number is a pure function of (frame, pixel, sample,
+// dimension) [DESIGN: Determinism]. 2D points are Owen-scrambled Sobol (0,2)-sequence points, the
+// scramble seeded by a counter-based hash, so pixels stratify well and nothing depends on threads.
+#pragma once
+#include "base/math.h"
+#include <cstdint>
+
+namespace kao {
+
+// A strong 64-bit mix of one value (splitmix64's finaliser).
+inline uint64_t mix64(uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ull;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return x;
+}
+
+inline uint64_t hash_counter(uint64_t a, uint64_t b = 0, uint64_t c = 0, uint64_t d = 0) {
+    return mix64(a ^ mix64(b ^ mix64(c ^ mix64(d + 0x9e3779b97f4a7c15ull))));
+}
+
+inline uint32_t reverse_bits(uint32_t x) {
+    x = (x << 16) | (x >> 16);
+    x = ((x & 0x00ff00ffu) << 8) | ((x & 0xff00ff00u) >> 8);
+    x = ((x & 0x0f0f0f0fu) << 4) | ((x & 0xf0f0f0f0u) >> 4);
+    x = ((x & 0x33333333u) << 2) | ((x & 0xccccccccu) >> 2);
+    x = ((x & 0x55555555u) << 1) | ((x & 0xaaaaaaaau) >> 1);
+    return x;
+}
+
+// Nested uniform (Owen) scrambling of a 32-bit fixed-point value: a hash-based permutation in
+// which each bit is flipped depending only on the bits above it.
+inline uint32_t owen_scramble(uint32_t v, uint32_t seed) {
+    v = reverse_bits(v);
+    v += seed;
+    v ^= v * 0x6c50b47cu;
+    v ^= v * 0xb82f1e52u;
+    v ^= v * 0xc7afe638u;
+    v ^= v * 0x8d22f6e6u;
+    return reverse_bits(v);
+}
+
+// The first two Sobol dimensions: van der Corput and its (0,2)-sequence partner.
+inline uint32_t sobol_dim0(uint32_t i) { return reverse_bits(i); }
+inline uint32_t sobol_dim1(uint32_t i) {
+    uint32_t r = 0;
+    for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
+        if (i & 1) r ^= v;
+    return r;
+}
+
+inline float to_unit_float(uint32_t v) {
+    return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f);
+}
+
+// The sample stream of one pixel in one frame.
+class PixelSampler {
+public:
+    PixelSampler(int64_t frame_key, int x, int y) : seed_(hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y))) {}
+
+    // The 2D point for sample `index` of the dimension pair `pair` (0: pixel, 1: light, 2: sky...).
+    Vec2f get_2d(uint32_t index, uint32_t pair) const {
+        const uint64_t h = hash_counter(seed_, pair);
+        const uint32_t shuffled = owen_scramble(index, uint32_t(h));
+        return Vec2f(to_unit_float(owen_scramble(sobol_dim0(shuffled), uint32_t(h >> 32))),
+                     to_unit_float(owen_scramble(sobol_dim1(shuffled), uint32_t(h >> 32) ^ 0x5bd1e995u)));
+    }
+
+private:
+    uint64_t seed_;
+};
+
+}  // namespace kao

@@ -1,0 +1,28 @@
+// The shader interface: what the integrator asks of a surface's material at a hit point.
+// Implementations live in shaders/, one model per file; the shot's loader picks them.
+#pragma once
+#include "base/math.h"
+#include <cstdint>
+
+namespace kao {
+
+// The shading context of one hit: world position, normals facing the viewer, patch coordinates.
+struct ShadingPoint {
+    Vec3f p;
+    Vec3f ng;  // geometric normal
+    Vec3f n;   // shading normal (evaluated on the patch, interpolated)
+    Vec2f uw;  // (u, w) on the patch
+    uint32_t patch = 0;
+    uint32_t surface = 0;
+};
+
+class SurfaceShader {
+public:
+    virtual ~SurfaceShader() = default;
+    // BSDF value f(wi, wo) (without the cosine); wi toward the light, wo toward the viewer.
+    virtual Vec3f evaluate(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const = 0;
+    // Directional-hemispherical reflectance: the sky term's weight and the albedo AOV.
+    virtual Vec3f albedo(const ShadingPoint& sp) const = 0;
+};
+
+}  // namespace kao

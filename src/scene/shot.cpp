@@ -1,0 +1,27 @@
+// Shot evaluation: surfaces into the world, the camera at a frame time.
+#include "scene/shot.h"
+
+namespace kao {
+
+WorldSurfaces build_world_surfaces(const Shot& shot) {
+    std::vector<BiquarticPatch> patches;
+    auto owner = std::make_shared<std::vector<uint32_t>>();
+    for (size_t s = 0; s < shot.surfaces.size(); ++s) {
+        for (const BiquarticPatch& p : shot.surfaces[s].patches) {
+            patches.push_back(p.transformed(shot.surfaces[s].transform));
+            owner->push_back(uint32_t(s));
+        }
+    }
+    return {std::make_shared<PatchNetwork>(std::move(patches)), owner};
+}
+
+FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame) {
+    FrameState fs;
+    fs.frame = frame;
+    fs.network = world.network;
+    fs.patch_surface = world.patch_surface;
+    fs.camera = shot.camera.at(frame);
+    return fs;
+}
+
+}  // namespace kao

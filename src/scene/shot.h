@@ -1,0 +1,83 @@
+// Shot: the in-memory scene of one shot file: output format, frame rate and range, surfaces
+// placed in the world, the camera path, lights and render settings. io/ fills it from JSON.
+#pragma once
+#include "scene/camera_path.h"
+#include "scene/frame_rate.h"
+#include "surface/patch_network.h"
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kao {
+
+struct Format {
+    int width = 640;
+    int height = 360;
+    double pixel_aspect = 1.0;  // pixel width / pixel height
+};
+
+struct SurfaceMaterial {
+    Vec3d albedo{0.6, 0.6, 0.6};
+};
+
+// A surface as the shot file gives it: control nets in its own frame, and where it stands.
+struct Surface {
+    std::string name;
+    std::vector<BiquarticPatch> patches;
+    Mat4d transform;  // object to world
+    SurfaceMaterial material;
+};
+
+struct DistantLight {
+    Vec3d direction{0.3, 1.0, 0.5};  // toward the light, world space
+    Vec3d color{1, 1, 1};
+    double intensity = 3.0;          // irradiance on a surface facing the light
+};
+
+struct Sky {
+    Vec3d color{0.6, 0.7, 0.9};
+    double intensity = 0.3;  // radiance of the uniform sky, also the background's
+    bool visible = false;    // background shows the sky (else transparent, alpha 0)
+};
+
+struct RenderSettings {
+    int samples = 16;             // samples per pixel
+    double dicing_rate_px = 1.0;  // target tessellation edge length in pixels
+    double offscreen_dicing_scale = 4.0;
+    std::string compression = "zip";
+    double filter_width_px = 2.0;  // pixel filter support (tent/Blackman-Harris width)
+};
+
+struct Shot {
+    std::string path;  // the file it came from, for messages
+    Format format;
+    FrameRate rate;
+    int frame_start = 1, frame_end = 1;
+    std::vector<Surface> surfaces;
+    CameraPath camera;
+    DistantLight light;
+    Sky sky;
+    RenderSettings settings;
+    std::string output;  // frame pattern, relative paths already resolved against the shot file
+};
+
+// What the renderer needs for one frame: the world-space patch network (with which surface each
+// patch came from) and the camera at that time.
+struct FrameState {
+    double frame = 0;
+    std::shared_ptr<const PatchNetwork> network;
+    std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+    CameraState camera;
+};
+
+// The world-space network of all the shot's surfaces, for frames that share it.
+struct WorldSurfaces {
+    std::shared_ptr<const PatchNetwork> network;
+    std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+};
+WorldSurfaces build_world_surfaces(const Shot& shot);
+
+// The state of the shot at one frame (fractional for motion-blur sample times).
+FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame);
+
+}  // namespace kao

@@ -1,0 +1,199 @@
+// Dicing: shared corner and border vertices, per-patch inner grids, and the stitching strips.
+#include "tessellate/dice.h"
+#include "tessellate/edge_factor.h"
+#include <tbb/parallel_for.h>
+#include <algorithm>
+#include <numeric>
+
+namespace kao {
+
+namespace {
+
+const Vec2d kCornerUw[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
+// A vertex as one patch sees it: its global index and its (u, w) on that patch.
+struct PatchVertex {
+    uint32_t index;
+    Vec2d uw;
+};
+
+// Global vertex numbering: shared corners, then each border's interior vertices, then each
+// patch's inner grid.
+struct VertexLayout {
+    std::vector<uint32_t> border_start;  // first interior vertex of each border
+    std::vector<uint32_t> patch_start;   // first inner-grid vertex of each patch
+    std::vector<uint32_t> tri_start;     // first triangle of each patch
+    std::vector<int> border_factor;
+    uint32_t vertex_count = 0, triangle_count = 0;
+};
+
+VertexLayout lay_out(const PatchNetwork& net, const std::vector<PatchDicing>& plan) {
+    VertexLayout l;
+    const auto& borders = net.borders();
+    l.border_factor.resize(borders.size());
+    for (size_t b = 0; b < borders.size(); ++b)
+        l.border_factor[b] = plan[borders[b].sides[0].patch].edge[int(borders[b].sides[0].edge)];
+    uint32_t v = net.corner_count();
+    l.border_start.resize(borders.size());
+    for (size_t b = 0; b < borders.size(); ++b) {
+        l.border_start[b] = v;
+        v += uint32_t(l.border_factor[b] - 1);
+    }
+    uint32_t t = 0;
+    l.patch_start.resize(net.size());
+    l.tri_start.resize(net.size());
+    for (size_t p = 0; p < net.size(); ++p) {
+        const PatchDicing& d = plan[p];
+        l.patch_start[p] = v;
+        v += uint32_t((d.nu - 1) * (d.nw - 1));
+        l.tri_start[p] = t;
+        t += uint32_t(2 * (d.nu - 2) * (d.nw - 2));
+        t += uint32_t(d.edge[0] + d.edge[2] + 2 * (d.nu - 1) - 2);
+        t += uint32_t(d.edge[1] + d.edge[3] + 2 * (d.nw - 1) - 2);
+    }
+    l.vertex_count = v;
+    l.triangle_count = t;
+    return l;
+}
+
+void set_vertex(TriangleMesh& m, uint32_t i, const BiquarticPatch& p, const Vec2d& uw) {
+    m.positions[i] = to_float(p.evaluate(uw.x, uw.y));
+    m.normals[i] = to_float(p.normal(uw.x, uw.y));
+}
+
+// The vertices along one edge of patch `p`, in the edge's own direction, with their (u, w).
+std::vector<PatchVertex> edge_vertices(const PatchNetwork& net, const VertexLayout& l, uint32_t p,
+                                       PatchEdge e) {
+    const uint32_t b = net.border_of(p, e);
+    const Border& border = net.borders()[b];
+    const int n = l.border_factor[b];
+    const bool flip = border.shared && border.reversed && border.sides[1].patch == p &&
+                      border.sides[1].edge == e;
+    auto [c0, c1] = edge_corners(e);
+    std::vector<PatchVertex> out(size_t(n) + 1);
+    for (int k = 0; k <= n; ++k) {
+        uint32_t index;
+        if (k == 0) index = net.corner_of(p, c0);
+        else if (k == n) index = net.corner_of(p, c1);
+        else index = l.border_start[b] + uint32_t(flip ? n - 1 - k : k - 1);
+        out[k] = {index, edge_parameter(e, double(k) / n)};
+    }
+    return out;
+}
+
+// Zip a border's vertices to the inner ring's side that faces it, appending triangles.
+// `outer` and `inner` run the same direction; params are along that direction in [0, 1].
+void stitch(const std::vector<PatchVertex>& outer, const std::vector<PatchVertex>& inner,
+            const std::vector<double>& inner_t, bool flip, uint32_t*& tri, Vec2f*& uw) {
+    const size_t n = outer.size() - 1, m = inner.size() - 1;
+    size_t k = 0, c = 0;
+    auto emit = [&](const PatchVertex& a, const PatchVertex& b, const PatchVertex& d) {
+        const PatchVertex* v[3] = {&a, flip ? &d : &b, flip ? &b : &d};
+        for (int i = 0; i < 3; ++i) {
+            *tri++ = v[i]->index;
+            *uw++ = Vec2f(float(v[i]->uw.x), float(v[i]->uw.y));
+        }
+    };
+    while (k < n || c < m) {
+        const double next_outer = k < n ? double(k + 1) / double(n) : 2.0;
+        const double next_inner = c < m ? inner_t[c + 1] : 2.0;
+        if (next_outer <= next_inner) {
+            emit(outer[k], outer[k + 1], inner[c]);
+            ++k;
+        } else {
+            emit(outer[k], inner[c + 1], inner[c]);
+            ++c;
+        }
+    }
+}
+
+void dice_patch(const PatchNetwork& net, const VertexLayout& l, const PatchDicing& d, uint32_t p,
+                TriangleMesh& m) {
+    const BiquarticPatch& patch = net.patch(p);
+    const int nu = d.nu, nw = d.nw;
+    auto inner_index = [&](int i, int j) { return l.patch_start[p] + uint32_t((i - 1) + (nu - 1) * (j - 1)); };
+    auto inner_uw = [&](int i, int j) { return Vec2d(double(i) / nu, double(j) / nw); };
+    for (int j = 1; j < nw; ++j)
+        for (int i = 1; i < nu; ++i) set_vertex(m, inner_index(i, j), patch, inner_uw(i, j));
+
+    uint32_t* tri = m.indices.data() + 3 * size_t(l.tri_start[p]);
+    Vec2f* uw = m.corner_uw.data() + 3 * size_t(l.tri_start[p]);
+    uint32_t* first = tri;
+    // Inner grid, counter-clockwise in (u, w) so the winding agrees with Pu x Pw.
+    for (int j = 1; j + 1 < nw; ++j) {
+        for (int i = 1; i + 1 < nu; ++i) {
+            const int q[6][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i, j + 1}};
+            for (const auto& v : q) {
+                *tri++ = inner_index(v[0], v[1]);
+                const Vec2d t = inner_uw(v[0], v[1]);
+                *uw++ = Vec2f(float(t.x), float(t.y));
+            }
+        }
+    }
+    // The four strips between the borders and the inner ring. Interior on the left of the
+    // edge's direction (W0, U1) keeps the winding; on the right (W1, U0) flips it.
+    for (int e = 0; e < 4; ++e) {
+        const bool along_u = e == 0 || e == 2;
+        const int count = along_u ? nu - 1 : nw - 1;
+        const int fixed = e == 0 ? 1 : e == 1 ? nu - 1 : e == 2 ? nw - 1 : 1;
+        std::vector<PatchVertex> inner(static_cast<size_t>(count));
+        std::vector<double> inner_t(static_cast<size_t>(count));
+        for (int s = 1; s <= count; ++s) {
+            const int i = along_u ? s : fixed, j = along_u ? fixed : s;
+            inner[s - 1] = {inner_index(i, j), inner_uw(i, j)};
+            inner_t[s - 1] = along_u ? double(i) / nu : double(j) / nw;
+        }
+        stitch(edge_vertices(net, l, p, PatchEdge(e)), inner, inner_t, e >= 2, tri, uw);
+    }
+    const size_t written = size_t(tri - first) / 3;
+    std::fill_n(m.triangle_patch.begin() + l.tri_start[p], written, p);
+}
+
+}  // namespace
+
+std::vector<PatchDicing> plan_dicing(const PatchNetwork& net, const DicingCamera& cam, const DicingRate& rate) {
+    const auto& borders = net.borders();
+    std::vector<int> factor(borders.size());
+    tbb::parallel_for(size_t(0), borders.size(), [&](size_t b) {
+        const EdgeRef& owner = borders[b].sides[0];
+        factor[b] = edge_factor(net.patch(owner.patch).edge_curve(owner.edge), cam, rate);
+    });
+    std::vector<PatchDicing> plan(net.size());
+    tbb::parallel_for(size_t(0), net.size(), [&](size_t p) {
+        PatchDicing& d = plan[p];
+        for (int e = 0; e < 4; ++e) d.edge[e] = factor[net.border_of(uint32_t(p), PatchEdge(e))];
+        const BiquarticPatch& patch = net.patch(uint32_t(p));
+        const int mid_u = edge_factor(patch.iso_curve_u(0.5), cam, rate);
+        const int mid_w = edge_factor(patch.iso_curve_w(0.5), cam, rate);
+        d.nu = std::max({2, d.edge[0], d.edge[2], mid_u});
+        d.nw = std::max({2, d.edge[1], d.edge[3], mid_w});
+    });
+    return plan;
+}
+
+TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan) {
+    const VertexLayout l = lay_out(net, plan);
+    TriangleMesh m;
+    m.positions.resize(l.vertex_count);
+    m.normals.resize(l.vertex_count);
+    m.indices.resize(3 * size_t(l.triangle_count));
+    m.corner_uw.resize(3 * size_t(l.triangle_count));
+    m.triangle_patch.resize(l.triangle_count);
+
+    for (uint32_t c = 0; c < net.corner_count(); ++c) {
+        auto [p, k] = net.corner_owner(c);
+        set_vertex(m, c, net.patch(p), kCornerUw[k]);
+    }
+    const auto& borders = net.borders();
+    tbb::parallel_for(size_t(0), borders.size(), [&](size_t b) {
+        const EdgeRef& owner = borders[b].sides[0];
+        const int n = l.border_factor[b];
+        for (int k = 1; k < n; ++k)
+            set_vertex(m, l.border_start[b] + uint32_t(k - 1), net.patch(owner.patch),
+                       edge_parameter(owner.edge, double(k) / n));
+    });
+    tbb::parallel_for(size_t(0), net.size(), [&](size_t p) { dice_patch(net, l, plan[p], uint32_t(p), m); });
+    return m;
+}
+
+}  // namespace kao

@@ -1,0 +1,473 @@
+// Tests for shot files: a valid shot loads with the right values, and each kind of mistake is an
+// InputError naming the file, the exact JSON pointer and what was expected.
+#include "io/shot_file.h"
+#include "base/error.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <filesystem>
+#include <fstream>
+
+namespace kao {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path test_folder() {
+    static const fs::path folder = [] {
+        const fs::path f = fs::path(::testing::TempDir()) / "kao_shot_file_test";
+        fs::remove_all(f);
+        fs::create_directories(f);
+        return f;
+    }();
+    return folder;
+}
+
+// A flat biquartic patch over [0,4] x [0,4] in z = 0: point (i, j) at (i, j, 0).
+json flat_patch(int degree) {
+    const int n = degree + 1;
+    json points = json::array();
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) points.push_back({i, j, 0});
+    return points;
+}
+
+json minimal_shot() {
+    return json{
+        {"kao_shot", 1},
+        {"format", {{"width", 320}, {"height", 180}}},
+        {"fps", 25},
+        {"frames", {1, 10}},
+        {"surfaces", {{{"degree", 4}, {"patches", {flat_patch(4)}}}}},
+        {"camera", {{"keys", {{{"frame", 1}, {"position", {0, 0, 5}}, {"look_at", {0, 0, 0}}}}}}},
+    };
+}
+
+std::string write_shot_text(const std::string& name, const std::string& text) {
+    const fs::path path = test_folder() / (name + ".json");
+    std::ofstream(path) << text;
+    return path.string();
+}
+
+std::string write_shot(const std::string& name, const json& shot) {
+    return write_shot_text(name, shot.dump(2));
+}
+
+// The error from loading `path`: checks it names the file and `pointer`, and returns the rest.
+std::string load_error(const std::string& path, const std::string& pointer) {
+    try {
+        load_shot(path);
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), path);
+        EXPECT_EQ(e.where(), pointer);
+        const std::string prefix = path + ": " + (pointer.empty() ? "" : pointer + ": ");
+        const std::string what = e.what();
+        EXPECT_EQ(what.substr(0, prefix.size()), prefix);
+        return what.substr(std::min(prefix.size(), what.size()));
+    }
+    ADD_FAILURE() << path << " loaded without an error";
+    return "";
+}
+
+std::string load_error(const std::string& name, const json& shot, const std::string& pointer) {
+    return load_error(write_shot(name, shot), pointer);
+}
+
+// --- valid shots ----------------------------------------------------------------------------
+
+TEST(ShotFile, MinimalShotLoadsWithDefaults) {
+    const std::string path = write_shot("minimal", minimal_shot());
+    const Shot shot = load_shot(path);
+    EXPECT_EQ(shot.path, path);
+    EXPECT_EQ(shot.format.width, 320);
+    EXPECT_EQ(shot.format.height, 180);
+    EXPECT_EQ(shot.format.pixel_aspect, 1.0);
+    EXPECT_EQ(shot.rate.numerator, 25);
+    EXPECT_EQ(shot.rate.denominator, 1);
+    EXPECT_EQ(shot.frame_start, 1);
+    EXPECT_EQ(shot.frame_end, 10);
+    EXPECT_EQ(shot.output, (test_folder() / "minimal.####.exr").lexically_normal().string());
+    EXPECT_EQ(shot.settings.samples, 16);
+    EXPECT_EQ(shot.settings.compression, "zip");
+    ASSERT_EQ(shot.surfaces.size(), 1u);
+    ASSERT_EQ(shot.surfaces[0].patches.size(), 1u);
+    EXPECT_EQ(shot.surfaces[0].patches[0].cp(3, 2), Vec3d(3, 2, 0));  // index i + 5 * j
+    EXPECT_EQ(shot.surfaces[0].transform, Mat4d());
+    ASSERT_EQ(shot.camera.keys().size(), 1u);
+    EXPECT_EQ(shot.camera.aim(), CameraPath::Aim::LookAt);
+    EXPECT_EQ(shot.camera.keys()[0].focal_mm, 35);
+    EXPECT_EQ(shot.camera.at(1).filmback_w_mm, 36);
+    EXPECT_EQ(shot.camera.at(1).filmback_h_mm, 24);
+}
+
+TEST(ShotFile, FullShotLoadsEveryValue) {
+    json shot = minimal_shot();
+    shot["format"]["pixel_aspect"] = 2.0;
+    shot["fps"] = "30000/1001";
+    shot["output"] = "renders/demo.%04d.exr";
+    shot["render"] = {{"samples", 64},
+                      {"dicing_rate_px", 0.5},
+                      {"offscreen_dicing_scale", 8},
+                      {"compression", "DWAA"},
+                      {"filter_width_px", 3}};
+    shot["surfaces"][0]["name"] = "face";
+    shot["surfaces"][0]["albedo"] = {0.1, 0.2, 0.3};
+    shot["surfaces"][0]["transform"] = {{"translate", {1, 2, 3}}, {"scale", 2}};
+    shot["camera"]["filmback_mm"] = {24.89, 18.66};
+    shot["camera"]["keys"].push_back(
+        {{"frame", 10}, {"position", {1, 0, 5}}, {"look_at", {0, 1, 0}}, {"roll_deg", 10}, {"focal_mm", 50}});
+    shot["light"] = {{"direction", {0, 2, 0}}, {"color", {1, 0.5, 0.25}}, {"intensity", 2}};
+    shot["sky"] = {{"color", {0.1, 0.1, 0.2}}, {"intensity", 0.5}, {"visible", true}};
+
+    const Shot s = load_shot(write_shot("full", shot));
+    EXPECT_EQ(s.format.pixel_aspect, 2.0);
+    EXPECT_EQ(s.rate.numerator, 30000);
+    EXPECT_EQ(s.rate.denominator, 1001);
+    EXPECT_EQ(s.output, (test_folder() / "renders/demo.%04d.exr").string());
+    EXPECT_EQ(s.settings.samples, 64);
+    EXPECT_EQ(s.settings.dicing_rate_px, 0.5);
+    EXPECT_EQ(s.settings.offscreen_dicing_scale, 8);
+    EXPECT_EQ(s.settings.compression, "dwaa");
+    EXPECT_EQ(s.settings.filter_width_px, 3);
+    EXPECT_EQ(s.surfaces[0].name, "face");
+    EXPECT_EQ(s.surfaces[0].material.albedo, Vec3d(0.1, 0.2, 0.3));
+    EXPECT_EQ(transform_point(s.surfaces[0].transform, Vec3d(1, 1, 1)), Vec3d(3, 4, 5));  // scale first
+    EXPECT_EQ(s.camera.at(1).filmback_w_mm, 24.89);
+    ASSERT_EQ(s.camera.keys().size(), 2u);
+    EXPECT_EQ(s.camera.keys()[1].roll_deg, 10);
+    EXPECT_EQ(s.camera.keys()[1].focal_mm, 50);
+    EXPECT_EQ(s.camera.keys()[1].look_at, Vec3d(0, 1, 0));
+    EXPECT_EQ(s.light.direction, Vec3d(0, 1, 0));  // normalised
+    EXPECT_EQ(s.light.color, Vec3d(1, 0.5, 0.25));
+    EXPECT_EQ(s.light.intensity, 2);
+    EXPECT_EQ(s.sky.color, Vec3d(0.1, 0.1, 0.2));
+    EXPECT_EQ(s.sky.intensity, 0.5);
+    EXPECT_TRUE(s.sky.visible);
+}
+
+TEST(ShotFile, FpsAsArray) {
+    json shot = minimal_shot();
+    shot["fps"] = {24000, 1001};
+    const Shot s = load_shot(write_shot("fps_array", shot));
+    EXPECT_EQ(s.rate.numerator, 24000);
+    EXPECT_EQ(s.rate.denominator, 1001);
+}
+
+TEST(ShotFile, AbsoluteOutputIsKept) {
+    json shot = minimal_shot();
+    shot["output"] = "/renders/x.####.exr";
+    EXPECT_EQ(load_shot(write_shot("absolute_output", shot)).output, "/renders/x.####.exr");
+}
+
+TEST(ShotFile, BicubicSurfaceIsDegreeElevated) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["degree"] = 3;
+    shot["surfaces"][0]["patches"] = {flat_patch(3)};
+    const Shot s = load_shot(write_shot("bicubic", shot));
+    ASSERT_EQ(s.surfaces[0].patches.size(), 1u);
+    const BiquarticPatch& p = s.surfaces[0].patches[0];
+    // The bicubic net (i, j, 0) over [0,3]^2 is the plane point (3u, 3w, 0); the elevated net keeps
+    // the surface: its corners stay, its inner points are evenly spaced at 3/4 steps.
+    EXPECT_EQ(p.cp(0, 0), Vec3d(0, 0, 0));
+    EXPECT_EQ(p.cp(4, 4), Vec3d(3, 3, 0));
+    EXPECT_NEAR(p.cp(1, 2).x, 0.75, 1e-12);
+    EXPECT_NEAR(p.cp(1, 2).y, 1.5, 1e-12);
+    const Vec3d mid = p.evaluate(0.5, 0.25);
+    EXPECT_NEAR(mid.x, 1.5, 1e-12);
+    EXPECT_NEAR(mid.y, 0.75, 1e-12);
+}
+
+TEST(ShotFile, TransformOrderIsScaleRotateTranslate) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["transform"] = {
+        {"translate", {10, 0, 0}}, {"rotate_deg", {0, 0, 90}}, {"scale", {2, 1, 1}}};
+    const Mat4d m = load_shot(write_shot("transform_order", shot)).surfaces[0].transform;
+    const Vec3d p = transform_point(m, Vec3d(1, 0, 0));  // scaled to (2,0,0), rotated to (0,2,0), moved
+    EXPECT_NEAR(p.x, 10, 1e-12);
+    EXPECT_NEAR(p.y, 2, 1e-12);
+    EXPECT_NEAR(p.z, 0, 1e-12);
+}
+
+TEST(ShotFile, TransformMatrixIsRowMajorRowVectors) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["transform"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}};
+    const Mat4d m = load_shot(write_shot("transform_matrix", shot)).surfaces[0].transform;
+    EXPECT_EQ(transform_point(m, Vec3d(1, 1, 1)), Vec3d(6, 7, 8));
+}
+
+TEST(ShotFile, RotationKeysLoad) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"] = {{{"frame", 1}, {"position", {0, 0, 5}}, {"rotation_deg", {0, 90, 0}}},
+                              {{"frame", 5}, {"position", {0, 0, 5}}, {"rotation_deg", {0, 0, 0}}}};
+    const Shot s = load_shot(write_shot("rotation_keys", shot));
+    EXPECT_EQ(s.camera.aim(), CameraPath::Aim::Rotation);
+    EXPECT_EQ(s.camera.keys()[0].rotation_deg, Vec3d(0, 90, 0));
+}
+
+// --- one test per kind of mistake ----------------------------------------------------------
+
+TEST(ShotFileErrors, MissingFile) {
+    const std::string path = (test_folder() / "no_such_shot.json").string();
+    EXPECT_EQ(load_error(path, ""), "cannot read the shot file: No such file or directory");
+}
+
+TEST(ShotFileErrors, SyntaxErrorGivesLineAndColumn) {
+    const std::string path =
+        write_shot_text("syntax", "{\n  \"kao_shot\": 1,\n  \"format\": {\"width\": 320,}\n}\n");
+    EXPECT_EQ(load_error(path, "/format"),
+              "parse error at line 3, column 27: syntax error while parsing object key - unexpected '}'; "
+              "expected string literal");
+}
+
+TEST(ShotFileErrors, DuplicateKey) {
+    const std::string path = write_shot_text("duplicate", R"({"kao_shot": 1, "fps": 25, "fps": 30})");
+    EXPECT_EQ(load_error(path, "/fps"), "duplicate key \"fps\"");
+}
+
+TEST(ShotFileErrors, TopLevelNotAnObject) {
+    EXPECT_EQ(load_error(write_shot_text("top_level", "[1, 2]"), ""),
+              "expected a JSON object at the top level, got [1,2]");
+}
+
+TEST(ShotFileErrors, MissingRequiredKey) {
+    json shot = minimal_shot();
+    shot["format"].erase("height");
+    EXPECT_EQ(load_error("missing_height", shot, "/format"),
+              "missing required key \"height\" (expected a positive integer up to 16384)");
+    shot = minimal_shot();
+    shot.erase("camera");
+    EXPECT_EQ(load_error("missing_camera", shot, ""),
+              "missing required key \"camera\" (expected a camera object {filmback_mm, keys})");
+}
+
+TEST(ShotFileErrors, UnknownKeyWithDidYouMean) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"][0]["fcal_mm"] = 35;
+    EXPECT_EQ(load_error("did_you_mean", shot, "/camera/keys/0/fcal_mm"),
+              "unknown key \"fcal_mm\" (did you mean \"focal_mm\"?)");
+}
+
+TEST(ShotFileErrors, UnknownKeyWithoutCloseMatchListsTheKeys) {
+    json shot = minimal_shot();
+    shot["sky"] = {{"brightness", 1}};
+    EXPECT_EQ(load_error("unknown_key", shot, "/sky/brightness"),
+              "unknown key \"brightness\" (expected one of color, intensity, visible)");
+}
+
+TEST(ShotFileErrors, WrongType) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"][0]["focal_mm"] = "35mm";
+    EXPECT_EQ(load_error("focal_string", shot, "/camera/keys/0/focal_mm"),
+              "expected a positive number, got \"35mm\"");
+    shot = minimal_shot();
+    shot["sky"] = {{"visible", 1}};
+    EXPECT_EQ(load_error("visible_number", shot, "/sky/visible"), "expected true or false, got 1");
+}
+
+TEST(ShotFileErrors, NonPositiveWidth) {
+    json shot = minimal_shot();
+    shot["format"]["width"] = 0;
+    EXPECT_EQ(load_error("width_zero", shot, "/format/width"),
+              "expected a positive integer up to 16384, got 0");
+    shot["format"]["width"] = 16385;
+    EXPECT_EQ(load_error("width_huge", shot, "/format/width"),
+              "expected a positive integer up to 16384, got 16385");
+    shot["format"]["width"] = 320.5;
+    EXPECT_EQ(load_error("width_fraction", shot, "/format/width"),
+              "expected a positive integer up to 16384, got 320.5");
+}
+
+TEST(ShotFileErrors, BadFpsString) {
+    const std::string expected =
+        "expected a frame rate: a positive integer like 25, a string like \"30000/1001\" or an array like "
+        "[30000, 1001], got ";
+    json shot = minimal_shot();
+    for (const char* bad : {"29.97", "30000/0", "30000/", "/1001", "abc", "-25", "30000/1001/1"}) {
+        shot["fps"] = bad;
+        EXPECT_EQ(load_error("fps_string", shot, "/fps"), expected + "\"" + bad + "\"");
+    }
+    shot["fps"] = 0;
+    EXPECT_EQ(load_error("fps_zero", shot, "/fps"), expected + "0");
+    shot["fps"] = {30000, 0};
+    EXPECT_EQ(load_error("fps_array_zero", shot, "/fps/1"), "expected a positive integer, got 0");
+}
+
+TEST(ShotFileErrors, ReversedFrames) {
+    json shot = minimal_shot();
+    shot["frames"] = {10, 1};
+    EXPECT_EQ(load_error("reversed_frames", shot, "/frames"),
+              "expected [start, end] with integers start <= end, got [10,1]");
+    shot["frames"] = {1};
+    EXPECT_EQ(load_error("one_frame_number", shot, "/frames"),
+              "expected [start, end] with integers start <= end, got [1]");
+}
+
+TEST(ShotFileErrors, PatchWith24Points) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["patches"].push_back(flat_patch(4));
+    shot["surfaces"][0]["patches"][1].erase(24);
+    EXPECT_EQ(load_error("patch_24", shot, "/surfaces/0/patches/1"),
+              "expected 25 control points [x, y, z] (a degree 4 patch), got 24 points");
+}
+
+TEST(ShotFileErrors, BicubicPatchWithBiquarticCount) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["degree"] = 3;
+    EXPECT_EQ(load_error("bicubic_25", shot, "/surfaces/0/patches/0"),
+              "expected 16 control points [x, y, z] (a degree 3 patch), got 25 points");
+}
+
+TEST(ShotFileErrors, BadDegree) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["degree"] = 5;
+    EXPECT_EQ(load_error("degree_5", shot, "/surfaces/0/degree"),
+              "expected 3 (bicubic, 16 points a patch) or 4 (biquartic, 25 points), got 5");
+}
+
+TEST(ShotFileErrors, PointWithTwoNumbers) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["patches"][0][7] = {1, 2};
+    EXPECT_EQ(load_error("point_2", shot, "/surfaces/0/patches/0/7"),
+              "expected a point [x, y, z] of 3 numbers, got [1,2]");
+}
+
+TEST(ShotFileErrors, PointWithAString) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["patches"][0][7] = {1, "2", 3};
+    EXPECT_EQ(load_error("point_string", shot, "/surfaces/0/patches/0/7/1"), "expected a number, got \"2\"");
+}
+
+TEST(ShotFileErrors, NonFiniteNumber) {
+    std::string text = minimal_shot().dump();
+    const std::string point = "[3,1,0]";  // point 8 of the patch
+    const size_t at = text.find(point);
+    text.replace(at, point.size(), "[3,1e999,0]");
+    EXPECT_EQ(load_error(write_shot_text("non_finite", text), "/surfaces/0/patches/0/8/1"),
+              "expected a finite number, got 1e999 (line 1, column " + std::to_string(at + 4) + ")");
+}
+
+TEST(ShotFileErrors, EmptySurfaces) {
+    json shot = minimal_shot();
+    shot["surfaces"] = json::array();
+    EXPECT_EQ(load_error("no_surfaces", shot, "/surfaces"),
+              "expected an array of at least one surface, got []");
+}
+
+TEST(ShotFileErrors, BadCompression) {
+    json shot = minimal_shot();
+    shot["render"] = {{"compression", "zip9"}};
+    EXPECT_EQ(load_error("compression", shot, "/render/compression"),
+              "expected an EXR compression (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab), got "
+              "\"zip9\"");
+}
+
+TEST(ShotFileErrors, CompressionNotAString) {
+    json shot = minimal_shot();
+    shot["render"] = {{"compression", 5}};
+    EXPECT_EQ(load_error("compression_number", shot, "/render/compression"),
+              "expected an EXR compression name like \"zip\", got 5");
+}
+
+TEST(ShotFileErrors, SamplesOutOfRange) {
+    json shot = minimal_shot();
+    shot["render"] = {{"samples", 0}};
+    EXPECT_EQ(load_error("samples", shot, "/render/samples"), "expected an integer from 1 to 65536, got 0");
+}
+
+TEST(ShotFileErrors, MalformedOutputToken) {
+    json shot = minimal_shot();
+    shot["output"] = "out.%0xd.exr";
+    EXPECT_EQ(load_error("output_token", shot, "/output"),
+              "malformed frame token \"%0x\" in \"out.%0xd.exr\"; expected #### or a printf-style %d, %4d or "
+              "%04d");
+}
+
+TEST(ShotFileErrors, MixedLookAtAndRotationKeys) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"].push_back({{"frame", 5}, {"position", {0, 0, 5}}, {"rotation_deg", {0, 0, 0}}});
+    EXPECT_EQ(load_error("mixed_aim", shot, "/camera/keys/1/rotation_deg"),
+              "expected \"look_at\" like /camera/keys/0 (all keys of a camera path aim the same way), got "
+              "\"rotation_deg\"");
+}
+
+TEST(ShotFileErrors, KeyWithBothOrNeitherAim) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"][0]["rotation_deg"] = {0, 0, 0};
+    EXPECT_EQ(load_error("both_aims", shot, "/camera/keys/0/rotation_deg"),
+              "expected either \"look_at\" or \"rotation_deg\", not both");
+    shot["camera"]["keys"][0].erase("rotation_deg");
+    shot["camera"]["keys"][0].erase("look_at");
+    EXPECT_EQ(load_error("no_aim", shot, "/camera/keys/0"),
+              "missing required key \"look_at\" or \"rotation_deg\" (expected the camera's aim)");
+}
+
+TEST(ShotFileErrors, NonIncreasingKeyFrames) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"].push_back({{"frame", 5}, {"position", {0, 0, 5}}, {"look_at", {0, 0, 0}}});
+    shot["camera"]["keys"].push_back({{"frame", 5}, {"position", {0, 0, 6}}, {"look_at", {0, 0, 0}}});
+    EXPECT_EQ(load_error("key_frames", shot, "/camera/keys/2/frame"),
+              "expected a frame after 5 (key frames strictly increase), got 5");
+}
+
+TEST(ShotFileErrors, NonPositiveFocalLength) {
+    json shot = minimal_shot();
+    shot["camera"]["keys"][0]["focal_mm"] = -35;
+    EXPECT_EQ(load_error("focal_negative", shot, "/camera/keys/0/focal_mm"),
+              "expected a positive number, got -35");
+}
+
+TEST(ShotFileErrors, WrongVersion) {
+    json shot = minimal_shot();
+    shot["kao_shot"] = 2;
+    shot["new_feature"] = true;  // the version is reported, not the key a newer kao knows
+    EXPECT_EQ(load_error("version", shot, "/kao_shot"),
+              "expected 1 (the shot file version this kao reads), got 2");
+    shot.erase("kao_shot");
+    EXPECT_EQ(load_error("no_version", shot, ""),
+              "missing required key \"kao_shot\" (expected 1 (the shot file version this kao reads))");
+}
+
+TEST(ShotFileErrors, AlbedoOutOfRange) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["albedo"] = {0.5, 1.5, 0.5};
+    EXPECT_EQ(load_error("albedo", shot, "/surfaces/0/albedo/1"), "expected a number from 0 to 1, got 1.5");
+}
+
+TEST(ShotFileErrors, ZeroLightDirection) {
+    json shot = minimal_shot();
+    shot["light"] = {{"direction", {0, 0, 0}}};
+    EXPECT_EQ(load_error("light_direction", shot, "/light/direction"),
+              "expected a non-zero direction [x, y, z] toward the light, got [0,0,0]");
+}
+
+TEST(ShotFileErrors, MatrixWithOtherTransformKeys) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["transform"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}},
+                                        {"scale", 2}};
+    EXPECT_EQ(load_error("matrix_and_scale", shot, "/surfaces/0/transform/scale"),
+              "expected either \"matrix\" or translate/rotate_deg/scale, not both");
+}
+
+TEST(ShotFileErrors, ColumnMajorMatrix) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["transform"] = {{"matrix", {1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1}}};
+    EXPECT_EQ(load_error("column_major", shot, "/surfaces/0/transform/matrix"),
+              "expected an affine matrix: elements 3, 7, 11, 15 must be 0, 0, 0, 1 (row-major, row vectors: "
+              "translation goes in elements 12, 13, 14; is it column-major?)");
+}
+
+TEST(ShotFileErrors, ZeroScale) {
+    json shot = minimal_shot();
+    shot["surfaces"][0]["transform"] = {{"scale", {1, 0, 1}}};
+    EXPECT_EQ(load_error("zero_scale", shot, "/surfaces/0/transform/scale/1"),
+              "expected a non-zero number, got 0");
+}
+
+TEST(ShotFileErrors, PointerEscapesSlashAndTilde) {
+    json shot = minimal_shot();
+    shot["format"]["a/b~c"] = 1;
+    EXPECT_EQ(load_error("escaped_key", shot, "/format/a~1b~0c").substr(0, 19), "unknown key \"a/b~c\"");
+}
+
+}  // namespace
+}  // namespace kao

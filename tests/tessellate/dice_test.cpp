@@ -1,0 +1,220 @@
+// Adaptive dicing: accuracy at the dicing rate, agreement across shared borders, a closed
+// manifold (no cracks, no T-junctions), and rays aimed exactly at shared borders never passing
+// through the surface.
+#include "render/ray_scene.h"
+#include "support/patches.h"
+#include "tessellate/dice.h"
+#include "tessellate/edge_factor.h"
+#include "scene/camera_path.h"
+#include <gtest/gtest.h>
+#include <map>
+#include <random>
+#include <set>
+
+namespace kao {
+namespace {
+
+DicingCamera camera_at(const Vec3d& eye, int width = 640, int height = 360) {
+    DicingCamera c;
+    c.world_to_camera = look_at_matrix(eye, Vec3d(0, 0, 0), 0).inverse();
+    c.focal_px = 35.0 / 36.0 * width;
+    c.width = width;
+    c.height = height;
+    return c;
+}
+
+struct Diced {
+    PatchNetwork net;
+    DicingCamera cam;
+    std::vector<PatchDicing> plan;
+    TriangleMesh mesh;
+};
+
+Diced dice_ring(double rate_px, const Vec3d& eye = Vec3d(0.4, 1.6, 3.2)) {
+    Diced d{PatchNetwork(test::ring_patches(8, 6)), camera_at(eye), {}, {}};
+    DicingRate rate;
+    rate.pixels = rate_px;
+    d.plan = plan_dicing(d.net, d.cam, rate);
+    d.mesh = dice(d.net, d.plan);
+    return d;
+}
+
+TEST(Dice, SharedBordersGetTheSameSegmentCountFromBothSides) {
+    const Diced d = dice_ring(1.0);
+    for (const Border& b : d.net.borders()) {
+        ASSERT_TRUE(b.shared);
+        EXPECT_EQ(d.plan[b.sides[0].patch].edge[int(b.sides[0].edge)],
+                  d.plan[b.sides[1].patch].edge[int(b.sides[1].edge)]);
+    }
+}
+
+TEST(Dice, ClosedNetworkGivesAClosedManifold) {
+    // Every undirected mesh edge is used by exactly two triangles, in opposite directions: no
+    // cracks, no T-junctions, consistent winding.
+    for (double rate : {1.0, 3.0, 17.0}) {
+        const Diced d = dice_ring(rate);
+        std::map<std::pair<uint32_t, uint32_t>, int> directed;
+        for (size_t t = 0; t < d.mesh.triangle_count(); ++t)
+            for (int k = 0; k < 3; ++k) {
+                const uint32_t a = d.mesh.indices[3 * t + k], b = d.mesh.indices[3 * t + (k + 1) % 3];
+                ASSERT_NE(a, b) << "degenerate triangle " << t;
+                ++directed[{a, b}];
+            }
+        for (const auto& [e, n] : directed) {
+            ASSERT_EQ(n, 1) << "edge used twice in one direction at rate " << rate;
+            ASSERT_EQ(directed.count({e.second, e.first}), 1u) << "open edge at rate " << rate;
+        }
+    }
+}
+
+TEST(Dice, TrianglesStayWithinHalfAPixelOfTheSurface) {
+    const Diced d = dice_ring(1.0);
+    const TriangleMesh& m = d.mesh;
+    double worst = 0;
+    const double bary[4][3] = {{1 / 3.0, 1 / 3.0, 1 / 3.0}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}};
+    for (size_t t = 0; t < m.triangle_count(); ++t) {
+        const BiquarticPatch& patch = d.net.patch(m.triangle_patch[t]);
+        for (const auto& b : bary) {
+            Vec3d flat(0.0);
+            Vec2d uw(0.0);
+            for (int k = 0; k < 3; ++k) {
+                flat += Vec3d(m.positions[m.indices[3 * t + k]]) * b[k];
+                uw += Vec2d(m.corner_uw[3 * t + k]) * b[k];
+            }
+            Vec2d r0, r1;
+            double z0, z1;
+            if (!d.cam.project(flat, r0, z0) || !d.cam.project(patch.evaluate(uw.x, uw.y), r1, z1)) continue;
+            if (r1.x < 0 || r1.y < 0 || r1.x > d.cam.width || r1.y > d.cam.height) continue;
+            worst = std::max(worst, (r0 - r1).length());
+        }
+    }
+    EXPECT_LT(worst, 0.5);
+    EXPECT_GT(worst, 0.0);
+}
+
+TEST(Dice, EdgeLengthsFollowTheDicingRate) {
+    const Diced fine = dice_ring(1.0), coarse = dice_ring(4.0);
+    // Four times the edge length is about a sixteenth of the triangles.
+    const double ratio = double(fine.mesh.triangle_count()) / double(coarse.mesh.triangle_count());
+    EXPECT_GT(ratio, 8.0);
+    EXPECT_LT(ratio, 20.0);
+    // Border segments on screen average no more than the rate (the count is rounded up); the
+    // parameter spacing is uniform, so single segments vary with the curve's speed on screen.
+    for (const Border& b : fine.net.borders()) {
+        double sum = 0, longest = 0;
+        int counted = 0;
+        const auto curve = fine.net.patch(b.sides[0].patch).edge_curve(b.sides[0].edge);
+        const int n = fine.plan[b.sides[0].patch].edge[int(b.sides[0].edge)];
+        for (int k = 0; k < n; ++k) {
+            Vec2d r0, r1;
+            double z;
+            if (!fine.cam.project(evaluate_quartic(curve, double(k) / n), r0, z) ||
+                !fine.cam.project(evaluate_quartic(curve, double(k + 1) / n), r1, z))
+                continue;
+            sum += (r1 - r0).length();
+            longest = std::max(longest, (r1 - r0).length());
+            ++counted;
+        }
+        if (counted == n) {
+            EXPECT_LE(sum / n, 1.05);
+            EXPECT_LT(longest, 3.0);
+        }
+    }
+}
+
+TEST(Dice, OffScreenAndBehindTheCameraIsCoarser) {
+    DicingCamera cam = camera_at(Vec3d(0, 0, 5));
+    const std::array<Vec3d, 5> in_front = {Vec3d(-1, 0, 0), Vec3d(-0.5, 0, 0), Vec3d(0, 0, 0), Vec3d(0.5, 0, 0), Vec3d(1, 0, 0)};
+    std::array<Vec3d, 5> behind = in_front, beside = in_front;
+    for (auto& p : behind) p.z = 10;   // 5 units behind the camera
+    for (auto& p : beside) p.x += 40;  // far outside the frame at the same depth
+    DicingRate rate;
+    const int f = edge_factor(in_front, cam, rate);
+    EXPECT_GT(f, 50);
+    EXPECT_LT(edge_factor(behind, cam, rate), f / 2);
+    // Off-screen: the rate is multiplied by offscreen_scale (4).
+    EXPECT_NEAR(edge_factor(beside, cam, rate), f / 4.0, 2.0);
+}
+
+// The exact (double precision) first hit of a ray against the mesh near distance `dist`: returns
+// the largest barycentric coordinate of the triangle that contains it (1 at a vertex), or -1 if
+// no triangle does: a true hole.
+double exact_hit_near(const TriangleMesh& mesh, const Vec3d& o, const Vec3d& d, double dist) {
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const Vec3d a(mesh.positions[mesh.indices[3 * t]]), b(mesh.positions[mesh.indices[3 * t + 1]]),
+            c(mesh.positions[mesh.indices[3 * t + 2]]);
+        const Vec3d e1 = b - a, e2 = c - a, pv = d.cross(e2), tv = o - a, qv = tv.cross(e1);
+        const double det = e1.dot(pv);
+        if (det == 0) continue;
+        const double u = tv.dot(pv) / det, v = d.dot(qv) / det, tt = e2.dot(qv) / det;
+        if (u >= 0 && v >= 0 && u + v <= 1 && std::abs(tt - dist) < 1e-3) return std::max({u, v, 1 - u - v});
+    }
+    return -1;
+}
+
+TEST(Dice, RaysAimedAtSharedBordersNeverPassThrough) {
+    const Vec3d eye(0.4, 1.6, 3.2);
+    const Diced d = dice_ring(1.0, eye);
+    const TriangleMesh& mesh = d.mesh;
+    RayDevice device;
+    const RayScene scene(device, mesh, std::vector<uint32_t>(d.net.size(), 0));
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int rays = 0, failures = 0, grazing = 0, embree_vertex_misses = 0;
+    auto shoot = [&](const Vec3d& target, const Vec3d& normal) {
+        const Vec3d dir = (target - eye).normalized();
+        const double dist = (target - eye).length();
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh{};
+        rh.ray.org_x = float(eye.x); rh.ray.org_y = float(eye.y); rh.ray.org_z = float(eye.z);
+        rh.ray.dir_x = float(dir.x); rh.ray.dir_y = float(dir.y); rh.ray.dir_z = float(dir.z);
+        rh.ray.tnear = 0; rh.ray.tfar = INFINITY; rh.ray.mask = ~0u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene.get(), &ctx, &rh);
+        ++rays;
+        // The ring is closed: a ray toward a surface point crosses the surface at or before it.
+        // Through a crack it would hit the inner side of the far wall instead (t > dist), or
+        // nothing. Only near the silhouette (the ray within 3 degrees of the tangent plane) may a
+        // ray aimed at the outline graze past it by the float rounding of its direction.
+        const bool silhouette = std::abs(normal.dot(dir)) < 0.05;
+        const bool passed = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.ray.tfar > dist + 1e-3;
+        if (passed && silhouette) ++grazing;
+        else if (passed) {
+            // Embree's robust mode still has tiny cracks exactly at vertices (RenderKit/embree
+            // #174, #181): decide with an exact test of the same float ray against the mesh.
+            const Vec3d o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), dd(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+            const double vertex_closeness = exact_hit_near(mesh, o, dd, dist);
+            if (vertex_closeness > 1.0 - 1e-4) ++embree_vertex_misses;
+            else ++failures;
+        }
+    };
+    // Every mesh edge that lies on a patch border (both ends on the same border line): aim at
+    // its vertices, its midpoint and random points along it, in the mesh's own float positions.
+    auto on_border = [](const Vec2f& a, const Vec2f& b) {
+        return (a.x == b.x && (a.x == 0.0f || a.x == 1.0f)) || (a.y == b.y && (a.y == 0.0f || a.y == 1.0f));
+    };
+    std::set<std::pair<uint32_t, uint32_t>> seen;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
+            const Vec2f ua = mesh.corner_uw[3 * t + k], ub = mesh.corner_uw[3 * t + (k + 1) % 3];
+            if (!on_border(ua, ub) || !seen.insert({std::min(a, b), std::max(a, b)}).second) continue;
+            const Vec3d pa(mesh.positions[a]), pb(mesh.positions[b]);
+            const Vec3d normal = d.net.patch(mesh.triangle_patch[t]).normal(ua.x, ua.y);
+            shoot(pa, normal);
+            shoot((pa + pb) * 0.5, normal);
+            for (int r = 0; r < 6; ++r) {
+                const double s = unit(rng);
+                shoot(pa * (1 - s) + pb * s, normal);
+            }
+        }
+    }
+    EXPECT_GT(rays, 20000);
+    EXPECT_EQ(failures, 0) << "of " << rays << " rays";
+    EXPECT_LT(grazing, rays / 200) << "silhouette grazes";
+    EXPECT_LT(embree_vertex_misses, rays / 200) << "Embree misses at exact vertex hits";
+}
+
+}  // namespace
+}  // namespace kao

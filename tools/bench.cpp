@@ -1,0 +1,65 @@
+// kao_bench: renders one frame of a shot at 1920x1080 and prints one JSON line with the seconds
+// per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
+// and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
+#include "batch/atomic_output.h"
+#include "io/exr_writer.h"
+#include "io/shader_binding.h"
+#include "io/shot_file.h"
+#include "render/frame_renderer.h"
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    CLI::App app{"kao_bench: one frame, timed per stage"};
+    std::string shot_path = "scenes/demo/shot.json", out = "/tmp/kao_bench.exr";
+    int frame = 0, samples = 16, width = 1920, height = 1080;
+    app.add_option("shot", shot_path, "Shot file");
+    app.add_option("--frame", frame, "Frame (default: the shot's middle frame)");
+    app.add_option("--samples", samples, "Samples per pixel");
+    app.add_option("--width", width);
+    app.add_option("--height", height);
+    app.add_option("--out", out, "Where the frame is written");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        auto t0 = std::chrono::steady_clock::now();
+        kao::Shot shot = kao::load_shot(shot_path);
+        shot.format.width = width;
+        shot.format.height = height;
+        shot.settings.samples = samples;
+        if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
+        const kao::BoundShaders shaders = kao::bind_shaders(shot);
+        const kao::FrameRenderer renderer(shot, shaders.per_surface());
+        const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+        const kao::FrameResult r = renderer.render(frame);
+        t0 = std::chrono::steady_clock::now();
+        kao::ExrMetadata meta;
+        meta.rate = shot.rate;
+        meta.world_to_camera = r.world_to_camera;
+        meta.world_to_ndc = r.world_to_ndc;
+        kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
+        const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
+        nlohmann::json j = {
+            {"shot", shot_path}, {"frame", frame}, {"width", width}, {"height", height}, {"samples", samples},
+            {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
+                         {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
+                         {"total", total}}},
+            {"triangles", r.triangles}, {"rays", r.stats.rays},
+            {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
+            {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
+            {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
+        std::cout << j.dump() << std::endl;
+    } catch (const std::exception& e) {
+        std::cerr << "kao_bench: " << e.what() << std::endl;
+        return 2;
+    }
+    return 0;
+}
