@@ -5,16 +5,18 @@ namespace kao {
 
 FilmCamera::FilmCamera(const CameraState& s, const Format& format)
     : camera_to_world_(s.camera_to_world), world_to_camera_(s.camera_to_world.inverse()),
-      format_(format), focal_px_(s.focal_mm / s.filmback_w_mm * format.width), near_(s.near) {}
+      format_(format), focal_px_(s.focal_mm / s.filmback_w_mm * format.width), near_(s.near) {
+    // Camera space: the film plane at z = -1 spans x = +-width/(2 focal_px); raster y runs down.
+    eye_ = to_float(Vec3d(camera_to_world_[3][0], camera_to_world_[3][1], camera_to_world_[3][2]));
+    step_x_ = to_float(transform_direction(camera_to_world_, Vec3d(1.0 / focal_px_, 0, 0)));
+    step_y_ = to_float(transform_direction(camera_to_world_, Vec3d(0, -1.0 / (focal_px_ * format.pixel_aspect), 0)));
+    to_centre_ = to_float(transform_direction(camera_to_world_, Vec3d(0, 0, -1)));
+}
 
 void FilmCamera::generate_ray(double x, double y, Vec3f& origin, Vec3f& direction) const {
-    // Camera space: the film plane at z = -1 spans x = +-width/(2 focal_px).
-    const Vec3d d_cam((x - 0.5 * format_.width) / focal_px_,
-                      -(y - 0.5 * format_.height) / (focal_px_ * format_.pixel_aspect), -1.0);
-    const Vec3d d = transform_direction(camera_to_world_, d_cam).normalized();
-    const Vec3d o(camera_to_world_[3][0], camera_to_world_[3][1], camera_to_world_[3][2]);
-    origin = to_float(o);
-    direction = to_float(d);
+    origin = eye_;
+    direction = (to_centre_ + step_x_ * float(x - 0.5 * format_.width) + step_y_ * float(y - 0.5 * format_.height))
+                    .normalized();
 }
 
 // OpenEXR's worldToNDC: a world point times this matrix, divided by w, gives NDC x right and y

@@ -31,6 +31,8 @@ private:
     Format format_;
     double focal_px_;
     double near_;
+    // Ray generation in float: the eye, and the world-space steps per pixel and to the centre.
+    Vec3f eye_, step_x_, step_y_, to_centre_;
 };
 
 }  // namespace kao

@@ -46,8 +46,9 @@ bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar) {
 // The shading context of a hit, normals turned toward the viewer.
 ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     const TriangleMesh& m = scene.mesh();
-    const uint32_t t = rh.hit.primID;
-    const float b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0f - b1 - b2;
+    float b1, b2;
+    const uint32_t t = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
+    const float b0 = 1.0f - b1 - b2;
     const uint32_t* idx = &m.indices[3 * size_t(t)];
     ShadingPoint sp;
     const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);

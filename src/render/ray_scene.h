@@ -1,5 +1,6 @@
-// RayScene: the frame's Embree 3 scene of tessellated triangles, with what shading needs beside
-// it (interpolated normals, patch coordinates, which surface a triangle belongs to).
+// RayScene: the frame's Embree 3 scene of the tessellated mesh, with what shading needs beside it
+// (interpolated normals, patch coordinates, which surface a triangle belongs to). Inner-grid
+// triangle pairs go to Embree as quads, the stitching triangles as quads with a repeated corner.
 #pragma once
 #include "tessellate/triangle_mesh.h"
 #include <embree3/rtcore.h>
@@ -31,11 +32,15 @@ public:
 
     RTCScene get() const { return scene_; }
     const TriangleMesh& mesh() const { return mesh_; }
+    // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
+    uint32_t triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const;
+    size_t primitive_count() const { return prim_triangle_.size(); }
     uint32_t surface_of_patch(uint32_t patch) const { return patch_surface_[patch]; }
 
 private:
     TriangleMesh mesh_;
     std::vector<uint32_t> patch_surface_;
+    std::vector<uint32_t> prim_triangle_;  // first triangle of each Embree quad; high bit: a pair
     RTCScene scene_ = nullptr;
 };
 

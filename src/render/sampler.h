@@ -42,13 +42,25 @@ inline uint32_t owen_scramble(uint32_t v, uint32_t seed) {
     return reverse_bits(v);
 }
 
-// The first two Sobol dimensions: van der Corput and its (0,2)-sequence partner.
+// The first two Sobol dimensions: van der Corput and its (0,2)-sequence partner. The second is
+// linear over GF(2) in the index bits, so it is a XOR of four byte-table lookups.
 inline uint32_t sobol_dim0(uint32_t i) { return reverse_bits(i); }
-inline uint32_t sobol_dim1(uint32_t i) {
+inline uint32_t sobol_dim1_slow(uint32_t i) {
     uint32_t r = 0;
     for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
         if (i & 1) r ^= v;
     return r;
+}
+struct SobolDim1Table {
+    uint32_t byte[4][256];
+    SobolDim1Table() {
+        for (int b = 0; b < 4; ++b)
+            for (uint32_t v = 0; v < 256; ++v) byte[b][v] = sobol_dim1_slow(v << (8 * b));
+    }
+};
+inline uint32_t sobol_dim1(uint32_t i) {
+    static const SobolDim1Table t;
+    return t.byte[0][i & 255] ^ t.byte[1][(i >> 8) & 255] ^ t.byte[2][(i >> 16) & 255] ^ t.byte[3][i >> 24];
 }
 
 inline float to_unit_float(uint32_t v) {
@@ -58,18 +70,23 @@ inline float to_unit_float(uint32_t v) {
 // The sample stream of one pixel in one frame.
 class PixelSampler {
 public:
-    PixelSampler(int64_t frame_key, int x, int y) : seed_(hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y))) {}
+    static constexpr uint32_t kPairs = 4;  // dimension pairs: 0 pixel, 1 light, 2 sky, 3 spare
 
-    // The 2D point for sample `index` of the dimension pair `pair` (0: pixel, 1: light, 2: sky...).
+    PixelSampler(int64_t frame_key, int x, int y) {
+        const uint64_t seed = hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y));
+        for (uint32_t p = 0; p < kPairs; ++p) pair_seed_[p] = hash_counter(seed, p);
+    }
+
+    // The 2D point for sample `index` of the dimension pair `pair` (< kPairs).
     Vec2f get_2d(uint32_t index, uint32_t pair) const {
-        const uint64_t h = hash_counter(seed_, pair);
+        const uint64_t h = pair_seed_[pair];
         const uint32_t shuffled = owen_scramble(index, uint32_t(h));
         return Vec2f(to_unit_float(owen_scramble(sobol_dim0(shuffled), uint32_t(h >> 32))),
                      to_unit_float(owen_scramble(sobol_dim1(shuffled), uint32_t(h >> 32) ^ 0x5bd1e995u)));
     }
 
 private:
-    uint64_t seed_;
+    uint64_t pair_seed_[kPairs];
 };
 
 }  // namespace kao

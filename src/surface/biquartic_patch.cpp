@@ -1,7 +1,9 @@
 // BiquarticPatch evaluation, subdivision and degree elevation [S3].
 #include "surface/biquartic_patch.h"
 #include "surface/bernstein.h"
+#include <cmath>
 #include <limits>
+#include <vector>
 
 namespace kao {
 
@@ -91,6 +93,39 @@ Vec3d BiquarticPatch::normal(double u, double w) const {
         if (n.length2() > std::numeric_limits<double>::min()) return n.normalized();
     }
     return Vec3d(0.0, 0.0, 1.0);
+}
+
+void BiquarticPatch::evaluate_grid(const double* u, int nu, const double* w, int nw, Vec3d* points,
+                                   Vec3d* normals) const {
+    std::vector<QuarticBasis> bu(static_cast<size_t>(nu));
+    for (int i = 0; i < nu; ++i) bu[i] = QuarticBasis::at(u[i]);
+    for (int j = 0; j < nw; ++j) {
+        // The quartic in u at this w, and its w-derivative: five control points each.
+        const QuarticBasis bw = QuarticBasis::at(w[j]);
+        Vec3d row[5], row_dw[5];
+        for (int k = 0; k < 5; ++k) {
+            row[k] = row_dw[k] = Vec3d(0.0);
+            for (int m = 0; m < 5; ++m) {
+                row[k] += cp(k, m) * bw.b[m];
+                row_dw[k] += cp(k, m) * bw.d1[m];
+            }
+        }
+        for (int i = 0; i < nu; ++i) {
+            Vec3d p(0.0), pu(0.0), pw(0.0);
+            for (int k = 0; k < 5; ++k) {
+                p += row[k] * bu[i].b[k];
+                pu += row[k] * bu[i].d1[k];
+                pw += row_dw[k] * bu[i].b[k];
+            }
+            const size_t out = size_t(i) + size_t(nu) * j;
+            points[out] = p;
+            const Vec3d n = pu.cross(pw);
+            const double len2 = n.length2();
+            normals[out] = len2 > 1e-24 * pu.length2() * pw.length2() && len2 > std::numeric_limits<double>::min()
+                               ? n / std::sqrt(len2)
+                               : normal(u[i], w[j]);  // degenerate: the careful path
+        }
+    }
 }
 
 std::pair<BiquarticPatch, BiquarticPatch> BiquarticPatch::split_u(double t) const {

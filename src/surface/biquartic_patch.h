@@ -37,6 +37,10 @@ public:
     // Unit normal Pu x Pw; at a degenerate point (a collapsed edge) the limit from the interior.
     Vec3d normal(double u, double w) const;
 
+    // Points and unit normals over the grid u[i] x w[j] (index i + nu * j): the tensor structure
+    // shares each row's w-basis work, several times cheaper than evaluating point by point.
+    void evaluate_grid(const double* u, int nu, const double* w, int nw, Vec3d* points, Vec3d* normals) const;
+
     // de Casteljau subdivision at any parameter: the two halves reproduce the surface exactly.
     std::pair<BiquarticPatch, BiquarticPatch> split_u(double t) const;
     std::pair<BiquarticPatch, BiquarticPatch> split_w(double t) const;

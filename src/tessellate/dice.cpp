@@ -113,15 +113,29 @@ void dice_patch(const PatchNetwork& net, const VertexLayout& l, const PatchDicin
     const int nu = d.nu, nw = d.nw;
     auto inner_index = [&](int i, int j) { return l.patch_start[p] + uint32_t((i - 1) + (nu - 1) * (j - 1)); };
     auto inner_uw = [&](int i, int j) { return Vec2d(double(i) / nu, double(j) / nw); };
-    for (int j = 1; j < nw; ++j)
-        for (int i = 1; i < nu; ++i) set_vertex(m, inner_index(i, j), patch, inner_uw(i, j));
+    {
+        std::vector<double> us(static_cast<size_t>(nu - 1)), ws(static_cast<size_t>(nw - 1));
+        for (int i = 1; i < nu; ++i) us[i - 1] = double(i) / nu;
+        for (int j = 1; j < nw; ++j) ws[j - 1] = double(j) / nw;
+        std::vector<Vec3d> pts(us.size() * ws.size()), nrm(us.size() * ws.size());
+        patch.evaluate_grid(us.data(), nu - 1, ws.data(), nw - 1, pts.data(), nrm.data());
+        const uint32_t first_vertex = inner_index(1, 1);
+        for (size_t k = 0; k < pts.size(); ++k) {
+            m.positions[first_vertex + k] = to_float(pts[k]);
+            m.normals[first_vertex + k] = to_float(nrm[k]);
+        }
+    }
 
     uint32_t* tri = m.indices.data() + 3 * size_t(l.tri_start[p]);
     Vec2f* uw = m.corner_uw.data() + 3 * size_t(l.tri_start[p]);
     uint32_t* first = tri;
-    // Inner grid, counter-clockwise in (u, w) so the winding agrees with Pu x Pw.
+    uint8_t* quad = m.quad_start.data() + l.tri_start[p];
+    // Inner grid, counter-clockwise in (u, w) so the winding agrees with Pu x Pw; each cell's two
+    // triangles are a quad pair (TriangleMesh::quad_start).
     for (int j = 1; j + 1 < nw; ++j) {
         for (int i = 1; i + 1 < nu; ++i) {
+            *quad++ = 1;
+            *quad++ = 0;
             const int q[6][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i, j + 1}};
             for (const auto& v : q) {
                 *tri++ = inner_index(v[0], v[1]);
@@ -179,6 +193,7 @@ TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan)
     m.indices.resize(3 * size_t(l.triangle_count));
     m.corner_uw.resize(3 * size_t(l.triangle_count));
     m.triangle_patch.resize(l.triangle_count);
+    m.quad_start.assign(l.triangle_count, 0);
 
     for (uint32_t c = 0; c < net.corner_count(); ++c) {
         auto [p, k] = net.corner_owner(c);

@@ -46,3 +46,14 @@ TEST(PixelSampler, DimensionPairsAreDecorrelated) {
 
 }  // namespace
 }  // namespace kao
+
+namespace kao {
+namespace {
+
+TEST(PixelSampler, SobolTableMatchesTheGeneratorMatrix) {
+    for (uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 65535u, 123456789u, 0xffffffffu, 0x80000001u})
+        EXPECT_EQ(sobol_dim1(i), sobol_dim1_slow(i)) << i;
+}
+
+}  // namespace
+}  // namespace kao

@@ -137,3 +137,21 @@ TEST(BiquarticPatch, EdgeCurvesAreTheBorders) {
 
 }  // namespace
 }  // namespace kao
+
+namespace kao {
+namespace {
+
+TEST(BiquarticPatch, GridEvaluationMatchesPointEvaluation) {
+    const BiquarticPatch p = test::random_patch(21);
+    const double us[4] = {0.0, 0.2, 0.55, 1.0}, ws[3] = {0.1, 0.5, 0.93};
+    Vec3d pts[12], nrm[12];
+    p.evaluate_grid(us, 4, ws, 3, pts, nrm);
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+            EXPECT_LT((pts[i + 4 * j] - p.evaluate(us[i], ws[j])).length(), 1e-13);
+            EXPECT_LT((nrm[i + 4 * j] - p.normal(us[i], ws[j])).length(), 1e-10);
+        }
+}
+
+}  // namespace
+}  // namespace kao
