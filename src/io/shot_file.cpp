@@ -1,332 +1,37 @@
-// Shot file reading: a SAX pass that locates syntax errors by JSON pointer, then a typed walk of
-// the document (Field) where every check says where it failed and what it expected.
+// Shot file reading: the shot format's sections (format, fps, frames, output, render, surfaces,
+// camera, lights), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
 #include "base/error.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
-#include <nlohmann/json.hpp>
+#include "io/json_document.h"
 #include <algorithm>
-#include <cerrno>
+#include <array>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <initializer_list>
 #include <limits>
-#include <optional>
-#include <set>
 #include <sstream>
 
 namespace kao {
 
 namespace {
 
-using nlohmann::json;
-
-// ---------------------------------------------------------------------------------------------
-// JSON pointers and value descriptions
-
-std::string pointer_token(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-        if (c == '~')
-            out += "~0";
-        else if (c == '/')
-            out += "~1";
-        else
-            out += c;
-    }
-    return out;
-}
-
-// A value as the message's "got ...": its JSON text, shortened.
-std::string describe(const json& value) {
-    constexpr size_t kMaxShown = 60;
-    std::string text = value.dump();
-    if (text.size() > kMaxShown) text = text.substr(0, kMaxShown - 3) + "...";
-    return text;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Syntax pass: nlohmann's own errors carry a byte offset only; this SAX handler also tracks the
-// JSON pointer being read, so an error (or a number too large for a double) says where it is.
-
-class PointerTrackingSax : public nlohmann::json_sax<json> {
-public:
-    std::string problem_pointer, problem;
-    std::optional<size_t> problem_byte;  // where, if the problem is not a whole key or value
-
-    bool null() override { return value(); }
-    bool boolean(bool) override { return value(); }
-    bool number_integer(number_integer_t) override { return value(); }
-    bool number_unsigned(number_unsigned_t) override { return value(); }
-    bool number_float(number_float_t, const string_t&) override { return value(); }
-    bool string(string_t&) override { return value(); }
-    bool binary(binary_t&) override { return value(); }
-    bool start_object(std::size_t) override { return open(true); }
-    bool start_array(std::size_t) override { return open(false); }
-    bool end_object() override { return close(); }
-    bool end_array() override { return close(); }
-    bool key(string_t& name) override {
-        Level& level = levels_.back();
-        level.key = name;
-        level.has_key = true;
-        if (level.keys.insert(name).second) return true;
-        return report(std::nullopt, "duplicate key \"" + name + "\"");
-    }
-    bool parse_error(std::size_t byte, const std::string& last_token,
-                     const nlohmann::detail::exception& error) override {
-        constexpr int kNumberOverflow = 406;  // nlohmann's out_of_range.406
-        if (error.id == kNumberOverflow)      // `byte` is just past the number
-            return report(byte - std::min(byte, last_token.size()),
-                          "expected a finite number, got " + last_token);
-        return report(std::nullopt, without_exception_prefix(error.what()));  // has line, column
-    }
-
-private:
-    struct Level {
-        bool is_object = false, has_key = false;
-        std::string key;
-        size_t index = 0;
-        std::set<std::string> keys;
-    };
-
-    // A value ended: an array moves to its next index, an object waits for its next key.
-    bool value() {
-        if (levels_.empty()) return true;
-        if (levels_.back().is_object)
-            levels_.back().has_key = false;
-        else
-            ++levels_.back().index;
-        return true;
-    }
-    bool open(bool is_object) {
-        Level level;
-        level.is_object = is_object;
-        levels_.push_back(std::move(level));
-        return true;
-    }
-    bool close() {
-        levels_.pop_back();
-        return value();
-    }
-    std::string pointer() const {
-        std::string p;
-        for (const Level& level : levels_) {
-            if (level.is_object && level.has_key) p += "/" + pointer_token(level.key);
-            if (!level.is_object) p += "/" + std::to_string(level.index);
-        }
-        return p;
-    }
-    bool report(std::optional<size_t> byte, const std::string& what) {
-        problem_pointer = pointer();
-        problem = what;
-        problem_byte = byte;
-        return false;
-    }
-    static std::string without_exception_prefix(const std::string& what) {
-        const size_t end = what.find("] ");
-        return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2)
-                                                                                  : what;
-    }
-
-    std::vector<Level> levels_;
-};
-
-// "line L, column C" (both from 1, as nlohmann counts) of a byte offset from 0.
-std::string line_and_column(const std::string& text, size_t byte) {
-    byte = std::min(byte, text.size());
-    const auto begin = text.begin(), at = text.begin() + std::ptrdiff_t(byte);
-    const size_t line = size_t(std::count(begin, at, '\n')) + 1;
-    const size_t line_start =
-        size_t(std::find(std::make_reverse_iterator(at), text.rend(), '\n').base() - begin);
-    return "line " + std::to_string(line) + ", column " + std::to_string(byte - line_start + 1);
-}
-
-json parse_json(const std::string& text, const std::string& file) {
-    PointerTrackingSax sax;
-    if (!json::sax_parse(text, &sax)) {
-        std::string what = sax.problem;
-        if (sax.problem_byte) what += " (" + line_and_column(text, *sax.problem_byte) + ")";
-        throw InputError(file, sax.problem_pointer, what);
-    }
-    return json::parse(text);
-}
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", std::string("cannot read the shot file: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Unknown keys and suggestions
-
-// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
-size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    }
-    return d[a.size()][b.size()];
-}
-
-std::string unknown_key_message(const std::string& key, std::initializer_list<const char*> known) {
-    constexpr size_t kMaxSuggestionDistance = 2;
-    const char* closest = nullptr;
-    size_t best = kMaxSuggestionDistance + 1;
-    for (const char* k : known) {
-        const size_t d = edit_distance(key, k);
-        if (d < best) {
-            best = d;
-            closest = k;
-        }
-    }
-    std::string message = "unknown key \"" + key + "\"";
-    if (closest) return message + " (did you mean \"" + closest + "\"?)";
-    std::string list;
-    for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
-    return message + " (expected one of " + list + ")";
-}
-
-// ---------------------------------------------------------------------------------------------
-// Field: one value of the document with its pointer; its checks throw the InputErrors.
-
-class Field {
-public:
-    Field(const json& value, std::string pointer, const std::string& file)
-        : value_(value), pointer_(std::move(pointer)), file_(file) {}
-
-    const json& value() const { return value_; }
-    const std::string& pointer() const { return pointer_; }
-
-    [[noreturn]] void fail(const std::string& what) const { throw InputError(file_, pointer_, what); }
-    [[noreturn]] void expected(const std::string& expectation) const {
-        fail("expected " + expectation + ", got " + describe(value_));
-    }
-
-    // An object whose keys are all among `known`.
-    void expect_object(std::initializer_list<const char*> known, const std::string& expectation) const {
-        if (!value_.is_object()) expected(expectation);
-        for (const auto& member : value_.items()) {
-            const bool is_known =
-                std::any_of(known.begin(), known.end(), [&](const char* k) { return member.key() == k; });
-            if (!is_known) at(member.key()).fail(unknown_key_message(member.key(), known));
-        }
-    }
-    bool has(const std::string& key) const { return value_.contains(key); }
-    Field at(const std::string& key) const {
-        return Field(value_.at(key), pointer_ + "/" + pointer_token(key), file_);
-    }
-    Field required(const std::string& key, const std::string& expectation) const {
-        if (!has(key)) fail("missing required key \"" + key + "\" (expected " + expectation + ")");
-        return at(key);
-    }
-
-    // An array of `count` elements (any count if 0); its size.
-    size_t expect_array(const std::string& expectation, size_t count = 0) const {
-        if (!value_.is_array() || (count && value_.size() != count)) expected(expectation);
-        return value_.size();
-    }
-    Field at(size_t index) const {
-        return Field(value_.at(index), pointer_ + "/" + std::to_string(index), file_);
-    }
-
-    double number(const std::string& expectation) const {
-        if (!value_.is_number()) expected(expectation);
-        return value_.get<double>();  // finite: the syntax pass rejects overflow
-    }
-    long long integer(const std::string& expectation) const {
-        const double n = number(expectation);
-        if (n != std::floor(n) || std::abs(n) > 9.0e15) expected(expectation);
-        return static_cast<long long>(n);
-    }
-    std::string string(const std::string& expectation) const {
-        if (!value_.is_string()) expected(expectation);
-        return value_.get<std::string>();
-    }
-    bool boolean(const std::string& expectation) const {
-        if (!value_.is_boolean()) expected(expectation);
-        return value_.get<bool>();
-    }
-
-private:
-    const json& value_;
-    std::string pointer_;
-    const std::string& file_;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Typed values
-
-const std::string kPositiveNumber = "a positive number";
-const std::string kNonNegativeNumber = "a number >= 0";
-
-double positive_number(const Field& f) {
-    const double n = f.number(kPositiveNumber);
-    if (!(n > 0)) f.expected(kPositiveNumber);
-    return n;
-}
-
-double non_negative_number(const Field& f) {
-    const double n = f.number(kNonNegativeNumber);
-    if (n < 0) f.expected(kNonNegativeNumber);
-    return n;
-}
-
-int integer_in(const Field& f, long long lo, long long hi, const std::string& expectation) {
-    const long long n = f.integer(expectation);
-    if (n < lo || n > hi) f.expected(expectation);
-    return int(n);
-}
-
-// Three numbers, each checked by `element` (which throws at the element's own pointer).
-template <class Check>
-Vec3d triple(const Field& f, const std::string& expectation, Check element) {
-    f.expect_array(expectation, 3);
-    return Vec3d(element(f.at(size_t(0))), element(f.at(size_t(1))), element(f.at(size_t(2))));
-}
-
-Vec3d vec3(const Field& f, const std::string& expectation) {
-    return triple(f, expectation, [](const Field& e) { return e.number("a number"); });
-}
-
-Vec3d color(const Field& f) { return triple(f, "a colour [r, g, b] of 3 numbers >= 0", non_negative_number); }
-
-Vec3d unit_color(const Field& f) {
-    const std::string in_range = "a number from 0 to 1";
-    return triple(f, "a colour [r, g, b] of 3 numbers from 0 to 1", [&](const Field& e) {
-        const double n = e.number(in_range);
-        if (n < 0 || n > 1) e.expected(in_range);
-        return n;
-    });
-}
-
 // ---------------------------------------------------------------------------------------------
 // Shot sections
 
-void read_version(const Field& root) {
+void read_version(const JsonField& root) {
     const std::string expectation = "1 (the shot file version this kao reads)";
-    const Field version = root.required("kao_shot", expectation);
+    const JsonField version = root.required("kao_shot", expectation);
     if (version.number(expectation) != kShotFileVersion) version.expected(expectation);
 }
 
-Format read_format(const Field& f) {
+Format read_format(const JsonField& f) {
     const std::string side = "a positive integer up to " + std::to_string(kMaxImageSide);
     f.expect_object({"width", "height", "pixel_aspect"}, "an object {width, height, pixel_aspect}");
     Format format;
-    format.width = integer_in(f.required("width", side), 1, kMaxImageSide, side);
-    format.height = integer_in(f.required("height", side), 1, kMaxImageSide, side);
-    if (f.has("pixel_aspect")) format.pixel_aspect = positive_number(f.at("pixel_aspect"));
+    format.width = f.required("width", side).integer_in(1, kMaxImageSide, side);
+    format.height = f.required("height", side).integer_in(1, kMaxImageSide, side);
+    if (f.has("pixel_aspect")) format.pixel_aspect = f.at("pixel_aspect").positive_number();
     return format;
 }
 
@@ -350,36 +55,36 @@ bool parse_rate_text(const std::string& text, FrameRate& rate) {
            positive_int(text.substr(slash + 1), rate.denominator);
 }
 
-FrameRate read_fps(const Field& f) {
+FrameRate read_fps(const JsonField& f) {
     constexpr long long kMaxInt = std::numeric_limits<int>::max();
     FrameRate rate;
     if (f.value().is_string()) {
         if (!parse_rate_text(f.value().get<std::string>(), rate)) f.expected(kFrameRate);
     } else if (f.value().is_array()) {
         f.expect_array(kFrameRate, 2);
-        rate.numerator = integer_in(f.at(size_t(0)), 1, kMaxInt, "a positive integer");
-        rate.denominator = integer_in(f.at(size_t(1)), 1, kMaxInt, "a positive integer");
+        rate.numerator = f.at(size_t(0)).integer_in(1, kMaxInt, "a positive integer");
+        rate.denominator = f.at(size_t(1)).integer_in(1, kMaxInt, "a positive integer");
     } else {
-        rate.numerator = integer_in(f, 1, kMaxInt, kFrameRate);
+        rate.numerator = f.integer_in(1, kMaxInt, kFrameRate);
     }
     return rate;
 }
 
-void read_frames(const Field& f, Shot& shot) {
+void read_frames(const JsonField& f, Shot& shot) {
     constexpr long long kMaxFrame = 100000000;
     const std::string expectation = "[start, end] with integers start <= end";
     f.expect_array(expectation, 2);
-    shot.frame_start = integer_in(f.at(size_t(0)), -kMaxFrame, kMaxFrame, "an integer frame");
-    shot.frame_end = integer_in(f.at(size_t(1)), -kMaxFrame, kMaxFrame, "an integer frame");
+    shot.frame_start = f.at(size_t(0)).integer_in(-kMaxFrame, kMaxFrame, "an integer frame");
+    shot.frame_end = f.at(size_t(1)).integer_in(-kMaxFrame, kMaxFrame, "an integer frame");
     if (shot.frame_start > shot.frame_end) f.expected(expectation);
 }
 
 // The output pattern, relative paths taken from the shot file's folder.
-std::string read_output(const Field& root, const std::string& shot_path) {
+std::string read_output(const JsonField& root, const std::string& shot_path) {
     const std::filesystem::path shot(shot_path);
     std::filesystem::path out = shot.stem().string() + ".####.exr";
     if (root.has("output")) {
-        const Field f = root.at("output");
+        const JsonField f = root.at("output");
         const std::string pattern = f.string("a file path pattern like \"renders/demo.####.exr\"");
         if (pattern.empty()) f.expected("a file path pattern like \"renders/demo.####.exr\"");
         try {
@@ -393,18 +98,18 @@ std::string read_output(const Field& root, const std::string& shot_path) {
     return (shot.parent_path() / out).lexically_normal().string();
 }
 
-RenderSettings read_render(const Field& f) {
+RenderSettings read_render(const JsonField& f) {
     const std::string samples = "an integer from 1 to " + std::to_string(kMaxSamples);
     f.expect_object({"samples", "dicing_rate_px", "offscreen_dicing_scale", "compression", "filter_width_px"},
                     "an object of render settings");
     RenderSettings s;
-    if (f.has("samples")) s.samples = integer_in(f.at("samples"), 1, kMaxSamples, samples);
-    if (f.has("dicing_rate_px")) s.dicing_rate_px = positive_number(f.at("dicing_rate_px"));
+    if (f.has("samples")) s.samples = f.at("samples").integer_in(1, kMaxSamples, samples);
+    if (f.has("dicing_rate_px")) s.dicing_rate_px = f.at("dicing_rate_px").positive_number();
     if (f.has("offscreen_dicing_scale"))
-        s.offscreen_dicing_scale = positive_number(f.at("offscreen_dicing_scale"));
-    if (f.has("filter_width_px")) s.filter_width_px = positive_number(f.at("filter_width_px"));
+        s.offscreen_dicing_scale = f.at("offscreen_dicing_scale").positive_number();
+    if (f.has("filter_width_px")) s.filter_width_px = f.at("filter_width_px").positive_number();
     if (f.has("compression")) {
-        const Field c = f.at("compression");
+        const JsonField c = f.at("compression");
         const std::string name = c.string("an EXR compression name like \"zip\"");
         try {
             s.compression = exr_compression_name(parse_exr_compression(name, ""));
@@ -418,9 +123,9 @@ RenderSettings read_render(const Field& f) {
 // ---------------------------------------------------------------------------------------------
 // Surfaces
 
-Vec3d control_point(const Field& f) { return vec3(f, "a point [x, y, z] of 3 numbers"); }
+Vec3d control_point(const JsonField& f) { return f.vec3("a point [x, y, z] of 3 numbers"); }
 
-BiquarticPatch read_patch(const Field& f, int degree) {
+BiquarticPatch read_patch(const JsonField& f, int degree) {
     const size_t count = size_t(degree + 1) * size_t(degree + 1);
     const std::string expectation =
         std::to_string(count) + " control points [x, y, z] (a degree " + std::to_string(degree) + " patch)";
@@ -437,10 +142,10 @@ BiquarticPatch read_patch(const Field& f, int degree) {
     return BiquarticPatch::from_bicubic(net);
 }
 
-Vec3d scale_factors(const Field& f) {
+Vec3d scale_factors(const JsonField& f) {
     const std::string expectation = "a non-zero number or [sx, sy, sz] of non-zero numbers";
     if (f.value().is_array())
-        return triple(f, expectation, [](const Field& e) {
+        return f.triple(expectation, [](const JsonField& e) {
             const double s = e.number("a non-zero number");
             if (s == 0) e.expected("a non-zero number");
             return s;
@@ -451,7 +156,7 @@ Vec3d scale_factors(const Field& f) {
 }
 
 // 16 numbers, row-major, Imath's row-vector convention (translation in elements 12..14).
-Mat4d read_matrix(const Field& f) {
+Mat4d read_matrix(const JsonField& f) {
     f.expect_array("16 numbers (a row-major 4x4 matrix, Imath row-vector convention)", 16);
     Mat4d m;
     for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = f.at(size_t(i)).number("a number");
@@ -464,7 +169,7 @@ Mat4d read_matrix(const Field& f) {
 }
 
 // Scale, then rotate (X, then Y, then Z: Imath's rotate), then translate.
-Mat4d read_transform(const Field& f) {
+Mat4d read_transform(const JsonField& f) {
     f.expect_object({"translate", "rotate_deg", "scale", "matrix"},
                     "an object {translate, rotate_deg, scale} or {matrix}");
     if (f.has("matrix")) {
@@ -476,28 +181,28 @@ Mat4d read_transform(const Field& f) {
     Mat4d scale, rotate, translate;
     if (f.has("scale")) scale.setScale(scale_factors(f.at("scale")));
     if (f.has("rotate_deg"))
-        rotate.rotate(vec3(f.at("rotate_deg"), "angles [x, y, z] in degrees") * (kPi / 180));
-    if (f.has("translate")) translate.setTranslation(vec3(f.at("translate"), "an offset [x, y, z]"));
+        rotate.rotate(f.at("rotate_deg").vec3("angles [x, y, z] in degrees") * (kPi / 180));
+    if (f.has("translate")) translate.setTranslation(f.at("translate").vec3("an offset [x, y, z]"));
     return scale * rotate * translate;
 }
 
-Surface read_surface(const Field& f) {
+Surface read_surface(const JsonField& f) {
     f.expect_object({"name", "degree", "patches", "transform", "albedo"}, "a surface object");
     Surface s;
     if (f.has("name")) s.name = f.at("name").string("a name string");
     const std::string degree_expectation = "3 (bicubic, 16 points a patch) or 4 (biquartic, 25 points)";
-    const int degree = integer_in(f.required("degree", degree_expectation), 3, 4, degree_expectation);
-    const Field patches = f.required("patches", "an array of patches");
+    const int degree = f.required("degree", degree_expectation).integer_in(3, 4, degree_expectation);
+    const JsonField patches = f.required("patches", "an array of patches");
     if (patches.expect_array("an array of at least one patch") == 0)
         patches.expected("an array of at least one patch");
     for (size_t i = 0; i < patches.value().size(); ++i)
         s.patches.push_back(read_patch(patches.at(i), degree));
     if (f.has("transform")) s.transform = read_transform(f.at("transform"));
-    if (f.has("albedo")) s.material.albedo = unit_color(f.at("albedo"));
+    if (f.has("albedo")) s.material.albedo = f.at("albedo").unit_color();
     return s;
 }
 
-std::vector<Surface> read_surfaces(const Field& f) {
+std::vector<Surface> read_surfaces(const JsonField& f) {
     const std::string expectation = "an array of at least one surface";
     if (f.expect_array(expectation) == 0) f.expected(expectation);
     std::vector<Surface> surfaces;
@@ -514,13 +219,13 @@ struct AimedKey {
     const char* aim_name;
 };
 
-AimedKey read_camera_key(const Field& f) {
+AimedKey read_camera_key(const JsonField& f) {
     f.expect_object({"frame", "position", "look_at", "rotation_deg", "roll_deg", "focal_mm"},
                     "a camera key object");
     AimedKey k{};
     k.key.frame = f.required("frame", "a frame number").number("a frame number");
-    k.key.position = vec3(f.required("position", "a point [x, y, z]"), "a point [x, y, z]");
-    if (f.has("focal_mm")) k.key.focal_mm = positive_number(f.at("focal_mm"));
+    k.key.position = f.required("position", "a point [x, y, z]").vec3("a point [x, y, z]");
+    if (f.has("focal_mm")) k.key.focal_mm = f.at("focal_mm").positive_number();
     const bool by_look_at = f.has("look_at"), by_rotation = f.has("rotation_deg");
     if (by_look_at && by_rotation)
         f.at("rotation_deg").fail("expected either \"look_at\" or \"rotation_deg\", not both");
@@ -530,34 +235,34 @@ AimedKey read_camera_key(const Field& f) {
         f.at("roll_deg")
             .fail("expected no \"roll_deg\" on a key aimed by \"rotation_deg\" (roll goes with \"look_at\")");
     if (by_look_at) {
-        k.key.look_at = vec3(f.at("look_at"), "a point [x, y, z]");
+        k.key.look_at = f.at("look_at").vec3("a point [x, y, z]");
         if (f.has("roll_deg")) k.key.roll_deg = f.at("roll_deg").number("an angle in degrees");
         k.aim = CameraPath::Aim::LookAt;
         k.aim_name = "look_at";
     } else {
-        k.key.rotation_deg = vec3(f.at("rotation_deg"), "angles [x, y, z] in degrees");
+        k.key.rotation_deg = f.at("rotation_deg").vec3("angles [x, y, z] in degrees");
         k.aim = CameraPath::Aim::Rotation;
         k.aim_name = "rotation_deg";
     }
     return k;
 }
 
-CameraPath read_camera(const Field& f) {
+CameraPath read_camera(const JsonField& f) {
     f.expect_object({"filmback_mm", "keys"}, "a camera object {filmback_mm, keys}");
     double filmback_w = 36, filmback_h = 24;
     if (f.has("filmback_mm")) {
-        const Field fb = f.at("filmback_mm");
+        const JsonField fb = f.at("filmback_mm");
         fb.expect_array("a filmback [width, height] in mm", 2);
-        filmback_w = positive_number(fb.at(size_t(0)));
-        filmback_h = positive_number(fb.at(size_t(1)));
+        filmback_w = fb.at(size_t(0)).positive_number();
+        filmback_h = fb.at(size_t(1)).positive_number();
     }
-    const Field keys = f.required("keys", "an array of at least one camera key");
+    const JsonField keys = f.required("keys", "an array of at least one camera key");
     if (keys.expect_array("an array of at least one camera key") == 0)
         keys.expected("an array of at least one camera key");
     std::vector<CameraKey> path;
     AimedKey first{};
     for (size_t i = 0; i < keys.value().size(); ++i) {
-        const Field key = keys.at(i);
+        const JsonField key = keys.at(i);
         const AimedKey k = read_camera_key(key);
         if (i == 0) first = k;
         if (k.aim != first.aim)
@@ -578,31 +283,31 @@ CameraPath read_camera(const Field& f) {
 // ---------------------------------------------------------------------------------------------
 // Lights
 
-DistantLight read_light(const Field& f) {
+DistantLight read_light(const JsonField& f) {
     f.expect_object({"direction", "color", "intensity"}, "a light object {direction, color, intensity}");
     DistantLight light;
     if (f.has("direction")) {
-        const Field d = f.at("direction");
+        const JsonField d = f.at("direction");
         const std::string expectation = "a non-zero direction [x, y, z] toward the light";
-        const Vec3d direction = vec3(d, expectation);
+        const Vec3d direction = d.vec3(expectation);
         if (direction.length() == 0) d.expected(expectation);
         light.direction = direction.normalized();
     }
-    if (f.has("color")) light.color = color(f.at("color"));
-    if (f.has("intensity")) light.intensity = non_negative_number(f.at("intensity"));
+    if (f.has("color")) light.color = f.at("color").color();
+    if (f.has("intensity")) light.intensity = f.at("intensity").non_negative_number();
     return light;
 }
 
-Sky read_sky(const Field& f) {
+Sky read_sky(const JsonField& f) {
     f.expect_object({"color", "intensity", "visible"}, "a sky object {color, intensity, visible}");
     Sky sky;
-    if (f.has("color")) sky.color = color(f.at("color"));
-    if (f.has("intensity")) sky.intensity = non_negative_number(f.at("intensity"));
+    if (f.has("color")) sky.color = f.at("color").color();
+    if (f.has("intensity")) sky.intensity = f.at("intensity").non_negative_number();
     if (f.has("visible")) sky.visible = f.at("visible").boolean("true or false");
     return sky;
 }
 
-Shot read_shot(const Field& root, const std::string& path) {
+Shot read_shot(const JsonField& root, const std::string& path) {
     const std::string top_level = "a JSON object at the top level";
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
@@ -626,8 +331,8 @@ Shot read_shot(const Field& root, const std::string& path) {
 }  // namespace
 
 Shot load_shot(const std::string& path) {
-    const json document = parse_json(read_text(path), path);
-    return read_shot(Field(document, "", path), path);
+    const JsonDocument document = load_json_file(path, "shot file");
+    return read_shot(document.root(), path);
 }
 
 }  // namespace kao

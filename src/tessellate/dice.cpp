@@ -56,9 +56,12 @@ VertexLayout lay_out(const PatchNetwork& net, const std::vector<PatchDicing>& pl
     return l;
 }
 
-void set_vertex(TriangleMesh& m, uint32_t i, const BiquarticPatch& p, const Vec2d& uw) {
+void set_vertex(TriangleMesh& m, uint32_t i, const PatchNetwork& net, uint32_t patch, const Vec2d& uw) {
+    const BiquarticPatch& p = net.patch(patch);
     m.positions[i] = to_float(p.evaluate(uw.x, uw.y));
     m.normals[i] = to_float(p.normal(uw.x, uw.y));
+    m.vertex_patch[i] = patch;
+    m.vertex_uw[i] = Vec2f(float(uw.x), float(uw.y));
 }
 
 // The vertices along one edge of patch `p`, in the edge's own direction, with their (u, w).
@@ -123,6 +126,8 @@ void dice_patch(const PatchNetwork& net, const VertexLayout& l, const PatchDicin
         for (size_t k = 0; k < pts.size(); ++k) {
             m.positions[first_vertex + k] = to_float(pts[k]);
             m.normals[first_vertex + k] = to_float(nrm[k]);
+            m.vertex_patch[first_vertex + k] = p;
+            m.vertex_uw[first_vertex + k] = Vec2f(float(us[k % us.size()]), float(ws[k / us.size()]));
         }
     }
 
@@ -190,6 +195,8 @@ TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan)
     TriangleMesh m;
     m.positions.resize(l.vertex_count);
     m.normals.resize(l.vertex_count);
+    m.vertex_patch.resize(l.vertex_count);
+    m.vertex_uw.resize(l.vertex_count);
     m.indices.resize(3 * size_t(l.triangle_count));
     m.corner_uw.resize(3 * size_t(l.triangle_count));
     m.triangle_patch.resize(l.triangle_count);
@@ -197,14 +204,14 @@ TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan)
 
     for (uint32_t c = 0; c < net.corner_count(); ++c) {
         auto [p, k] = net.corner_owner(c);
-        set_vertex(m, c, net.patch(p), kCornerUw[k]);
+        set_vertex(m, c, net, p, kCornerUw[k]);
     }
     const auto& borders = net.borders();
     tbb::parallel_for(size_t(0), borders.size(), [&](size_t b) {
         const EdgeRef& owner = borders[b].sides[0];
         const int n = l.border_factor[b];
         for (int k = 1; k < n; ++k)
-            set_vertex(m, l.border_start[b] + uint32_t(k - 1), net.patch(owner.patch),
+            set_vertex(m, l.border_start[b] + uint32_t(k - 1), net, owner.patch,
                        edge_parameter(owner.edge, double(k) / n));
     });
     tbb::parallel_for(size_t(0), net.size(), [&](size_t p) { dice_patch(net, l, plan[p], uint32_t(p), m); });

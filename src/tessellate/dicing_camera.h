@@ -30,7 +30,7 @@ struct DicingCamera {
 struct DicingRate {
     double pixels = 1.0;            // target edge length on screen
     double offscreen_scale = 4.0;   // multiplier for curves outside the frame or behind the camera
-    int max_segments = 256;         // per curve, a guard against runaway factors
+    int max_segments = 256;         // per curve: a guard against runaway factors near the camera
 };
 
 }  // namespace kao

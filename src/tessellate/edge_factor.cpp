@@ -25,10 +25,10 @@ int edge_factor(const std::array<Vec3d, 5>& curve, const DicingCamera& cam, cons
         if (front && prev_front) {
             length_px += (r - prev_raster).length();
         } else {
-            // Behind the camera: measure the world length as if seen face-on at its distance.
+            // Behind the camera: measure the world length as if seen face-on at its distance. Such
+            // a piece is unseen; whether the curve is seen is decided by its points in front.
             const double dist = std::max(cam.near, std::min(cam.distance(p), cam.distance(prev_world)));
             length_px += (p - prev_world).length() * cam.focal_px / dist;
-            if (front != prev_front) on_screen = true;  // crossing the camera plane: full rate
         }
         prev_world = p;
         prev_raster = r;

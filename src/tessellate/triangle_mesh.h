@@ -1,6 +1,8 @@
 // TriangleMesh: the tessellation of a patch network for one frame. Positions and normals are
-// evaluated on the patches (not faceted); every triangle knows its patch and the (u, w) of its
-// three corners on that patch, for texture projection and for re-evaluating motion steps.
+// evaluated on the patches (not faceted). Every vertex knows the patch and (u, w) it was evaluated
+// at (a vertex on a shared border: its owner side), so motion steps re-evaluate the same samples
+// on a moved network; every triangle knows its patch and its corners' (u, w) on that patch, for
+// texture projection.
 #pragma once
 #include "base/math.h"
 #include <cstdint>
@@ -11,6 +13,8 @@ namespace kao {
 struct TriangleMesh {
     std::vector<Vec3f> positions;
     std::vector<Vec3f> normals;
+    std::vector<uint32_t> vertex_patch;   // 1 per vertex
+    std::vector<Vec2f> vertex_uw;         // 1 per vertex
     std::vector<uint32_t> indices;        // 3 per triangle
     std::vector<uint32_t> triangle_patch; // 1 per triangle
     std::vector<Vec2f> corner_uw;         // 3 per triangle: (u, w) of each corner on its patch

@@ -92,6 +92,25 @@ TEST(Dice, TrianglesStayWithinHalfAPixelOfTheSurface) {
     EXPECT_GT(worst, 0.0);
 }
 
+TEST(Dice, EveryVertexKnowsWhereOnWhichPatchItWasEvaluated) {
+    const Diced d = dice_ring(2.0);
+    const TriangleMesh& m = d.mesh;
+    ASSERT_EQ(m.vertex_patch.size(), m.positions.size());
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+        const Vec2f uw = m.vertex_uw[v];
+        const Vec3d p = d.net.patch(m.vertex_patch[v]).evaluate(uw.x, uw.y);
+        ASSERT_LT((Vec3d(m.positions[v]) - p).length(), 1e-6) << "vertex " << v;
+    }
+    // A triangle's corner (u, w) on its own patch lands on the same vertex position, also where
+    // the vertex was evaluated on the neighbouring patch (a shared border).
+    for (size_t t = 0; t < m.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const Vec2f uw = m.corner_uw[3 * t + k];
+            const Vec3d p = d.net.patch(m.triangle_patch[t]).evaluate(uw.x, uw.y);
+            ASSERT_LT((Vec3d(m.positions[m.indices[3 * t + k]]) - p).length(), 1e-6) << "triangle " << t;
+        }
+}
+
 TEST(Dice, EdgeLengthsFollowTheDicingRate) {
     const Diced fine = dice_ring(1.0), coarse = dice_ring(4.0);
     // Four times the edge length is about a sixteenth of the triangles.
