@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "batch/atomic_output.h"
 #include "io/exr_writer.h"
+#include "io/file_hash.h"
 #include "io/frame_pattern.h"
 #include "io/shader_binding.h"
 #include "render/frame_renderer.h"
@@ -25,6 +26,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
     const ExrCompression compression = parse_exr_compression(options.compression, "--compression");
     const BoundShaders shaders = bind_shaders(shot);
     const FrameRenderer renderer(shot, shaders.per_surface());
+    const std::string shot_hash = file_hash(shot.path);
     BatchSummary summary;
     for (int frame : options.frames) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -37,6 +39,9 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             meta.world_to_ndc = r.world_to_ndc;
             meta.pixel_aspect = shot.format.pixel_aspect;
             meta.software = std::string("kao ") + KAO_VERSION_STRING;
+            meta.strings["kao/shotFile"] = shot.path;
+            meta.strings["kao/shotHash"] = shot_hash;
+            meta.strings["kao/frame"] = std::to_string(frame);
             make_parent_folder(path);
             write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
             ++summary.done;

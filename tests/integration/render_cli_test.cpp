@@ -31,12 +31,21 @@ KaoRun run_kao(const std::string& args, const fs::path& dir) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("kao_it_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+// A scratch folder for one test, removed again when the test ends.
+struct ScratchDir {
+    fs::path path;
+    explicit ScratchDir(const std::string& name)
+        : path(fs::temp_directory_path() / ("kao_it_" + name + "_" + std::to_string(::getpid()))) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~ScratchDir() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+    fs::path operator/(const std::string& p) const { return path / p; }
+    operator const fs::path&() const { return path; }
+};
 
 // A 2 x 2 square at z = 0 facing +Z (one bicubic patch), a camera 4 units away on the axis.
 std::string square_shot(const std::string& output, const std::string& extra = "") {
@@ -54,7 +63,7 @@ std::string square_shot(const std::string& output, const std::string& extra = ""
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
-    const fs::path dir = fresh_dir("render");
+    const ScratchDir dir("render");
     write(dir / "shot.json", square_shot("frames/sq.####.exr"));
     const KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 2-3", dir);
     ASSERT_EQ(r.code, 0) << r.err;
@@ -80,6 +89,9 @@ TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
     EXPECT_TRUE(spec.find_attribute("worldToCamera"));
     EXPECT_TRUE(spec.find_attribute("worldToNDC"));
     EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
+    EXPECT_EQ(std::string(spec.get_string_attribute("software")).substr(0, 4), "kao ");
+    EXPECT_EQ(spec.get_string_attribute("kao/shotHash").size(), 16u);
+    EXPECT_EQ(spec.get_string_attribute("kao/frame"), "2");
 
     std::vector<float> px(size_t(64) * 48 * 5);
     ASSERT_TRUE(in->read_image(0, 0, 0, 5, OIIO::TypeDesc::FLOAT, px.data()));
@@ -98,7 +110,7 @@ TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
 }
 
 TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {
-    const fs::path dir = fresh_dir("bad");
+    const ScratchDir dir("bad");
     std::string text = square_shot("out.####.exr");
     text.replace(text.find("\"focal_mm\": 50"), 14, "\"focal_mm\": \"50mm\"");
     write(dir / "shot.json", text);
@@ -110,7 +122,7 @@ TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {
 }
 
 TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
-    const fs::path dir = fresh_dir("range");
+    const ScratchDir dir("range");
     write(dir / "shot.json", square_shot("out.####.exr"));
     KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 5-1", dir);
     EXPECT_EQ(r.code, 2);
@@ -124,7 +136,7 @@ TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
 }
 
 TEST(RenderCli, UnwritableOutputFailsTheFrameWithExitOne) {
-    const fs::path dir = fresh_dir("unwritable");
+    const ScratchDir dir("unwritable");
     write(dir / "blocker", "a file where a folder should be");
     write(dir / "shot.json", square_shot("blocker/out.####.exr"));
     const KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 1", dir);
@@ -134,7 +146,7 @@ TEST(RenderCli, UnwritableOutputFailsTheFrameWithExitOne) {
 }
 
 TEST(RenderCli, VersionAndHelp) {
-    const fs::path dir = fresh_dir("version");
+    const ScratchDir dir("version");
     KaoRun r = run_kao("--version", dir);
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.out.find("kao "), std::string::npos);
