@@ -58,7 +58,7 @@ add_library(kao_shaders STATIC ${kao_shader_srcs})
 target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
-kao_layer(io         USES kao_shaders kao_render OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+kao_layer(io         USES kao_shaders kao_render kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 kao_layer(batch      USES kao_io)
 kao_layer(cli        USES kao_batch CLI11::CLI11)

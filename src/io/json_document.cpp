@@ -178,18 +178,9 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 std::string unknown_key_message(const std::string& key, std::initializer_list<const char*> known) {
-    constexpr size_t kMaxSuggestionDistance = 2;
-    const char* closest = nullptr;
-    size_t best = kMaxSuggestionDistance + 1;
-    for (const char* k : known) {
-        const size_t d = edit_distance(key, k);
-        if (d < best) {
-            best = d;
-            closest = k;
-        }
-    }
+    const std::string closest = closest_name(key, std::vector<std::string>(known.begin(), known.end()));
     std::string message = "unknown key \"" + key + "\"";
-    if (closest) return message + " (did you mean \"" + closest + "\"?)";
+    if (!closest.empty()) return message + " (did you mean \"" + closest + "\"?)";
     std::string list;
     for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
     return message + " (expected one of " + list + ")";
@@ -305,6 +296,20 @@ JsonDocument::JsonDocument(const std::string& text, std::string file)
 
 JsonDocument load_json_file(const std::string& path, const std::string& kind) {
     return JsonDocument(read_text(path, kind), path);
+}
+
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+    constexpr size_t kMaxSuggestionDistance = 2;
+    std::string closest;
+    size_t best = kMaxSuggestionDistance + 1;
+    for (const std::string& c : candidates) {
+        const size_t d = edit_distance(name, c);
+        if (d < best) {
+            best = d;
+            closest = c;
+        }
+    }
+    return closest;
 }
 
 }  // namespace kao

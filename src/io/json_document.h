@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace kao {
 
@@ -78,6 +79,10 @@ private:
     std::string file_;
     nlohmann::json value_;
 };
+
+// The candidate within two edits (a swap of neighbours counts as one) of `name`, or "" if none:
+// the "did you mean" of every unknown-name message.
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
 
 // Reads and parses the file at `path`. `kind` names it if it cannot be read: "cannot read the
 // <kind>: <reason>", e.g. kind "shot file".

@@ -1,0 +1,131 @@
+// Face file reading and validation.
+#include "io/face_file.h"
+#include "base/error.h"
+#include "face/landmarks.h"
+#include "io/json_document.h"
+#include <OpenImageIO/imageio.h>
+#include <filesystem>
+
+namespace kao {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> landmark_names() {
+    std::vector<std::string> names;
+    for (const Landmark& l : landmark_table()) names.push_back(l.name);
+    return names;
+}
+
+// Whether the table puts `l` on this photo.
+bool belongs_on(const Landmark& l, bool front, ShownSide shows) {
+    if (front) return l.on_front;
+    return l.on_side && (l.side == Side::Medial || (l.side == Side::Right) == (shows == ShownSide::Right));
+}
+
+std::string photo_image(const JsonField& f, const std::string& face_path, FacePhoto& photo) {
+    const JsonField img = f.required("image", "the photo's image file");
+    const std::string rel = img.string("an image path");
+    const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(face_path).parent_path() / rel;
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) img.fail("cannot read the photo \"" + path.string() + "\": " + OIIO::geterror());
+    photo.width = in->spec().width;
+    photo.height = in->spec().height;
+    return path.string();
+}
+
+PhotoCalibration read_calibration(const JsonField& f) {
+    f.expect_object({"units_per_pixel", "origin_px"}, "a calibration {units_per_pixel, origin_px}");
+    PhotoCalibration c;
+    c.units_per_pixel = f.required("units_per_pixel", "world units per pixel").positive_number();
+    const JsonField o = f.required("origin_px", "the pixel [x, y] of the world origin");
+    o.expect_array("a pixel [x, y]", 2);
+    c.origin_px = Vec2d(o.at(size_t(0)).number("a number"), o.at(size_t(1)).number("a number"));
+    return c;
+}
+
+void read_points(const JsonField& f, bool front, ShownSide shows, FacePhoto& photo) {
+    if (!f.value().is_object()) f.expected("an object of landmark names to pixels [x, y]");
+    const std::string which = front ? "front" : "side";
+    for (const auto& item : f.value().items()) {
+        const JsonField p = f.at(item.key());
+        const auto l = find_landmark(item.key());
+        if (!l) {
+            const std::string near = closest_name(item.key(), landmark_names());
+            p.fail("unknown landmark \"" + item.key() + "\"" +
+                   (near.empty() ? std::string(" (see the landmark table in the README)") : " (did you mean \"" + near + "\"?)"));
+        }
+        if (!belongs_on(*l, front, shows))
+            p.fail("landmark \"" + l->name + "\" is not entered on the " + which + " photo" +
+                   (front ? "" : shows == ShownSide::Right ? " (it shows the subject's right side)" : " (it shows the subject's left side)"));
+        p.expect_array("a pixel [x, y]", 2);
+        const Vec2d px(p.at(size_t(0)).number("a number"), p.at(size_t(1)).number("a number"));
+        if (px.x < 0 || px.y < 0 || px.x > photo.width || px.y > photo.height)
+            p.fail("landmark \"" + l->name + "\" at [" + std::to_string(px.x) + ", " + std::to_string(px.y) +
+                   "] is outside the " + which + " photo (" + std::to_string(photo.width) + "x" +
+                   std::to_string(photo.height) + ")");
+        photo.points[l->name] = px;
+    }
+    for (const Landmark& l : landmark_table())
+        if (belongs_on(l, front, shows) && !photo.points.count(l.name))
+            f.fail("missing landmark \"" + l.name + "\" (" + l.description + ")");
+}
+
+FacePhoto read_photo(const JsonField& f, const std::string& face_path, bool front, ShownSide& shows) {
+    if (front)
+        f.expect_object({"image", "color_space", "calibration", "points"}, "the front photo");
+    else
+        f.expect_object({"image", "color_space", "shows", "calibration", "points"}, "the side photo");
+    FacePhoto photo;
+    photo.image = photo_image(f, face_path, photo);
+    photo.color_space = f.has("color_space") ? f.at("color_space").string("a colour space name") : "sRGB";
+    if (!front) {
+        const JsonField s = f.required("shows", "which side of the subject the photo shows");
+        const std::string v = s.string("\"right\" or \"left\"");
+        if (v != "right" && v != "left") s.expected("\"right\" or \"left\"");
+        shows = v == "right" ? ShownSide::Right : ShownSide::Left;
+    }
+    if (f.has("calibration")) photo.calibration = read_calibration(f.at("calibration"));
+    read_points(f.required("points", "the feature points entered on this photo"), front, shows, photo);
+    return photo;
+}
+
+// On the front photo the subject's left is on the image's right: a pair the other way round means
+// the names were swapped.
+void check_sides(const JsonField& points, const FacePhoto& front) {
+    for (const auto& [name, px] : front.points) {
+        const auto l = find_landmark(name);
+        if (l->side != Side::Left) continue;
+        const auto r = front.points.find(mirror_landmark(name));
+        if (r != front.points.end() && px.x < r->second.x)
+            points.at(name).fail("landmark \"" + name + "\" is left of \"" + r->first +
+                                 "\" on the front photo, but the subject's left side is on the image's right "
+                                 "(left and right swapped?)");
+    }
+}
+
+}  // namespace
+
+FaceDescription load_face_file(const std::string& path) {
+    const JsonDocument doc = load_json_file(path, "face file");
+    const JsonField root = doc.root();
+    root.expect_object({"kao_face", "name", "photos"}, "a face file object");
+    const JsonField version = root.required("kao_face", "the face file version");
+    if (version.integer("the face file version 1") != 1) version.expected("the face file version 1");
+    FaceDescription face;
+    face.path = path;
+    face.name = root.has("name") ? root.at("name").string("a name") : fs::path(path).stem().string();
+    const JsonField photos = root.required("photos", "the front and side photos");
+    photos.expect_object({"front", "side"}, "the photos {front, side}");
+    ShownSide shows = ShownSide::Right;
+    // The side photo first: which side it shows is part of checking its points.
+    face.photos.side = read_photo(photos.required("side", "the side photo"), path, false, shows);
+    face.photos.shows = shows;
+    const JsonField front = photos.required("front", "the front photo");
+    face.photos.front = read_photo(front, path, true, shows);
+    check_sides(front.at("points"), face.photos.front);
+    return face;
+}
+
+}  // namespace kao
