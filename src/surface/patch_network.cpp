@@ -56,15 +56,26 @@ void PatchNetwork::find_borders(double tolerance) {
         return true;
     };
 
+    auto collapsed = [&](uint32_t e) {
+        for (int i = 1; i < 5; ++i)
+            if ((curves[e][i] - curves[e][0]).length() > tol) return false;
+        return true;
+    };
     edge_border_.assign(n_edges, UINT32_MAX);
     for (size_t ci = 0; ci < cands.size(); ++ci) {
         const uint32_t a = cands[ci].edge;
         if (edge_border_[a] != UINT32_MAX) continue;
         Border border;
         border.sides[0] = {a / 4, PatchEdge(a % 4)};
+        if (collapsed(a)) {
+            border.collapsed = true;
+            edge_border_[a] = uint32_t(borders_.size());
+            borders_.push_back(border);
+            continue;
+        }
         for (size_t cj = ci + 1; cj < cands.size() && cands[cj].key - cands[ci].key <= tol; ++cj) {
             const uint32_t b = cands[cj].edge;
-            if (edge_border_[b] != UINT32_MAX || b / 4 == a / 4) continue;
+            if (edge_border_[b] != UINT32_MAX || b / 4 == a / 4 || collapsed(b)) continue;
             const bool fwd = same(a, b, false), rev = !fwd && same(a, b, true);
             if (!fwd && !rev) continue;
             border.sides[1] = {b / 4, PatchEdge(b % 4)};
@@ -93,6 +104,11 @@ void PatchNetwork::find_corners() {
         if (a != b) parent[std::max(a, b)] = std::min(a, b);
     };
     for (const Border& b : borders_) {
+        if (b.collapsed) {
+            auto [c0, c1] = edge_corners(b.sides[0].edge);
+            unite(4 * b.sides[0].patch + c0, 4 * b.sides[0].patch + c1);
+            continue;
+        }
         if (!b.shared) continue;
         auto [a0, a1] = edge_corners(b.sides[0].edge);
         auto [b0, b1] = edge_corners(b.sides[1].edge);

@@ -20,13 +20,15 @@ struct Border {
     EdgeRef sides[2];
     bool shared = false;
     bool reversed = false;
+    bool collapsed = false;  // the curve is a single point (a pole): one vertex, never shared
 };
 
 class PatchNetwork {
 public:
     PatchNetwork() = default;
     // Finds shared borders: two patch edges whose five control points coincide (either direction)
-    // within `tolerance` (relative to the network's size) are joined.
+    // within `tolerance` (relative to the network's size) are joined. An edge whose five points
+    // coincide is collapsed (a pole, like the crown of a head): its two corners are one vertex.
     explicit PatchNetwork(std::vector<BiquarticPatch> patches, double tolerance = 1e-9);
 
     const std::vector<BiquarticPatch>& patches() const { return patches_; }

@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace kao {
 
@@ -50,6 +52,8 @@ VertexLayout lay_out(const PatchNetwork& net, const std::vector<PatchDicing>& pl
         t += uint32_t(2 * (d.nu - 2) * (d.nw - 2));
         t += uint32_t(d.edge[0] + d.edge[2] + 2 * (d.nu - 1) - 2);
         t += uint32_t(d.edge[1] + d.edge[3] + 2 * (d.nw - 1) - 2);
+        for (int e = 0; e < 4; ++e)  // a collapsed border's strip is a fan: one triangle fewer
+            t -= borders[net.border_of(uint32_t(p), PatchEdge(e))].collapsed ? 1u : 0u;
     }
     l.vertex_count = v;
     l.triangle_count = t;
@@ -91,6 +95,7 @@ void stitch(const std::vector<PatchVertex>& outer, const std::vector<PatchVertex
     const size_t n = outer.size() - 1, m = inner.size() - 1;
     size_t k = 0, c = 0;
     auto emit = [&](const PatchVertex& a, const PatchVertex& b, const PatchVertex& d) {
+        if (a.index == b.index) return;  // the two ends of a collapsed border: no triangle
         const PatchVertex* v[3] = {&a, flip ? &d : &b, flip ? &b : &d};
         for (int i = 0; i < 3; ++i) {
             *tri++ = v[i]->index;
@@ -165,6 +170,8 @@ void dice_patch(const PatchNetwork& net, const VertexLayout& l, const PatchDicin
         stitch(edge_vertices(net, l, p, PatchEdge(e)), inner, inner_t, e >= 2, tri, uw);
     }
     const size_t written = size_t(tri - first) / 3;
+    const size_t expected = (p + 1 < l.tri_start.size() ? l.tri_start[p + 1] : l.triangle_count) - l.tri_start[p];
+    if (written != expected) throw std::logic_error("dice: patch " + std::to_string(p) + " triangle count");
     std::fill_n(m.triangle_patch.begin() + l.tri_start[p], written, p);
 }
 
@@ -175,7 +182,7 @@ std::vector<PatchDicing> plan_dicing(const PatchNetwork& net, const DicingCamera
     std::vector<int> factor(borders.size());
     tbb::parallel_for(size_t(0), borders.size(), [&](size_t b) {
         const EdgeRef& owner = borders[b].sides[0];
-        factor[b] = edge_factor(net.patch(owner.patch).edge_curve(owner.edge), cam, rate);
+        factor[b] = borders[b].collapsed ? 1 : edge_factor(net.patch(owner.patch).edge_curve(owner.edge), cam, rate);
     });
     std::vector<PatchDicing> plan(net.size());
     tbb::parallel_for(size_t(0), net.size(), [&](size_t p) {

@@ -3,6 +3,7 @@
 // through the surface.
 #include "render/ray_scene.h"
 #include "support/patches.h"
+#include "surface/spline_surface.h"
 #include "tessellate/dice.h"
 #include "tessellate/edge_factor.h"
 #include "scene/camera_path.h"
@@ -65,6 +66,51 @@ TEST(Dice, ClosedNetworkGivesAClosedManifold) {
             ASSERT_EQ(directed.count({e.second, e.first}), 1u) << "open edge at rate " << rate;
         }
     }
+}
+
+// A dome: a periodic-by-open spline surface whose first control row is one point (a pole, like the
+// crown of a head) and whose last border is open (like the neck).
+PatchNetwork dome() {
+    const QuarticSpline u({0, 1, 2, 3, 4, 5, 6, 7, 8}, true), w({0, 1, 2, 3, 4}, false);
+    SplineSurface s(u, w);
+    for (int j = 0; j < s.nw(); ++j)
+        for (int i = 0; i < s.nu(); ++i) {
+            const double a = 2 * kPi * u.greville(i) / 8, r = j == 0 ? 0.0 : 0.3 + 0.1 * j;
+            s.control(i, j) = Vec3d(r * std::cos(a), 1.0 - 0.25 * j, r * std::sin(a));
+        }
+    return PatchNetwork(s.patches());
+}
+
+TEST(Dice, APoleBecomesOneVertexAndTheMeshStaysManifold) {
+    const PatchNetwork net = dome();
+    int collapsed = 0, open = 0;
+    for (const Border& b : net.borders()) {
+        collapsed += b.collapsed;
+        open += !b.shared && !b.collapsed;
+    }
+    EXPECT_EQ(collapsed, 8);  // the crown: one collapsed border per patch of the first row
+    EXPECT_EQ(open, 8);       // the neck
+    const TriangleMesh m = dice(net, camera_at(Vec3d(0.5, 2.5, 3.0)), DicingRate{2.0, 4.0, 256});
+    std::map<std::pair<uint32_t, uint32_t>, int> directed;
+    for (size_t t = 0; t < m.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = m.indices[3 * t + k], b = m.indices[3 * t + (k + 1) % 3];
+            ASSERT_NE(a, b) << "degenerate triangle " << t;
+            ++directed[{a, b}];
+        }
+    size_t boundary = 0;
+    std::set<uint32_t> pole_neighbours;
+    for (const auto& [e, n] : directed) {
+        ASSERT_EQ(n, 1);
+        if (!directed.count({e.second, e.first})) ++boundary;
+        if (m.positions[e.first].y > 0.999999f) pole_neighbours.insert(e.first);
+    }
+    EXPECT_EQ(pole_neighbours.size(), 1u);  // exactly one vertex at the crown
+    EXPECT_GT(boundary, 8u);                // only the neck is open
+    for (const auto& [e, n] : directed)
+        if (!directed.count({e.second, e.first})) {
+            EXPECT_LT(m.positions[e.first].y, 0.0f) << "an open edge away from the neck";
+        }
 }
 
 TEST(Dice, TrianglesStayWithinHalfAPixelOfTheSurface) {
