@@ -1,0 +1,204 @@
+// The face surface build: S3.1 profiles and coarse surface, S3.2 refinement and local solves.
+#include "face/face_surface.h"
+#include "base/error.h"
+#include "face/face_layout.h"
+#include "face/landmarks.h"
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace kao {
+
+namespace {
+
+// A function of w through key values, linear between neighbouring keys (so a value depends on
+// the two keys around it only), constant (or linearly continued) beyond the ends.
+class Profile {
+public:
+    void add(double w, double v) { keys_.push_back({w, v}); }
+    bool empty() const { return keys_.empty(); }
+    void finish() {
+        std::sort(keys_.begin(), keys_.end());
+        // Keys at one w (a left/right pair) become their mean.
+        std::vector<std::pair<double, double>> merged;
+        for (size_t i = 0; i < keys_.size();) {
+            size_t j = i;
+            double sum = 0;
+            while (j < keys_.size() && keys_[j].first == keys_[i].first) sum += keys_[j++].second;
+            merged.push_back({keys_[i].first, sum / double(j - i)});
+            i = j;
+        }
+        keys_ = merged;
+    }
+    double at(double w, bool extrapolate = false) const {
+        if (keys_.size() == 1) return keys_[0].second;
+        size_t k = 0;
+        while (k + 2 < keys_.size() && keys_[k + 1].first < w) ++k;
+        const auto& [w0, v0] = keys_[k];
+        const auto& [w1, v1] = keys_[k + 1];
+        if (!extrapolate) {
+            if (w <= keys_.front().first) return keys_.front().second;
+            if (w >= keys_.back().first) return keys_.back().second;
+        }
+        return v0 + (v1 - v0) * (w - w0) / (w1 - w0);
+    }
+
+private:
+    std::vector<std::pair<double, double>> keys_;
+};
+
+// S3.1's key curves of one face.
+struct HeadProfiles {
+    Profile x0, y_front, z_front, y_back, z_back, half_width;
+    double z_ears = 0;
+    Vec3d vertex;
+
+    Vec3d shape(double u, double w) const {
+        const double t = face_angle(u), c = std::cos(t), s = std::sin(t);
+        const double zf = z_front.at(w), zb = z_back.at(w);
+        const double y = y_front.at(w, true) * 0.5 * (1 + c) + y_back.at(w, true) * 0.5 * (1 - c);
+        const double z = c >= 0 ? z_ears + (zf - z_ears) * c : z_ears + (z_ears - zb) * c;
+        return Vec3d(x0.at(w) + half_width.at(w) * s, y, z);
+    }
+};
+
+const FeaturePoint* find_point(const FaceBuildInput& in, const std::string& name) {
+    for (const FeaturePoint& p : in.points)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+HeadProfiles make_profiles(const FaceBuildInput& in) {
+    const FaceLayout& layout = face_layout();
+    HeadProfiles h;
+    const FeaturePoint* v = find_point(in, "v");
+    if (!v || v->known != kKnownAll) throw InputError("", "v", "the vertex (top of the head) is needed on both photos");
+    h.vertex = v->position;
+    int ears = 0;
+    for (const FeaturePoint& p : in.points) {
+        const auto l = find_landmark(p.name);
+        const Vec2d uw = layout.node.at(p.name);
+        const bool back = std::cos(face_angle(uw.x)) < 0;
+        if (l->side == Side::Medial) {
+            if (p.known & kKnownX) h.x0.add(uw.y, p.position.x);
+            if (p.known & kKnownY) (back ? h.y_back : h.y_front).add(uw.y, p.position.y);
+            if (p.known & kKnownZ) (back ? h.z_back : h.z_front).add(uw.y, p.position.z);
+        }
+        if (p.name == "v") {
+            h.y_back.add(0.0, p.position.y);
+            h.z_back.add(0.0, p.position.z);
+            h.half_width.add(0.0, 0.0);
+        }
+        if (l->side != Side::Medial && (p.name.rfind("t_", 0) == 0) && (p.known & kKnownZ)) {
+            h.z_ears += p.position.z;
+            ++ears;
+        }
+    }
+    h.x0.finish();
+    for (const FeaturePoint& p : in.points) {
+        const auto l = find_landmark(p.name);
+        const double t = face_angle(layout.node.at(p.name).x);
+        if (l->side == Side::Medial || !(p.known & kKnownX) || std::abs(std::sin(t)) < 0.4) continue;
+        const double w = layout.node.at(p.name).y;
+        h.half_width.add(w, std::abs(p.position.x - h.x0.at(w)) / std::abs(std::sin(t)));
+    }
+    for (Profile* pr : {&h.y_front, &h.z_front, &h.y_back, &h.z_back, &h.half_width}) {
+        if (pr->empty()) throw InputError("", "", "too few feature points to lay out the head's profiles");
+        pr->finish();
+    }
+    h.z_ears = ears > 0 ? h.z_ears / ears : 0.5 * (h.z_front.at(0.4) + h.z_back.at(0.4));
+    return h;
+}
+
+SplineSurface coarse_surface(const HeadProfiles& h, const FaceBuildInput& in) {
+    const FaceLayout& layout = face_layout();
+    SplineSurface s(QuarticSpline(layout.coarse_u, true), QuarticSpline(layout.coarse_w, false));
+    for (int j = 0; j < s.nw(); ++j)
+        for (int i = 0; i < s.nu(); ++i) {
+            Vec3d p = j == 0 ? h.vertex : h.shape(s.u().greville(i), s.w().greville(j));
+            const auto off = in.global_offsets.find({i, j});
+            if (off != in.global_offsets.end() && j > 0) p += Vec3d(off->second.x, 0, off->second.y);
+            s.control(i, j) = p;
+        }
+    return s;
+}
+
+// The control points acting at a node, with their weights (exact zeros dropped).
+struct NodeSupport {
+    std::vector<std::pair<int, int>> cp;
+    std::vector<double> weight;
+};
+
+NodeSupport node_support(const SplineSurface& s, const Vec2d& uw) {
+    const SplineSurface::Support sup = s.support(uw.x, uw.y);
+    NodeSupport n;
+    for (int b = 0; b < 5; ++b)
+        for (int a = 0; a < 5; ++a) {
+            const double wgt = sup.wu[a] * sup.ww[b];
+            if (std::abs(wgt) < 1e-14 || sup.j[b] == 0) continue;  // row 0 is the pole: never moved
+            n.cp.push_back({sup.i[a], sup.j[b]});
+            n.weight.push_back(wgt);
+        }
+    return n;
+}
+
+// S3.2: the least change of the support's control points that puts the surface through the
+// point on each known axis. Fixing points [S2.5] go first and their control points are then
+// frozen for every other point.
+void solve_points(SplineSurface& s, const FaceBuildInput& in) {
+    const FaceLayout& layout = face_layout();
+    std::set<std::pair<int, int>> frozen;
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const FeaturePoint& p : in.points) {
+            const bool fixing = find_landmark(p.name)->has(kFixing);
+            if (p.name == "v" || fixing != (pass == 0)) continue;
+            const Vec2d uw = layout.node.at(p.name);
+            NodeSupport sup = node_support(s, uw);
+            double norm2 = 0;
+            for (size_t k = 0; k < sup.cp.size(); ++k)
+                if (pass == 0 || !frozen.count(sup.cp[k])) norm2 += sup.weight[k] * sup.weight[k];
+            if (norm2 <= 0) continue;
+            const Vec3d r = p.position - s.evaluate(uw.x, uw.y);
+            for (size_t k = 0; k < sup.cp.size(); ++k) {
+                if (pass == 1 && frozen.count(sup.cp[k])) continue;
+                Vec3d& c = s.control(sup.cp[k].first, sup.cp[k].second);
+                const double f = sup.weight[k] / norm2;
+                if (p.known & kKnownX) c.x += f * r.x;
+                if (p.known & kKnownY) c.y += f * r.y;
+                if (p.known & kKnownZ) c.z += f * r.z;
+            }
+            if (pass == 0) frozen.insert(sup.cp.begin(), sup.cp.end());
+        }
+    }
+}
+
+}  // namespace
+
+const FeatureFit* FaceSurface::fit(const std::string& name) const {
+    for (const FeatureFit& f : fits)
+        if (f.name == name) return &f;
+    return nullptr;
+}
+
+FaceSurface build_face_surface(const FaceBuildInput& in) {
+    const FaceLayout& layout = face_layout();
+    const HeadProfiles profiles = make_profiles(in);
+    SplineSurface coarse = coarse_surface(profiles, in);
+    SplineSurface fine = coarse.refined(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    solve_points(fine, in);
+    FaceSurface f{coarse, fine, {}, 0};
+    for (const FeaturePoint& p : in.points) {
+        const Vec2d uw = layout.node.at(p.name);
+        FeatureFit fit{p.name, p.position, fine.evaluate(uw.x, uw.y), p.known, 0};
+        const Vec3d d = fit.on_surface - fit.target;
+        fit.residual = std::sqrt((p.known & kKnownX ? d.x * d.x : 0) + (p.known & kKnownY ? d.y * d.y : 0) +
+                                 (p.known & kKnownZ ? d.z * d.z : 0));
+        f.fits.push_back(fit);
+    }
+    const FeatureFit *zl = f.fit("zy_l"), *zr = f.fit("zy_r");
+    if (zl && zr) f.face_width = (zl->on_surface - zr->on_surface).length();
+    return f;
+}
+
+}  // namespace kao

@@ -1,0 +1,133 @@
+// The face surface build [S3.1-S3.2]: through every feature point, C2, local (moving the chin
+// leaves the forehead bit-identical, moving an eye corner leaves the chin bit-identical), and
+// fixing points kept by their own control points.
+#include "face/face_layout.h"
+#include "face/face_surface.h"
+#include "face/landmarks.h"
+#include "surface/patch_network.h"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <set>
+
+namespace kao {
+namespace {
+
+// A synthetic head: an ellipsoid (metres) with a nose; landmarks where the layout's chart puts
+// them, seen on calibrated photos (so positions come back in metres).
+Vec3d head_point(double u, double w) {
+    const double lat = kPi * (0.5 - 0.8 * w), t = face_angle(u);
+    Vec3d p(0.075 * std::cos(lat) * std::sin(t), 0.12 * std::sin(lat), 0.095 * std::cos(lat) * std::cos(t));
+    const double nose = std::exp(-std::pow((w - 0.45) / 0.05, 2) - std::pow(t / 0.15, 2));
+    p.z += 0.02 * nose;
+    return p;
+}
+
+FacePhotos photos_of(const std::map<std::string, Vec3d>& world) {
+    FacePhotos ph;
+    ph.front.calibration = PhotoCalibration{0.0005, Vec2d(500, 500)};
+    ph.side.calibration = PhotoCalibration{0.0005, Vec2d(500, 500)};
+    for (const Landmark& l : landmark_table()) {
+        const Vec3d& p = world.at(l.name);
+        if (l.on_front) ph.front.points[l.name] = Vec2d(500 + p.x / 0.0005, 500 - p.y / 0.0005);
+        if (l.on_side && l.side != Side::Left) ph.side.points[l.name] = Vec2d(500 + p.z / 0.0005, 500 - p.y / 0.0005);
+    }
+    return ph;
+}
+
+std::map<std::string, Vec3d> synthetic_landmarks() {
+    std::map<std::string, Vec3d> world;
+    for (const auto& [name, uw] : face_layout().node) world[name] = head_point(uw.x, uw.y);
+    return world;
+}
+
+FaceSurface build(const FacePhotos& photos) {
+    const PhotoReconstruction r = reconstruct_points(photos, "face.json");
+    return build_face_surface(FaceBuildInput{r.points, {}});
+}
+
+TEST(FaceLayout, EveryLandmarkHasItsOwnKnotNode) {
+    const FaceLayout& l = face_layout();
+    std::set<std::pair<double, double>> nodes;
+    for (const auto& [name, uw] : l.node) {
+        EXPECT_TRUE(nodes.insert({std::fmod(uw.x, 1.0), uw.y}).second) << name << " shares a node";
+        if (name == "v") continue;
+        EXPECT_TRUE(std::count(l.fine_u.begin(), l.fine_u.end(), std::fmod(uw.x, 1.0))) << name;
+        EXPECT_TRUE(std::count(l.fine_w.begin(), l.fine_w.end(), uw.y)) << name;
+    }
+    for (double c : l.coarse_u) EXPECT_TRUE(std::count(l.fine_u.begin(), l.fine_u.end(), c)) << c;
+    for (double c : l.coarse_w) EXPECT_TRUE(std::count(l.fine_w.begin(), l.fine_w.end(), c)) << c;
+}
+
+TEST(FaceSurface, PassesThroughEveryFeaturePoint) {
+    const FaceSurface f = build(photos_of(synthetic_landmarks()));
+    EXPECT_GT(f.face_width, 0.05);
+    double worst = 0;
+    for (const FeatureFit& fit : f.fits) worst = std::max(worst, fit.residual / f.face_width);
+    EXPECT_LE(worst, 1e-9);
+    EXPECT_EQ(f.fits.size(), landmark_table().size());
+}
+
+TEST(FaceSurface, PatchesJoinC2AndCloseTheHead) {
+    const FaceSurface f = build(photos_of(synthetic_landmarks()));
+    const PatchNetwork net(f.fine.patches());
+    int open = 0, collapsed = 0;
+    for (const Border& b : net.borders()) {
+        open += !b.shared && !b.collapsed;
+        collapsed += b.collapsed;
+    }
+    EXPECT_EQ(collapsed, f.fine.u().spans());  // the crown
+    EXPECT_EQ(open, f.fine.u().spans());       // only the neck's end is open
+}
+
+// The locality of S3 is the build's: one feature point moved in 3D, all others as they were. (The
+// S4.3 fit of the photos' heights is global by nature: a point moved on one photo may shift a.)
+std::vector<BiquarticPatch> patches_after_moving(const std::string& name, const Vec3d& by) {
+    FaceBuildInput in{reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points, {}};
+    for (FeaturePoint& p : in.points)
+        if (p.name == name) p.position += by;
+    return build_face_surface(in).fine.patches();
+}
+
+// Patches whose w range lies inside [w0, w1].
+std::vector<size_t> patches_between(const SplineSurface& s, double w0, double w1) {
+    std::vector<size_t> out;
+    const auto& bw = s.w().breaks();
+    for (int kw = 0; kw < s.w().spans(); ++kw)
+        if (bw[size_t(kw)] >= w0 && bw[size_t(kw + 1)] <= w1)
+            for (int ku = 0; ku < s.u().spans(); ++ku) out.push_back(size_t(ku + s.u().spans() * kw));
+    return out;
+}
+
+TEST(FaceSurface, MovingTheChinLeavesTheForeheadBitIdentical) {
+    const FaceSurface base = build(photos_of(synthetic_landmarks()));
+    const auto before = base.fine.patches();
+    const auto after = patches_after_moving("gn", Vec3d(0.003, -0.004, 0.006));
+    size_t changed = 0;
+    for (size_t k = 0; k < before.size(); ++k) changed += before[k].net() != after[k].net();
+    EXPECT_GT(changed, 0u);
+    for (size_t k : patches_between(base.fine, 0.0, 0.40)) EXPECT_EQ(before[k].net(), after[k].net()) << "patch " << k;
+}
+
+TEST(FaceSurface, MovingAnEyeCornerLeavesTheChinBitIdentical) {
+    const FaceSurface base = build(photos_of(synthetic_landmarks()));
+    const auto before = base.fine.patches();
+    const auto after = patches_after_moving("ex_l", Vec3d(-0.002, 0.0015, -0.003));
+    size_t changed = 0;
+    for (size_t k = 0; k < before.size(); ++k) changed += before[k].net() != after[k].net();
+    EXPECT_GT(changed, 0u);
+    for (size_t k : patches_between(base.fine, 0.6, 1.0)) EXPECT_EQ(before[k].net(), after[k].net()) << "patch " << k;
+}
+
+TEST(FaceSurface, AFixingPointIsNotMovedByItsNeighbours) {
+    // Moving the nose wing (al) must not move the nose tip (prn, a fixing point [S2.5]).
+    FaceBuildInput in{reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points, {}};
+    const FaceSurface base = build_face_surface(in);
+    for (FeaturePoint& p : in.points)
+        if (p.name == "al_l") p.position += Vec3d(0.004, -0.0025, 0.002);
+    const FaceSurface moved = build_face_surface(in);
+    EXPECT_EQ(base.fit("prn")->on_surface, moved.fit("prn")->on_surface);
+    EXPECT_NE(base.fit("al_l")->on_surface, moved.fit("al_l")->on_surface);
+}
+
+}  // namespace
+}  // namespace kao
