@@ -72,6 +72,9 @@ target_link_libraries(kao PRIVATE kao_cli)
 add_executable(kao_bench tools/bench.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_bench PRIVATE kao_batch)
+add_executable(kao_photograph tools/photograph.cpp)
+target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao_photograph PRIVATE kao_io)
 
 # --- Tests: tests/ mirrors src/ -----------------------------------------------------------------
 if(KAO_BUILD_TESTS)
@@ -85,7 +88,8 @@ if(KAO_BUILD_TESTS)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
   target_link_libraries(kao_tests PRIVATE kao_batch GTest::gtest_main)
   target_compile_definitions(kao_tests PRIVATE
-    KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>")
-  add_dependencies(kao_tests kao)
+    KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
+    KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>")
+  add_dependencies(kao_tests kao kao_photograph)
   gtest_discover_tests(kao_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

@@ -1,5 +1,6 @@
 // The kao command line with CLI11: render, check.
 #include "cli/cli.h"
+#include "cli/build_command.h"
 #include "base/error.h"
 #include "batch/render_batch.h"
 #include "io/exr_writer.h"
@@ -108,6 +109,9 @@ int run_cli(int argc, char** argv) {
     add_request_options(*render, render_req);
     CLI::App* check = app.add_subcommand("check", "Validate a shot and the command line; render nothing");
     add_request_options(*check, check_req);
+    BuildRequest build_req;
+    CLI::App* build = app.add_subcommand("build", "Build a neutral face from its face file (photos and feature points)");
+    add_build_options(*build, build_req);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -117,6 +121,7 @@ int run_cli(int argc, char** argv) {
     try {
         if (render->parsed()) return render_command(render_req);
         if (check->parsed()) return check_command(check_req);
+        if (build->parsed()) return build_command(build_req);
     } catch (const InputError& e) {
         std::cerr << "kao: " << e.what() << std::endl;
         return 2;

@@ -97,3 +97,27 @@ TEST(SplineSurface, MovingOneControlPointChangesOnlyItsSupport) {
 
 }  // namespace
 }  // namespace kao
+
+#include "surface/continuity.h"
+
+namespace kao {
+namespace {
+
+TEST(Continuity, SplinePatchesMeasureC2AndABentBorderDoesNot) {
+    const SplineSurface s = random_surface(7);
+    const ContinuityMeasure m = measure_continuity(PatchNetwork(s.patches()), 1.0);
+    EXPECT_GT(m.shared_borders, 0);
+    EXPECT_LT(m.max_position_gap, 1e-12);
+    EXPECT_LT(m.max_tangent_gap, 1e-6);
+    EXPECT_LT(m.max_curvature_gap, 1e-6);
+    // Bend one patch's row next to a border: still joined (same border points), no longer smooth.
+    std::vector<BiquarticPatch> bent = s.patches();
+    for (int r = 0; r < 5; ++r) bent[0].cp(r, 3) += Vec3d(0.05, 0.05, 0.05);
+    const ContinuityMeasure b = measure_continuity(PatchNetwork(bent), 1.0);
+    EXPECT_LT(b.max_position_gap, 1e-12);
+    EXPECT_GT(b.max_tangent_gap, 1e-3);
+    EXPECT_GT(b.max_curvature_gap, 1e-2);
+}
+
+}  // namespace
+}  // namespace kao

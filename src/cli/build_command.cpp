@@ -1,0 +1,163 @@
+// `kao build`: face file -> S4.3 reconstruction -> S3 build -> measurements -> report.
+#include "cli/build_command.h"
+#include "base/error.h"
+#include "batch/atomic_output.h"
+#include "face/landmarks.h"
+#include "face/photo_reconstruction.h"
+#include "face/face_surface.h"
+#include "io/face_file.h"
+#include "io/gltf_mesh.h"
+#include "face/face_layout.h"
+#include "render/surface_distance.h"
+#include "scene/camera_path.h"
+#include "tessellate/dice.h"
+#include <algorithm>
+#include "surface/continuity.h"
+#include <nlohmann/json.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+namespace kao {
+
+namespace {
+
+nlohmann::json vec(const Vec3d& v) { return {v.x, v.y, v.z}; }
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+    make_parent_folder(path);
+    write_atomically(path, [&](const std::string& temp) {
+        std::ofstream out(temp);
+        out << j.dump(1) << "\n";
+        if (!out) throw RenderError(path + ": cannot write");
+    });
+}
+
+// The patch network as other tools read it: nets, neighbours, joins.
+nlohmann::json patches_json(const PatchNetwork& net) {
+    nlohmann::json patches = nlohmann::json::array();
+    for (uint32_t p = 0; p < net.size(); ++p) {
+        nlohmann::json cps = nlohmann::json::array();
+        for (const Vec3d& c : net.patch(p).net()) cps.push_back(vec(c));
+        nlohmann::json edges = nlohmann::json::array();
+        for (int e = 0; e < 4; ++e) {
+            const Border& b = net.borders()[net.border_of(p, PatchEdge(e))];
+            nlohmann::json edge = {{"join", b.collapsed ? "pole" : b.shared ? "C2" : "open"}};
+            if (b.shared) {
+                const EdgeRef& other = b.sides[0].patch == p && int(b.sides[0].edge) == e ? b.sides[1] : b.sides[0];
+                edge["neighbour"] = other.patch;
+                edge["neighbour_edge"] = int(other.edge);
+                edge["reversed"] = b.reversed;
+            }
+            edges.push_back(edge);
+        }
+        patches.push_back({{"control_points", cps}, {"edges", edges}});
+    }
+    return {{"kao_patches", 1},
+            {"control_point_index", "i + 5*j, i along u"},
+            {"edge_order", {"w=0", "u=1", "w=1", "u=0"}},
+            {"patches", patches}};
+}
+
+// --reference-mesh: distances from the reference's points to the built surface, over the part of
+// the reference that the face region covers (its hits on patches of the face region: from the
+// hairline to the chin, 70 degrees either side of the midline).
+struct ReferenceFigures {
+    double mean = 0, p95 = 0;
+    size_t points = 0;
+};
+
+ReferenceFigures reference_distances(const std::string& mesh_path, const SplineSurface& s, const PatchNetwork& net,
+                                     double face_width) {
+    const TexturedMesh ref = load_gltf_mesh(mesh_path);
+    // A fine, view-independent tessellation: a camera far away on the axis, 0.25 px edges.
+    DicingCamera cam;
+    cam.world_to_camera = look_at_matrix(Vec3d(0, 0, 50 * face_width), Vec3d(0, 0, 0), 0).inverse();
+    cam.focal_px = 50 * 2000;
+    cam.width = cam.height = 2000;
+    const RayDevice device;
+    const RayScene scene(device, dice(net, cam, DicingRate{0.5, 1.0, 256}), std::vector<uint32_t>(net.size(), 0));
+    const std::vector<PointDistance> d = distances_along_normals(scene, ref.positions, ref.normals, float(0.25 * face_width));
+    const FaceLayout& layout = face_layout();
+    const double w0 = layout.node.at("tr").y, w1 = layout.node.at("me").y;
+    const auto& bu = s.u().breaks();
+    const auto& bw = s.w().breaks();
+    std::vector<double> inside;
+    for (const PointDistance& p : d) {
+        if (p.distance < 0) continue;
+        const int ku = int(p.patch) % s.u().spans(), kw = int(p.patch) / s.u().spans();
+        const double u = 0.5 * (bu[size_t(ku)] + bu[size_t(ku + 1)]), w = 0.5 * (bw[size_t(kw)] + bw[size_t(kw + 1)]);
+        if (std::abs(u - 0.5) <= 70.0 / 360.0 && w >= w0 && w <= w1) inside.push_back(p.distance / face_width);
+    }
+    ReferenceFigures f;
+    f.points = inside.size();
+    if (inside.empty()) return f;
+    for (double x : inside) f.mean += x;
+    f.mean /= double(inside.size());
+    std::sort(inside.begin(), inside.end());
+    f.p95 = inside[std::min(inside.size() - 1, size_t(0.95 * double(inside.size())))];
+    return f;
+}
+
+}  // namespace
+
+void add_build_options(CLI::App& cmd, BuildRequest& r) {
+    cmd.add_option("face", r.face_path, "Face file (face.json)")->required();
+    cmd.add_option("--report", r.report_path, "Write the build report (JSON) here");
+    cmd.add_option("--patches-out", r.patches_out, "Write the built patch network (JSON) here");
+    cmd.add_option("--reference-mesh", r.reference_mesh, "A mesh (glTF/GLB) to measure the surface against");
+    cmd.add_option("--inspect", r.inspect_dir, "Write inspection images into this folder");
+}
+
+int build_command(const BuildRequest& r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FaceDescription face = load_face_file(r.face_path);
+    const PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
+    const FaceSurface surface = build_face_surface(FaceBuildInput{rec.points, {}});
+    const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    const PatchNetwork net(surface.fine.patches());
+    const double width = surface.face_width > 0 ? surface.face_width : 1.0;
+    const ContinuityMeasure cont = measure_continuity(net, width);
+    double max_residual = 0;
+    nlohmann::json points = nlohmann::json::object();
+    for (const FeatureFit& f : surface.fits) {
+        max_residual = std::max(max_residual, f.residual / width);
+        points[f.name] = {{"target", vec(f.target)}, {"surface", vec(f.on_surface)}, {"known_axes", f.known},
+                          {"residual", f.residual / width}};
+    }
+    for (const std::string& w : rec.warnings) std::cerr << "kao: warning: " << face.path << ": " << w << std::endl;
+
+    nlohmann::json report = {
+        {"face", face.path},
+        {"face_width", surface.face_width},
+        {"feature_points", surface.fits.size()},
+        {"patches", net.size()},
+        {"max_feature_residual", max_residual},
+        {"c2_borders", cont.shared_borders},
+        {"g1_borders", 0},
+        {"max_position_gap", cont.max_position_gap / width},
+        {"max_tangent_gap", cont.max_tangent_gap},
+        {"max_curvature_gap", cont.max_curvature_gap},
+        {"eye_interference_samples", 0},
+        {"build_seconds", build_seconds},
+        {"photo_fit", {{"a", rec.a}, {"b", rec.b}}},
+        {"points", points},
+    };
+    if (!r.reference_mesh.empty()) {
+        const ReferenceFigures rf = reference_distances(r.reference_mesh, surface.fine, net, width);
+        report["reference_mean_distance"] = rf.mean;
+        report["reference_p95_distance"] = rf.p95;
+        report["reference_points"] = rf.points;
+        std::cout << "against " << r.reference_mesh << ": mean distance " << rf.mean << ", p95 " << rf.p95
+                  << " of the face width over " << rf.points << " points" << std::endl;
+    }
+    std::cout << face.path << ": " << face.name << ": " << surface.fits.size() << " feature points, " << net.size()
+              << " patches, face width " << surface.face_width << ", max residual " << max_residual
+              << " of the face width, built in " << build_seconds << " s" << std::endl;
+    if (!r.report_path.empty()) write_json(r.report_path, report);
+    if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net));
+    return 0;
+}
+
+}  // namespace kao

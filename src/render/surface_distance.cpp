@@ -1,0 +1,44 @@
+// Surface distance: two rays per point, the nearer hit wins.
+#include "render/surface_distance.h"
+#include <tbb/parallel_for.h>
+#include <cmath>
+
+namespace kao {
+
+namespace {
+bool nearest_hit(const RayScene& scene, const Vec3f& o, const Vec3f& d, float tfar, float& t, uint32_t& patch) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
+    rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
+    rh.ray.tnear = 0;
+    rh.ray.tfar = tfar;
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene.get(), &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    float b1, b2;
+    patch = scene.mesh().triangle_patch[scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2)];
+    t = rh.ray.tfar;
+    return true;
+}
+}  // namespace
+
+std::vector<PointDistance> distances_along_normals(const RayScene& scene, const std::vector<Vec3f>& points,
+                                                   const std::vector<Vec3f>& normals, float max_distance) {
+    std::vector<PointDistance> out(points.size());
+    tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
+        const Vec3f n = normals[i].length() > 0 ? normals[i].normalized() : Vec3f(0, 0, 1);
+        float t;
+        uint32_t patch;
+        PointDistance best;
+        for (float sign : {1.0f, -1.0f})
+            if (nearest_hit(scene, points[i], n * sign, max_distance, t, patch) && (best.distance < 0 || t < best.distance))
+                best = {t, patch};
+        out[i] = best;
+    });
+    return out;
+}
+
+}  // namespace kao

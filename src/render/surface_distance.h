@@ -1,0 +1,18 @@
+// Surface distance: how far the points of a reference (e.g. a scanned head) lie from a tessellated
+// surface, measured along each point's normal in both directions with Embree, for kao build's
+// --reference-mesh figures.
+#pragma once
+#include "render/ray_scene.h"
+#include <vector>
+
+namespace kao {
+
+struct PointDistance {
+    float distance = -1;  // -1: no surface within max_distance along the normal
+    uint32_t patch = 0;   // the patch that was hit
+};
+
+std::vector<PointDistance> distances_along_normals(const RayScene& surface, const std::vector<Vec3f>& points,
+                                                   const std::vector<Vec3f>& normals, float max_distance);
+
+}  // namespace kao

@@ -1,0 +1,262 @@
+// glTF mesh loading: small GLB and .gltf files made here (node transforms, index types, normals,
+// texture coordinates) load into the expected world-space mesh; each kind of bad file gives its
+// own InputError.
+#include "io/gltf_mesh.h"
+#include "base/error.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace kao {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kUByte = 5121, kUShort = 5123, kUInt = 5125, kFloat = 5126;
+
+// A glTF document and its binary buffer, built up accessor by accessor.
+struct GltfBuilder {
+    json doc = {{"asset", {{"version", "2.0"}}}};
+    std::vector<unsigned char> bin;
+
+    template <class T>
+    int accessor(const std::vector<T>& values, int component_type, const char* type, size_t count) {
+        while (bin.size() % 4) bin.push_back(0);
+        const size_t offset = bin.size(), bytes = values.size() * sizeof(T);
+        bin.resize(offset + bytes);
+        std::memcpy(bin.data() + offset, values.data(), bytes);
+        doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
+        doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
+                                    {"componentType", component_type},
+                                    {"count", count},
+                                    {"type", type}});
+        return int(doc["accessors"].size() - 1);
+    }
+    int positions(const std::vector<float>& xyz) { return accessor(xyz, kFloat, "VEC3", xyz.size() / 3); }
+    int texcoords(const std::vector<float>& uv) { return accessor(uv, kFloat, "VEC2", uv.size() / 2); }
+
+    std::vector<unsigned char> glb() const {
+        json d = doc;
+        d["buffers"] = json::array({{{"byteLength", bin.size()}}});
+        std::string text = d.dump();
+        while (text.size() % 4) text += ' ';
+        std::vector<unsigned char> body = bin;
+        while (body.size() % 4) body.push_back(0);
+        std::vector<unsigned char> out = {'g', 'l', 'T', 'F'};
+        auto u32 = [&out](uint32_t v) {
+            for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
+        };
+        u32(2);
+        u32(uint32_t(12 + 8 + text.size() + 8 + body.size()));
+        u32(uint32_t(text.size()));
+        u32(0x4E4F534Au);  // JSON
+        out.insert(out.end(), text.begin(), text.end());
+        u32(uint32_t(body.size()));
+        u32(0x004E4942u);  // BIN
+        out.insert(out.end(), body.begin(), body.end());
+        return out;
+    }
+};
+
+// A unit quad in the XY plane (normal +Z) with texture coordinates (x, y) and a uint8 index list.
+GltfBuilder quad() {
+    GltfBuilder b;
+    const int p = b.positions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
+    const int t = b.texcoords({0, 0, 1, 0, 1, 1, 0, 1});
+    const int i = b.accessor(std::vector<uint8_t>{0, 1, 2, 0, 2, 3}, kUByte, "SCALAR", 6);
+    b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", p}, {"TEXCOORD_0", t}}},
+                                                                  {"indices", i}}})}}});
+    b.doc["nodes"] = json::array({{{"mesh", 0}}});
+    b.doc["scenes"] = json::array({{{"nodes", {0}}}});
+    b.doc["scene"] = 0;
+    return b;
+}
+
+// A scratch folder for one test, removed again when the test ends.
+struct ScratchDir {
+    fs::path path;
+    explicit ScratchDir(const std::string& name)
+        : path(fs::temp_directory_path() / ("kao_gltf_" + name + "_" + std::to_string(::getpid()))) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~ScratchDir() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+    std::string write(const std::string& name, const std::vector<unsigned char>& bytes) const {
+        std::ofstream(path / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                           std::streamsize(bytes.size()));
+        return (path / name).string();
+    }
+    std::string write(const std::string& name, const std::string& text) const {
+        return write(name, std::vector<unsigned char>(text.begin(), text.end()));
+    }
+};
+
+void expect_near(const Vec3f& a, const Vec3f& b) {
+    EXPECT_NEAR(a.x, b.x, 1e-5f);
+    EXPECT_NEAR(a.y, b.y, 1e-5f);
+    EXPECT_NEAR(a.z, b.z, 1e-5f);
+}
+
+// The InputError that loading `path` throws (a failure if none is thrown).
+InputError load_error(const std::string& path) {
+    try {
+        load_gltf_mesh(path);
+    } catch (const InputError& e) {
+        return e;
+    }
+    ADD_FAILURE() << path << " loaded without an error";
+    return InputError(path, "", "");
+}
+
+TEST(GltfMesh, AppliesTheNodeHierarchyAndKeepsTexcoordsAndIndices) {
+    const ScratchDir dir("transform");
+    GltfBuilder b = quad();
+    const double h = std::sqrt(0.5);  // 90 degrees about Z: (x, y, z, w) = (0, 0, h, h)
+    b.doc["nodes"] = json::array({{{"translation", {10, 0, 0}}, {"rotation", {0, 0, h, h}}, {"children", {1}}},
+                                  {{"mesh", 0}, {"scale", {2, 2, 2}}}});
+    const TexturedMesh m = load_gltf_mesh(dir.write("quad.glb", b.glb()));
+    ASSERT_EQ(m.vertex_count(), 4u);
+    // Scale 2, then the parent's rotation (x -> y), then its translation.
+    expect_near(m.positions[0], Vec3f(10, 0, 0));
+    expect_near(m.positions[1], Vec3f(10, 2, 0));
+    expect_near(m.positions[2], Vec3f(8, 2, 0));
+    expect_near(m.positions[3], Vec3f(8, 0, 0));
+    EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+    ASSERT_EQ(m.texcoords.size(), 4u);
+    EXPECT_EQ(m.texcoords[2], Vec2f(1, 1));
+    EXPECT_EQ(m.texcoords[3], Vec2f(0, 1));
+    for (const Vec3f& n : m.normals) expect_near(n, Vec3f(0, 0, 1));  // computed: none in the file
+}
+
+TEST(GltfMesh, ReadsEveryIndexTypeMatrixNodesAndTheDefaultScene) {
+    const ScratchDir dir("indices");
+    GltfBuilder b;
+    const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const int n = b.accessor(std::vector<float>{1, 0, 0, 1, 0, 0, 1, 0, 0}, kFloat, "VEC3", 3);
+    const int i16 = b.accessor(std::vector<uint16_t>{2, 1, 0}, kUShort, "SCALAR", 3);
+    const int i32 = b.accessor(std::vector<uint32_t>{0, 2, 1}, kUInt, "SCALAR", 3);
+    const json attrs = {{"POSITION", p}, {"NORMAL", n}};
+    b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", attrs}, {"indices", i16}},
+                                                                 {{"attributes", attrs}, {"indices", i32}},
+                                                                 {{"attributes", attrs}}})}}});
+    // Node 1 (the default scene's) moves by (0, 0, 5) as a column-major matrix; node 0 is unused.
+    b.doc["nodes"] = json::array({{{"mesh", 0}, {"translation", {100, 0, 0}}},
+                                  {{"mesh", 0}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1}}}});
+    b.doc["scenes"] = json::array({{{"nodes", {0}}}, {{"nodes", {1}}}});
+    b.doc["scene"] = 1;
+    const TexturedMesh m = load_gltf_mesh(dir.write("tris.glb", b.glb()));
+    ASSERT_EQ(m.vertex_count(), 9u);
+    EXPECT_EQ(m.indices, (std::vector<uint32_t>{2, 1, 0, 3, 5, 4, 6, 7, 8}));
+    expect_near(m.positions[4], Vec3f(1, 0, 5));
+    expect_near(m.normals[8], Vec3f(1, 0, 0));  // the file's normals, kept
+    EXPECT_TRUE(m.texcoords.empty());
+}
+
+TEST(GltfMesh, AMirroringTransformKeepsTrianglesFacingOut) {
+    const ScratchDir dir("mirror");
+    GltfBuilder b = quad();
+    b.doc["nodes"][0]["scale"] = {-1, 1, 1};
+    const TexturedMesh m = load_gltf_mesh(dir.write("mirror.glb", b.glb()));
+    expect_near(m.positions[1], Vec3f(-1, 0, 0));
+    EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 2, 1, 0, 3, 2}));
+    for (const Vec3f& nrm : m.normals) expect_near(nrm, Vec3f(0, 0, 1));
+}
+
+TEST(GltfMesh, ReadsTextGltfWithAnExternalBuffer) {
+    const ScratchDir dir("text");
+    GltfBuilder b = quad();
+    dir.write("quad.bin", b.bin);
+    b.doc["buffers"] = json::array({{{"byteLength", b.bin.size()}, {"uri", "quad.bin"}}});
+    const TexturedMesh m = load_gltf_mesh(dir.write("quad.gltf", b.doc.dump()));
+    EXPECT_EQ(m.triangle_count(), 2u);
+    expect_near(m.positions[2], Vec3f(1, 1, 0));
+}
+
+TEST(GltfMesh, UnreadableAndTruncatedFilesSaySo) {
+    const ScratchDir dir("truncated");
+    EXPECT_NE(std::string(load_error((dir.path / "none.glb").string()).what()).find("cannot read the glTF file"),
+              std::string::npos);
+    std::vector<unsigned char> bytes = quad().glb();
+    bytes.resize(bytes.size() / 2);
+    const InputError e = load_error(dir.write("cut.glb", bytes));
+    EXPECT_NE(std::string(e.what()).find("truncated GLB: the header declares"), std::string::npos) << e.what();
+    const std::string text = quad().doc.dump();
+    const InputError t = load_error(dir.write("cut.gltf", text.substr(0, text.size() / 2)));
+    EXPECT_NE(std::string(t.what()).find("cannot load the glTF"), std::string::npos) << t.what();
+}
+
+TEST(GltfMesh, AMissingBufferIsNamed) {
+    const ScratchDir dir("buffer");
+    GltfBuilder b = quad();
+    b.doc["buffers"] = json::array({{{"byteLength", b.bin.size()}, {"uri", "gone.bin"}}});
+    const InputError e = load_error(dir.write("quad.gltf", b.doc.dump()));
+    EXPECT_NE(std::string(e.what()).find("gone.bin"), std::string::npos) << e.what();
+
+    GltfBuilder c = quad();
+    c.doc["bufferViews"][0]["buffer"] = 3;
+    const InputError f = load_error(dir.write("quad.glb", c.glb()));
+    EXPECT_EQ(f.where(), "/bufferViews/0/buffer");
+    EXPECT_NE(std::string(f.what()).find("missing buffer: buffer 3 does not exist"), std::string::npos) << f.what();
+}
+
+TEST(GltfMesh, AnUnsupportedRequiredExtensionIsNamed) {
+    const ScratchDir dir("extension");
+    GltfBuilder b = quad();
+    b.doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_draco_mesh_compression"};
+    b.doc["extensionsRequired"] = {"KHR_materials_unlit", "KHR_draco_mesh_compression"};
+    const InputError e = load_error(dir.write("draco.glb", b.glb()));
+    EXPECT_EQ(e.where(), "/extensionsRequired/1");
+    EXPECT_NE(std::string(e.what()).find("requires the extension \"KHR_draco_mesh_compression\""), std::string::npos);
+}
+
+TEST(GltfMesh, PrimitivesMustBeTrianglesWithPositions) {
+    const ScratchDir dir("primitive");
+    GltfBuilder b = quad();
+    b.doc["meshes"][0]["primitives"][0]["attributes"].erase("POSITION");
+    const InputError e = load_error(dir.write("nopos.glb", b.glb()));
+    EXPECT_EQ(e.where(), "/meshes/0/primitives/0/attributes");
+    EXPECT_NE(std::string(e.what()).find("missing POSITION"), std::string::npos);
+
+    GltfBuilder lines = quad();
+    lines.doc["meshes"][0]["primitives"][0]["mode"] = 1;
+    const InputError l = load_error(dir.write("lines.glb", lines.glb()));
+    EXPECT_EQ(l.where(), "/meshes/0/primitives/0/mode");
+    EXPECT_NE(std::string(l.what()).find("TRIANGLES"), std::string::npos);
+
+    GltfBuilder big = quad();
+    big.bin[big.doc["bufferViews"][2]["byteOffset"].get<size_t>() + 4] = 9;  // index 9 of 4 vertices
+    EXPECT_NE(std::string(load_error(dir.write("index.glb", big.glb())).what()).find("not below the vertex count 4"),
+              std::string::npos);
+}
+
+TEST(GltfMesh, TexcoordsOnSomePrimitivesOnlyIsAnError) {
+    const ScratchDir dir("texcoords");
+    GltfBuilder b = quad();
+    json untextured = b.doc["meshes"][0]["primitives"][0];
+    untextured["attributes"].erase("TEXCOORD_0");
+    b.doc["meshes"][0]["primitives"].push_back(untextured);
+    const InputError e = load_error(dir.write("mixed.glb", b.glb()));
+    EXPECT_EQ(e.where(), "/meshes/0/primitives/1/attributes");
+    EXPECT_NE(std::string(e.what()).find("missing TEXCOORD_0"), std::string::npos) << e.what();
+}
+
+TEST(GltfMesh, AFileWithoutMeshesSaysSo) {
+    const ScratchDir dir("empty");
+    GltfBuilder b = quad();
+    b.doc.erase("meshes");
+    b.doc["nodes"] = json::array({json::object()});
+    const InputError e = load_error(dir.write("nomesh.glb", b.glb()));
+    EXPECT_EQ(e.where(), "/meshes");
+    EXPECT_NE(std::string(e.what()).find("no meshes"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kao
