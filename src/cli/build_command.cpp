@@ -70,13 +70,14 @@ struct ReferenceFigures {
 ReferenceFigures reference_distances(const std::string& mesh_path, const SplineSurface& s, const PatchNetwork& net,
                                      double face_width) {
     const TexturedMesh ref = load_gltf_mesh(mesh_path);
-    // A fine, view-independent tessellation: a camera far away on the axis, 0.25 px edges.
+    // A fine, view-independent tessellation: a camera far away on the axis that sees the face
+    // 2000 pixels wide, 2 pixel edges (a thousandth of the face width).
     DicingCamera cam;
     cam.world_to_camera = look_at_matrix(Vec3d(0, 0, 50 * face_width), Vec3d(0, 0, 0), 0).inverse();
     cam.focal_px = 50 * 2000;
     cam.width = cam.height = 2000;
     const RayDevice device;
-    const RayScene scene(device, dice(net, cam, DicingRate{0.5, 1.0, 256}), std::vector<uint32_t>(net.size(), 0));
+    const RayScene scene(device, dice(net, cam, DicingRate{2.0, 1.0, 256}), std::vector<uint32_t>(net.size(), 0));
     const std::vector<PointDistance> d = distances_along_normals(scene, ref.positions, ref.normals, float(0.25 * face_width));
     const FaceLayout& layout = face_layout();
     const double w0 = layout.node.at("tr").y, w1 = layout.node.at("me").y;

@@ -31,35 +31,51 @@ const Chart kChart[] = {
 
 constexpr double kMerge = 1e-3;  // breaks closer than this are one knot
 
-// Sorted unique breaks: the landmark values, a free break between each neighbouring pair, and
-// the coarse breaks (snapped to a landmark value when they nearly coincide).
-std::vector<double> fine_breaks(std::vector<double> values, std::vector<double>& coarse, double lo, double hi) {
+// Sorted unique breaks in [lo, hi]: the landmark values and a free break between each
+// neighbouring pair (wrapping round when periodic).
+std::vector<double> landmark_breaks(std::vector<double> values, double lo, double hi, bool periodic) {
     std::sort(values.begin(), values.end());
     values.erase(std::unique(values.begin(), values.end(), [](double a, double b) { return std::abs(a - b) < kMerge; }),
                  values.end());
     std::vector<double> out;
     for (size_t i = 0; i < values.size(); ++i) {
         out.push_back(values[i]);
-        const double next = i + 1 < values.size() ? values[i + 1] : hi + (values.front() - lo);
-        out.push_back(0.5 * (values[i] + next));
+        if (i + 1 < values.size()) out.push_back(0.5 * (values[i] + values[i + 1]));
+        else if (periodic) out.push_back(0.5 * (values[i] + values.front() + (hi - lo)));
     }
-    // Bring everything into [lo, hi).
-    for (double& v : out) v = v >= hi - kMerge ? v - (hi - lo) : v;
-    for (double& c : coarse) {
-        if (c <= lo || c >= hi) continue;  // the ends are fixed
-        auto nearest = std::min_element(out.begin(), out.end(),
-                                        [&](double a, double b) { return std::abs(a - c) < std::abs(b - c); });
-        if (nearest != out.end() && std::abs(*nearest - c) < 0.02) c = *nearest;
-        else out.push_back(c);
-    }
+    for (double& v : out) v = v >= hi - kMerge && periodic ? v - (hi - lo) : v;
+    out.push_back(lo);
+    out.push_back(hi);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end(), [](double a, double b) { return std::abs(a - b) < kMerge; }), out.end());
-    if (out.front() > lo + kMerge) out.insert(out.begin(), lo);
-    else out.front() = lo;
-    if (out.back() >= hi - kMerge) out.back() = hi;
-    else out.push_back(hi);
+    out.front() = lo;
+    out.back() = hi;
     return out;
 }
+
+// Puts `level`'s breaks into `fine`: a break within kMerge of a fine one takes its value (so the
+// level stays a subset of the fine grid), others are inserted.
+void merge_level(std::vector<double>& level, std::vector<double>& fine) {
+    for (double& c : level) {
+        auto nearest = std::min_element(fine.begin(), fine.end(), [&](double a, double b) { return std::abs(a - c) < std::abs(b - c); });
+        if (std::abs(*nearest - c) < kMerge) c = *nearest;
+        else fine.insert(std::upper_bound(fine.begin(), fine.end(), c), c);
+    }
+}
+
+std::vector<double> halved(const std::vector<double>& b) {
+    std::vector<double> out;
+    for (size_t i = 0; i + 1 < b.size(); ++i) {
+        out.push_back(b[i]);
+        out.push_back(0.5 * (b[i] + b[i + 1]));
+    }
+    out.push_back(b.back());
+    return out;
+}
+
+}  // namespace
+
+namespace {
 
 FaceLayout make_layout() {
     FaceLayout l;
@@ -81,10 +97,18 @@ FaceLayout make_layout() {
     for (int k = 0; k < 8; ++k) l.coarse_u.push_back(k / 8.0);
     l.coarse_u.push_back(1.0);
     l.coarse_w = {0.0, 0.12, 0.27, 0.40, 0.55, 0.695, 0.85, 1.0};
-    l.fine_u = fine_breaks(us, l.coarse_u, 0.0, 1.0);
-    std::vector<double> ws_all = ws;
-    ws_all.push_back(0.0);
-    l.fine_w = fine_breaks(ws_all, l.coarse_w, 0.0, 1.0);
+    l.fine_u = landmark_breaks(us, 0.0, 1.0, true);
+    l.fine_w = landmark_breaks(ws, 0.0, 1.0, false);
+    merge_level(l.coarse_u, l.fine_u);
+    merge_level(l.coarse_w, l.fine_w);
+    // Each level halves the one above; snapped into the fine grid before the next is made, so
+    // every level contains the one above it and is contained in the fine grid.
+    for (int k = 0; k < 2; ++k) {
+        l.level_u.push_back(halved(k == 0 ? l.coarse_u : l.level_u.back()));
+        l.level_w.push_back(halved(k == 0 ? l.coarse_w : l.level_w.back()));
+        merge_level(l.level_u.back(), l.fine_u);
+        merge_level(l.level_w.back(), l.fine_w);
+    }
     // Snap the landmark nodes to the knots they were merged into.
     for (auto& [name, uw] : l.node) {
         for (double k : l.fine_u) if (std::abs(k - uw.x) < kMerge) uw.x = k;

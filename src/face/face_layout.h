@@ -14,9 +14,13 @@ namespace kao {
 struct FaceLayout {
     std::map<std::string, Vec2d> node;   // landmark -> (u, w), each a knot of the fine grid
     std::vector<double> coarse_u, coarse_w;  // S3.1 breaks (periodic u: 0 .. 1)
+    // Between S3.1 and the exact S3.2 solve, two smoothing levels (each the previous one with
+    // every span halved) carry the feature points' pull smoothly and locally (multilevel B-spline
+    // approximation), so the exact solve on the fine grid is left with small corrections.
+    std::vector<std::vector<double>> level_u, level_w;
     std::vector<double> fine_u, fine_w;      // S3.2 breaks: every landmark's u and w, a free knot
                                              // between neighbours (so supports never overlap),
-                                             // and every coarse break
+                                             // and every break of the levels above
 };
 
 // The layout (computed once; the same for every face).

@@ -16,6 +16,10 @@ namespace {
 // the two keys around it only), constant (or linearly continued) beyond the ends.
 class Profile {
 public:
+    // From the crown (a key at w = 0) to the next key the head is a dome, not a cone: that first
+    // piece follows a quarter ellipse, rising like sin (widths, depths) or like 1 - cos (heights).
+    enum class Crown { Linear, Sine, OneMinusCosine };
+    explicit Profile(Crown crown = Crown::Linear) : crown_(crown) {}
     void add(double w, double v) { keys_.push_back({w, v}); }
     bool empty() const { return keys_.empty(); }
     void finish() {
@@ -41,16 +45,21 @@ public:
             if (w <= keys_.front().first) return keys_.front().second;
             if (w >= keys_.back().first) return keys_.back().second;
         }
-        return v0 + (v1 - v0) * (w - w0) / (w1 - w0);
+        double f = (w - w0) / (w1 - w0);
+        if (k == 0 && w0 == 0.0 && f >= 0 && f <= 1 && crown_ != Crown::Linear)
+            f = crown_ == Crown::Sine ? std::sin(0.5 * kPi * f) : 1 - std::cos(0.5 * kPi * f);
+        return v0 + (v1 - v0) * f;
     }
 
 private:
+    Crown crown_;
     std::vector<std::pair<double, double>> keys_;
 };
 
 // S3.1's key curves of one face.
 struct HeadProfiles {
-    Profile x0, y_front, z_front, y_back, z_back, half_width;
+    Profile x0, y_front{Profile::Crown::OneMinusCosine}, z_front{Profile::Crown::Sine},
+        y_back{Profile::Crown::OneMinusCosine}, z_back{Profile::Crown::Sine}, half_width{Profile::Crown::Sine};
     double z_ears = 0;
     Vec3d vertex;
 
@@ -99,7 +108,7 @@ HeadProfiles make_profiles(const FaceBuildInput& in) {
     for (const FeaturePoint& p : in.points) {
         const auto l = find_landmark(p.name);
         const double t = face_angle(layout.node.at(p.name).x);
-        if (l->side == Side::Medial || !(p.known & kKnownX) || std::abs(std::sin(t)) < 0.4) continue;
+        if (l->side == Side::Medial || !(p.known & kKnownX) || std::abs(std::sin(t)) < 0.7) continue;
         const double w = layout.node.at(p.name).y;
         h.half_width.add(w, std::abs(p.position.x - h.x0.at(w)) / std::abs(std::sin(t)));
     }
@@ -141,6 +150,39 @@ NodeSupport node_support(const SplineSurface& s, const Vec2d& uw) {
             n.weight.push_back(wgt);
         }
     return n;
+}
+
+// One level of multilevel B-spline approximation: every feature point asks each control point of
+// its support for the share of its residual that the least change would give it; each control
+// point moves by the weighted mean of what it is asked. Local (a point reaches its support's
+// support) and smooth; it leaves small residuals for the exact solve.
+void approximate_points(SplineSurface& s, const FaceBuildInput& in) {
+    const FaceLayout& layout = face_layout();
+    std::map<std::pair<int, int>, std::pair<Vec3d, Vec3d>> pull;  // control -> (sum w^2 phi, sum w^2) per axis
+    for (const FeaturePoint& p : in.points) {
+        if (p.name == "v") continue;
+        const Vec2d uw = layout.node.at(p.name);
+        const NodeSupport sup = node_support(s, uw);
+        double norm2 = 0;
+        for (double w : sup.weight) norm2 += w * w;
+        if (norm2 <= 0) continue;
+        const Vec3d r = p.position - s.evaluate(uw.x, uw.y);
+        const Vec3d mask(p.known & kKnownX ? 1 : 0, p.known & kKnownY ? 1 : 0, p.known & kKnownZ ? 1 : 0);
+        for (size_t k = 0; k < sup.cp.size(); ++k) {
+            const double w = sup.weight[k], w2 = w * w;
+            auto it = pull.find(sup.cp[k]);
+            if (it == pull.end()) it = pull.emplace(sup.cp[k], std::make_pair(Vec3d(0.0), Vec3d(0.0))).first;
+            auto& acc = it->second;
+            acc.first += Vec3d(r.x * mask.x, r.y * mask.y, r.z * mask.z) * (w2 * w / norm2);
+            acc.second += mask * w2;
+        }
+    }
+    for (const auto& [cp, acc] : pull) {
+        Vec3d& c = s.control(cp.first, cp.second);
+        if (acc.second.x > 0) c.x += acc.first.x / acc.second.x;
+        if (acc.second.y > 0) c.y += acc.first.y / acc.second.y;
+        if (acc.second.z > 0) c.z += acc.first.z / acc.second.z;
+    }
 }
 
 // S3.2: the least change of the support's control points that puts the surface through the
@@ -185,7 +227,12 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     const FaceLayout& layout = face_layout();
     const HeadProfiles profiles = make_profiles(in);
     SplineSurface coarse = coarse_surface(profiles, in);
-    SplineSurface fine = coarse.refined(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    SplineSurface level = coarse;
+    for (size_t k = 0; k < layout.level_u.size(); ++k) {
+        level = level.refined(QuarticSpline(layout.level_u[k], true), QuarticSpline(layout.level_w[k], false));
+        approximate_points(level, in);
+    }
+    SplineSurface fine = level.refined(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
     solve_points(fine, in);
     FaceSurface f{coarse, fine, {}, 0};
     for (const FeaturePoint& p : in.points) {

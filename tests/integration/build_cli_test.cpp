@@ -1,0 +1,44 @@
+// `kao build` on the demo face (scenes/faces/lee, photographed from the CC BY 3.0 scan): the
+// report's contract fields, interpolation and continuity, and the distance to the scan held at the
+// level reached (a regression test: the targets are 0.02 mean and 0.05 p95).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(BuildCli, DemoFaceReportAgainstTheScan) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_build_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string src = KAO_SOURCE_DIR;
+    const std::string scan = src + "/../shared/data/heads/lee-perry-smith/LeePerrySmith.glb";
+    ASSERT_TRUE(fs::exists(scan)) << "the shared head scan is part of the environment: " << scan;
+    const std::string cmd = std::string(KAO_BINARY) + " build " + src + "/scenes/faces/lee/face.json --reference-mesh " +
+                            scan + " --report " + (dir / "r.json").string() + " --patches-out " +
+                            (dir / "p.json").string() + " >" + (dir / "out.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    nlohmann::json r;
+    std::ifstream(dir / "r.json") >> r;
+    for (const char* key : {"face_width", "feature_points", "patches", "max_feature_residual", "c2_borders", "g1_borders",
+                            "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
+                            "build_seconds", "reference_mean_distance", "reference_p95_distance"})
+        EXPECT_TRUE(r.contains(key)) << key;
+    EXPECT_NEAR(r["face_width"].get<double>(), 2.80, 0.05);  // zy-zy of the scan, in its units
+    EXPECT_EQ(r["feature_points"].get<int>(), 50);
+    EXPECT_LE(r["max_feature_residual"].get<double>(), 1e-9);
+    EXPECT_LE(r["max_position_gap"].get<double>(), 1e-9);
+    EXPECT_LE(r["max_tangent_gap"].get<double>(), 1e-3);  // the crown pole's normals aside, C2
+    EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.07);
+    EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.25);
+    nlohmann::json p;
+    std::ifstream(dir / "p.json") >> p;
+    EXPECT_EQ(p["patches"].size(), r["patches"].get<size_t>());
+    EXPECT_EQ(p["patches"][0]["control_points"].size(), 25u);
+    fs::remove_all(dir);
+}
+
+}  // namespace
