@@ -73,6 +73,7 @@ PhotoReconstruction reconstruct_points(const FacePhotos& photos, const std::stri
     } else {
         sm.s = fm.s / r.a;  // one side pixel is 1/a front pixels
     }
+    r.mapping = PhotoMapping{fm.s, fm.cx, fm.cy, sm.s, sm.cz, sm.sign, r.a, r.b};
     // The mid-sagittal plane: the mean X of the medial points on the front photo.
     int medial = 0;
     for (const auto& [name, f] : photos.front.points) {

@@ -22,8 +22,21 @@ struct FeaturePoint {
     bool mirrored = false; // a coordinate was taken from the mirror partner (hidden side)
 };
 
+// World point -> photo pixel, the inverse of the reconstruction's maps: where a surface point's
+// colour is in each photo (S4.8's parallel projection back onto the surface).
+struct PhotoMapping {
+    double front_scale = 1, front_cx = 0, front_cy = 0;  // x_px = cx + X / s, y_px = cy - Y / s
+    double side_scale = 1, side_cz = 0, side_sign = 1;   // z_px = cz + sign * Z / s_side
+    double a = 1, b = 0;                                 // side y_px = a * front y_px + b
+    Vec2d front_pixel(const Vec3d& p) const { return Vec2d(front_cx + p.x / front_scale, front_cy - p.y / front_scale); }
+    Vec2d side_pixel(const Vec3d& p) const {
+        return Vec2d(side_cz + side_sign * p.z / side_scale, a * (front_cy - p.y / front_scale) + b);
+    }
+};
+
 struct PhotoReconstruction {
     double a = 1, b = 0;  // side y' = a * front y + b
+    PhotoMapping mapping;
     std::vector<FeaturePoint> points;  // in landmark-table order
     std::vector<std::string> warnings;
     double midline_x = 0;

@@ -1,12 +1,21 @@
-// Shader binding: every surface is Lambert with its albedo, for now (face shaders: issue 5).
+// Shader binding: surfaces are Lambert with their albedo; faces are their photos projected back
+// [S4.8] (skin, eye and teeth shaders: issue 5).
 #include "io/shader_binding.h"
+#include "io/image_input.h"
 #include "shaders/lambert.h"
+#include "shaders/photo_projection.h"
 
 namespace kao {
 
 BoundShaders bind_shaders(const Shot& shot) {
     BoundShaders b;
     for (const Surface& s : shot.surfaces) b.owned.push_back(std::make_unique<LambertShader>(to_float(s.material.albedo)));
+    for (const FaceInstance& f : shot.faces) {
+        const FacePhotos& ph = f.description.photos;
+        auto front = std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space));
+        auto side = std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space));
+        b.owned.push_back(std::make_unique<PhotoProjectionShader>(front, side, f.reconstruction.mapping, f.transform.inverse()));
+    }
     return b;
 }
 

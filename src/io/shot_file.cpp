@@ -1,6 +1,8 @@
 // Shot file reading: the shot format's sections (format, fps, frames, output, render, surfaces,
 // camera, lights), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
+#include "io/face_file.h"
+#include <filesystem>
 #include "base/error.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
@@ -307,12 +309,35 @@ Sky read_sky(const JsonField& f) {
     return sky;
 }
 
+// Faces placed in the shot: a face file (relative to the shot file), read and reconstructed
+// [S4.3] here so that every problem is found before rendering starts.
+std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot_path) {
+    const std::string expectation = "an array of faces {id, face, transform}";
+    f.expect_array(expectation);
+    std::vector<FaceInstance> faces;
+    for (size_t i = 0; i < f.value().size(); ++i) {
+        const JsonField e = f.at(i);
+        e.expect_object({"id", "face", "transform"}, "a face {id, face, transform}");
+        FaceInstance fi;
+        fi.id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
+        const std::string rel = e.required("face", "the face file (face.json)").string("a face file path");
+        const std::filesystem::path p = std::filesystem::path(rel).is_absolute()
+                                            ? std::filesystem::path(rel)
+                                            : std::filesystem::path(shot_path).parent_path() / rel;
+        fi.description = load_face_file(p.string());
+        fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
+        if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
+        faces.push_back(std::move(fi));
+    }
+    return faces;
+}
+
 Shot read_shot(const JsonField& root, const std::string& path) {
     const std::string top_level = "a JSON object at the top level";
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
-        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "camera", "light", "sky"},
+        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky"},
         top_level);
     Shot shot;
     shot.path = path;
@@ -321,7 +346,10 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     read_frames(root.required("frames", "[start, end]"), shot);
     shot.output = read_output(root, path);
     if (root.has("render")) shot.settings = read_render(root.at("render"));
-    shot.surfaces = read_surfaces(root.required("surfaces", "an array of at least one surface"));
+    if (root.has("faces")) shot.faces = read_faces(root.at("faces"), path);
+    if (!root.has("surfaces") && shot.faces.empty())
+        root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces)");
+    if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
     shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
     if (root.has("light")) shot.light = read_light(root.at("light"));
     if (root.has("sky")) shot.sky = read_sky(root.at("sky"));

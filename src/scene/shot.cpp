@@ -1,5 +1,6 @@
 // Shot evaluation: surfaces into the world, the camera at a frame time.
 #include "scene/shot.h"
+#include "face/face_surface.h"
 
 namespace kao {
 
@@ -10,6 +11,14 @@ WorldSurfaces build_world_surfaces(const Shot& shot) {
         for (const BiquarticPatch& p : shot.surfaces[s].patches) {
             patches.push_back(p.transformed(shot.surfaces[s].transform));
             owner->push_back(uint32_t(s));
+        }
+    }
+    for (size_t f = 0; f < shot.faces.size(); ++f) {
+        const FaceInstance& face = shot.faces[f];
+        const FaceSurface built = build_face_surface(FaceBuildInput{face.reconstruction.points, {}});
+        for (const BiquarticPatch& p : built.fine.patches()) {
+            patches.push_back(p.transformed(face.transform));
+            owner->push_back(uint32_t(shot.surfaces.size() + f));
         }
     }
     return {std::make_shared<PatchNetwork>(std::move(patches)), owner};

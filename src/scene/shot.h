@@ -2,6 +2,8 @@
 // placed in the world, the camera path, lights and render settings. io/ fills it from JSON.
 #pragma once
 #include "scene/camera_path.h"
+#include "face/face_description.h"
+#include "face/photo_reconstruction.h"
 #include "scene/frame_rate.h"
 #include "surface/patch_network.h"
 #include <memory>
@@ -26,6 +28,15 @@ struct Surface {
     std::vector<BiquarticPatch> patches;
     Mat4d transform;  // object to world
     SurfaceMaterial material;
+};
+
+// A face placed in the shot: its face file's photos and points, reconstructed [S4.3]; the surface
+// is built from them for every frame [S3].
+struct FaceInstance {
+    std::string id;
+    FaceDescription description;
+    PhotoReconstruction reconstruction;
+    Mat4d transform;  // face to world
 };
 
 struct DistantLight {
@@ -54,6 +65,7 @@ struct Shot {
     FrameRate rate;
     int frame_start = 1, frame_end = 1;
     std::vector<Surface> surfaces;
+    std::vector<FaceInstance> faces;  // shading slots after the surfaces: slot surfaces.size() + k
     CameraPath camera;
     DistantLight light;
     Sky sky;
@@ -61,8 +73,8 @@ struct Shot {
     std::string output;  // frame pattern, relative paths already resolved against the shot file
 };
 
-// What the renderer needs for one frame: the world-space patch network (with which surface each
-// patch came from) and the camera at that time.
+// What the renderer needs for one frame: the world-space patch network (with the shading slot of
+// each patch: a surface, or after them a face) and the camera at that time.
 struct FrameState {
     double frame = 0;
     std::shared_ptr<const PatchNetwork> network;

@@ -82,6 +82,27 @@ TEST(PhotoReconstruction, CalibratedPhotosGiveWorldCoordinates) {
     }
 }
 
+TEST(PhotoReconstruction, TheMappingSendsPointsBackToTheirPixels) {
+    for (bool calibrated : {false, true}) {
+        Synthetic s = make_synthetic(ShownSide::Left);
+        if (calibrated) {
+            s.photos.front.calibration = PhotoCalibration{1.0 / 40, Vec2d(300, 400)};
+            s.photos.side.calibration = PhotoCalibration{1.0 / 31, Vec2d(267, 400 * 31 / 40.0 - 23)};
+        }
+        const PhotoReconstruction r = reconstruct_points(s.photos, "face.json");
+        for (const FeaturePoint& p : r.points) {
+            if (p.known != kKnownAll) continue;
+            const auto f = s.photos.front.points.find(p.name), sd = s.photos.side.points.find(p.name);
+            if (f != s.photos.front.points.end()) {
+                EXPECT_LT((r.mapping.front_pixel(p.position) - f->second).length(), 1e-9) << p.name;
+            }
+            if (sd != s.photos.side.points.end()) {
+                EXPECT_LT((r.mapping.side_pixel(p.position) - sd->second).length(), 1e-9) << p.name;
+            }
+        }
+    }
+}
+
 TEST(PhotoReconstruction, AMisclickedPointIsAWarningNamingIt) {
     Synthetic s = make_synthetic(ShownSide::Right);
     s.photos.side.points["ch_r"].y += 12;  // 12 side pixels off

@@ -1,0 +1,34 @@
+// Photo projection: front weight cos^2 of the normal's angle to the front axis (front half only),
+// side weight the square of its sideways part.
+#include "shaders/photo_projection.h"
+
+namespace kao {
+
+PhotoProjectionShader::PhotoProjectionShader(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side,
+                                             PhotoMapping mapping, const Mat4d& world_to_face)
+    : front_(std::move(front)), side_(std::move(side)), mapping_(mapping), world_to_face_(world_to_face) {}
+
+Vec3f PhotoProjectionShader::albedo(const ShadingPoint& sp) const {
+    const Vec3d p = transform_point(world_to_face_, Vec3d(sp.p));
+    Vec3d n = transform_direction(world_to_face_, Vec3d(sp.n));
+    n = n.length() > 0 ? n.normalized() : Vec3d(0, 0, 1);
+    const double wf = n.z > 0 ? n.z * n.z : 0.0, ws = n.x * n.x + (n.z < 0 ? n.z * n.z : 0.0);
+    const double sum = wf + ws;
+    if (sum <= 0) return side_->bilinear(mapping_.side_pixel(p).x, mapping_.side_pixel(p).y);
+    Vec3f c(0.0f);
+    if (wf > 0) {
+        const Vec2d f = mapping_.front_pixel(p);
+        c += front_->bilinear(f.x, f.y) * float(wf / sum);
+    }
+    if (ws > 0) {
+        const Vec2d s = mapping_.side_pixel(p);
+        c += side_->bilinear(s.x, s.y) * float(ws / sum);
+    }
+    return c;
+}
+
+Vec3f PhotoProjectionShader::evaluate(const ShadingPoint& sp, const Vec3f&, const Vec3f&) const {
+    return albedo(sp) * float(1.0 / kPi);
+}
+
+}  // namespace kao
