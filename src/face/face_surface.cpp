@@ -234,7 +234,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     }
     SplineSurface fine = level.refined(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
     solve_points(fine, in);
-    FaceSurface f{coarse, fine, {}, 0};
+    FaceSurface f{coarse, fine, {}, 0, {}};
     for (const FeaturePoint& p : in.points) {
         const Vec2d uw = layout.node.at(p.name);
         FeatureFit fit{p.name, p.position, fine.evaluate(uw.x, uw.y), p.known, 0};
@@ -245,6 +245,10 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     }
     const FeatureFit *zl = f.fit("zy_l"), *zr = f.fit("zy_r");
     if (zl && zr) f.face_width = (zl->on_surface - zr->on_surface).length();
+    for (int k = 0; k < 2; ++k) {
+        const std::string side = k == 0 ? "l" : "r";
+        f.eyes[k] = place_eyeball(f.fine, side, f.fit("en_" + side)->on_surface, f.fit("ex_" + side)->on_surface);
+    }
     return f;
 }
 

@@ -6,6 +6,7 @@
 // least change that puts the surface through it on the axes its photos give. Each step reads only
 // nearby data, so moving one point leaves distant patches bit-for-bit unchanged.
 #pragma once
+#include "face/eyes.h"
 #include "face/photo_reconstruction.h"
 #include "surface/spline_surface.h"
 #include <map>
@@ -32,6 +33,7 @@ struct FaceSurface {
     SplineSurface coarse, fine;
     std::vector<FeatureFit> fits;
     double face_width = 0;  // zy_l - zy_r on the surface (bizygomatic breadth)
+    Eyeball eyes[2];        // [S4.5] the subject's left, then right eye
     const FeatureFit* fit(const std::string& name) const;
 };
 

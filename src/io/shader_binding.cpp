@@ -2,6 +2,7 @@
 // [S4.8] (skin, eye and teeth shaders: issue 5).
 #include "io/shader_binding.h"
 #include "io/image_input.h"
+#include "shaders/eye.h"
 #include "shaders/lambert.h"
 #include "shaders/photo_projection.h"
 
@@ -16,6 +17,7 @@ BoundShaders bind_shaders(const Shot& shot) {
         auto side = std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space));
         b.owned.push_back(std::make_unique<PhotoProjectionShader>(front, side, f.reconstruction.mapping, f.transform.inverse()));
     }
+    for (size_t k = 0; k < 2 * shot.faces.size(); ++k) b.owned.push_back(std::make_unique<EyeShader>());
     return b;
 }
 

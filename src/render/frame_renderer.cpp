@@ -32,7 +32,10 @@ FrameResult FrameRenderer::render(int frame) const {
     r.seconds.tessellate = since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const RayScene scene(device_, std::move(mesh), *state.patch_surface);
+    std::vector<RaySphere> spheres;
+    for (const WorldSphere& s : state.spheres)
+        spheres.push_back({to_float(s.center), float(s.radius), to_float(s.forward), s.slot});
+    const RayScene scene(device_, std::move(mesh), *state.patch_surface, std::move(spheres));
     r.seconds.bvh = since(t0);
 
     t0 = std::chrono::steady_clock::now();

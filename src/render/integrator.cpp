@@ -3,6 +3,7 @@
 #include "render/sampler.h"
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
+#include <algorithm>
 #include <cmath>
 
 namespace kao {
@@ -44,7 +45,25 @@ bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar) {
 }
 
 // The shading context of a hit, normals turned toward the viewer.
+// A sphere hit: its normal, and in uw its own coordinates: the angle from its gaze axis (radians)
+// and the azimuth around it.
+ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
+    const RaySphere& s = scene.spheres()[rh.hit.primID];
+    ShadingPoint sp;
+    const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    sp.p = o + d * rh.ray.tfar;
+    sp.n = sp.ng = (sp.p - s.center).normalized();
+    const float c = std::clamp(sp.n.dot(s.forward), -1.0f, 1.0f);
+    const Vec3f side = (s.forward.cross(Vec3f(0, 1, 0))).normalized();
+    sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
+    sp.patch = UINT32_MAX;
+    sp.surface = s.slot;
+    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
+    return sp;
+}
+
 ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
+    if (rh.hit.geomID == RayScene::kSphereGeometry) return sphere_point(scene, rh);
     const TriangleMesh& m = scene.mesh();
     float b1, b2;
     const uint32_t t = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);

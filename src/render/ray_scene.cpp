@@ -16,8 +16,9 @@ namespace {
 constexpr uint32_t kPairBit = 0x80000000u;
 }  // namespace
 
-RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface)
-    : mesh_(std::move(mesh)), patch_surface_(std::move(patch_surface)) {
+RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface,
+                   std::vector<RaySphere> spheres)
+    : mesh_(std::move(mesh)), patch_surface_(std::move(patch_surface)), spheres_(std::move(spheres)) {
     const size_t n_tri = mesh_.triangle_count();
     prim_triangle_.reserve(n_tri);
     for (size_t t = 0; t < n_tri; ++t) {
@@ -49,8 +50,21 @@ RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint3
         }
     }
     rtcCommitGeometry(g);
-    rtcAttachGeometry(scene_, g);
+    rtcAttachGeometryByID(scene_, g, kMeshGeometry);
     rtcReleaseGeometry(g);
+    // The spheres always get their geometry (possibly empty) so the IDs stay fixed.
+    RTCGeometry sg = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* sv = static_cast<float*>(rtcSetNewGeometryBuffer(sg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                           4 * sizeof(float), spheres_.size()));
+    for (size_t k = 0; k < spheres_.size(); ++k) {
+        sv[4 * k] = spheres_[k].center.x;
+        sv[4 * k + 1] = spheres_[k].center.y;
+        sv[4 * k + 2] = spheres_[k].center.z;
+        sv[4 * k + 3] = spheres_[k].radius;
+    }
+    rtcCommitGeometry(sg);
+    rtcAttachGeometryByID(scene_, sg, kSphereGeometry);
+    rtcReleaseGeometry(sg);
     rtcCommitScene(scene_);
     const RTCError err = rtcGetDeviceError(device.get());
     if (err != RTC_ERROR_NONE)

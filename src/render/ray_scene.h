@@ -22,10 +22,21 @@ private:
     RTCDevice device_;
 };
 
+// A sphere primitive (an eyeball): Embree's RTC_GEOMETRY_TYPE_SPHERE_POINT returns no u, v, so the
+// sphere's own coordinates come from the hit point and its gaze axis.
+struct RaySphere {
+    Vec3f center;
+    float radius = 0;
+    Vec3f forward{0, 0, 1};
+    uint32_t slot = 0;
+};
+
 class RayScene {
 public:
-    // Takes the mesh; `triangle_surface` maps patch index to surface index.
-    RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface);
+    static constexpr unsigned kMeshGeometry = 0, kSphereGeometry = 1;
+    // Takes the mesh; `patch_surface` maps patch index to shading slot.
+    RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface,
+             std::vector<RaySphere> spheres = {});
     ~RayScene();
     RayScene(const RayScene&) = delete;
     RayScene& operator=(const RayScene&) = delete;
@@ -35,12 +46,14 @@ public:
     // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
     uint32_t triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const;
     size_t primitive_count() const { return prim_triangle_.size(); }
+    const std::vector<RaySphere>& spheres() const { return spheres_; }
     uint32_t surface_of_patch(uint32_t patch) const { return patch_surface_[patch]; }
 
 private:
     TriangleMesh mesh_;
     std::vector<uint32_t> patch_surface_;
     std::vector<uint32_t> prim_triangle_;  // first triangle of each Embree quad; high bit: a pair
+    std::vector<RaySphere> spheres_;
     RTCScene scene_ = nullptr;
 };
 

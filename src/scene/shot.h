@@ -73,12 +73,22 @@ struct Shot {
     std::string output;  // frame pattern, relative paths already resolved against the shot file
 };
 
+// An eyeball in the world: a sphere with its gaze axis and shading slot (after the faces: slot
+// surfaces.size() + faces.size() + 2 * face + eye).
+struct WorldSphere {
+    Vec3d center;
+    double radius = 0;
+    Vec3d forward;
+    uint32_t slot = 0;
+};
+
 // What the renderer needs for one frame: the world-space patch network (with the shading slot of
 // each patch: a surface, or after them a face) and the camera at that time.
 struct FrameState {
     double frame = 0;
     std::shared_ptr<const PatchNetwork> network;
     std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+    std::vector<WorldSphere> spheres;
     CameraState camera;
 };
 
@@ -86,6 +96,7 @@ struct FrameState {
 struct WorldSurfaces {
     std::shared_ptr<const PatchNetwork> network;
     std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+    std::vector<WorldSphere> spheres;
 };
 WorldSurfaces build_world_surfaces(const Shot& shot);
 

@@ -133,3 +133,26 @@ TEST(FaceSurface, AFixingPointIsNotMovedByItsNeighbours) {
 
 }  // namespace
 }  // namespace kao
+
+namespace kao {
+namespace {
+
+TEST(Eyes, PlacedFromTheCornersBehindTheSkinWithNoInterference) {
+    const FaceSurface f = build(photos_of(synthetic_landmarks()));
+    for (const Eyeball& e : f.eyes) {
+        const Vec3d en = f.fit("en_" + e.side)->on_surface, ex = f.fit("ex_" + e.side)->on_surface;
+        EXPECT_NEAR(e.radius, 0.42 * (ex - en).length(), 1e-12);
+        EXPECT_LT(e.center.z, 0.5 * (en.z + ex.z));  // behind the corners
+        EXPECT_EQ(e.interference_samples, 0);
+        EXPECT_EQ(eye_interference(f.fine, e, 0.0), 0);
+        // Left eye on the subject's left (+X).
+        EXPECT_EQ(e.center.x > 0, e.side == "l");
+    }
+    // An eyeball pushed forward into the skin is interference.
+    Eyeball forward = f.eyes[0];
+    forward.center.z += 2 * forward.radius;
+    EXPECT_GT(eye_interference(f.fine, forward, 0.0), 0);
+}
+
+}  // namespace
+}  // namespace kao

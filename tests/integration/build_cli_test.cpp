@@ -15,8 +15,7 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     const fs::path dir = fs::temp_directory_path() / ("kao_build_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string src = KAO_SOURCE_DIR;
-    const std::string scan = src + "/../shared/data/heads/lee-perry-smith/LeePerrySmith.glb";
-    ASSERT_TRUE(fs::exists(scan)) << "the shared head scan is part of the environment: " << scan;
+    const std::string scan = src + "/scenes/faces/lee/scan/LeePerrySmith.glb";  // CC BY 3.0, see its folder
     const std::string cmd = std::string(KAO_BINARY) + " build " + src + "/scenes/faces/lee/face.json --reference-mesh " +
                             scan + " --report " + (dir / "r.json").string() + " --patches-out " +
                             (dir / "p.json").string() + " >" + (dir / "out.txt").string() + " 2>&1";

@@ -60,3 +60,26 @@ TEST(RayScene, HitsMapBackToTheirTriangles) {
 
 }  // namespace
 }  // namespace kao
+
+namespace kao {
+namespace {
+
+TEST(RayScene, SpheresAreHitWithTheirOwnCoordinates) {
+    RayDevice device;
+    TriangleMesh empty;
+    const RayScene scene(device, empty, {}, {RaySphere{Vec3f(0, 0, -5), 1.0f, Vec3f(0, 0, 1), 7}});
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray.dir_z = -1;
+    rh.ray.tfar = INFINITY;
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene.get(), &ctx, &rh);
+    ASSERT_EQ(rh.hit.geomID, RayScene::kSphereGeometry);
+    EXPECT_NEAR(rh.ray.tfar, 4.0f, 1e-5f);
+    EXPECT_EQ(scene.spheres()[rh.hit.primID].slot, 7u);
+}
+
+}  // namespace
+}  // namespace kao

@@ -1,0 +1,51 @@
+// Eyes: placement from the canthi, interference sampling over the eye's neighbourhood of the
+// surface, and stepping the eyeball back along the face's axis until the skin is clear.
+#include "face/eyes.h"
+#include "face/face_layout.h"
+#include <cmath>
+
+namespace kao {
+
+namespace {
+
+// The parameter box around one eye where skin can meet the eyeball: from the brow to below the
+// orbit, from the nose's side to beyond the outer corner.
+struct EyeRegion {
+    double u0, u1, w0, w1;
+};
+
+EyeRegion eye_region(const std::string& side) {
+    const FaceLayout& l = face_layout();
+    const double a = l.node.at("en_" + side).x, b = l.node.at("ex_" + side).x;
+    const double lo = std::min(a, b), hi = std::max(a, b), pad = 0.6 * (hi - lo);
+    return {lo - pad, hi + pad, l.node.at("sci_" + side).y, l.node.at("or_" + side).y + 0.03};
+}
+
+}  // namespace
+
+int eye_interference(const SplineSurface& s, const Eyeball& eye, double clearance) {
+    const EyeRegion r = eye_region(eye.side);
+    constexpr int kSteps = 48;
+    int inside = 0;
+    for (int j = 0; j <= kSteps; ++j)
+        for (int i = 0; i <= kSteps; ++i) {
+            const Vec3d p = s.evaluate(r.u0 + (r.u1 - r.u0) * i / kSteps, r.w0 + (r.w1 - r.w0) * j / kSteps);
+            inside += (p - eye.center).length() < eye.radius + clearance;
+        }
+    return inside;
+}
+
+Eyeball place_eyeball(const SplineSurface& s, const std::string& side, const Vec3d& en, const Vec3d& ex,
+                      const EyeParameters& params) {
+    Eyeball e;
+    e.side = side;
+    e.radius = params.radius_per_eye_width * (ex - en).length();
+    e.center = (en + ex) * 0.5 - e.forward * (params.depth_per_radius * e.radius);
+    const double clearance = params.clearance_per_radius * e.radius;
+    // Step back until no skin sample is inside (at most two radii).
+    for (int step = 0; step < 40 && (e.interference_samples = eye_interference(s, e, clearance)) > 0; ++step)
+        e.center -= e.forward * (0.05 * e.radius);
+    return e;
+}
+
+}  // namespace kao
