@@ -6,6 +6,7 @@
 #include "face/photo_reconstruction.h"
 #include "face/face_surface.h"
 #include "io/face_file.h"
+#include "io/face_inspection.h"
 #include "io/gltf_mesh.h"
 #include "face/face_layout.h"
 #include "render/surface_distance.h"
@@ -159,6 +160,11 @@ int build_command(const BuildRequest& r) {
               << " patches, face width " << surface.face_width << ", max residual " << max_residual
               << " of the face width, built in " << build_seconds << " s" << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
+    if (!r.inspect_dir.empty()) {
+        const FaceInstance instance{face.name, face, rec, Mat4d()};
+        write_face_inspection(r.inspect_dir, instance, surface);
+        std::cout << "inspection images in " << r.inspect_dir << std::endl;
+    }
     if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net));
     return 0;
 }

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <sys/wait.h>
 
 namespace {
 
@@ -37,6 +39,40 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     std::ifstream(dir / "p.json") >> p;
     EXPECT_EQ(p["patches"].size(), r["patches"].get<size_t>());
     EXPECT_EQ(p["patches"][0]["control_points"].size(), 25u);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_inspect_" + std::to_string(::getpid()));
+    const std::string cmd = std::string(KAO_BINARY) + " build " + KAO_SOURCE_DIR + "/scenes/faces/lee/face.json --inspect " +
+                            dir.string() + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    for (const char* f : {"front_points.png", "side_points.png", "model_front.png", "model_side.png",
+                          "model_three_quarter.png", "model_top.png"})
+        EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0, 1000u) << f;
+    fs::remove_all(dir);
+}
+
+TEST(BuildCli, BadFaceFileIsExitTwoNamingThePoint) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_badface_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    nlohmann::json face;
+    std::ifstream(std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/face.json") >> face;
+    for (const char* p : {"front", "side"})
+        face["photos"][p]["image"] = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/" + p + ".png";
+    face["photos"]["front"]["points"].erase("ch_l");
+    std::ofstream(dir / "face.json") << face.dump();
+    const std::string cmd = std::string(KAO_BINARY) + " build " + (dir / "face.json").string() + " 2>" +
+                            (dir / "err.txt").string() + " >/dev/null";
+    const int status = std::system(cmd.c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    std::stringstream err;
+    err << std::ifstream(dir / "err.txt").rdbuf();
+    EXPECT_NE(err.str().find("missing landmark \"ch_l\""), std::string::npos) << err.str();
     fs::remove_all(dir);
 }
 

@@ -1,0 +1,14 @@
+// PNG output for inspection images and previews: an sRGB 8-bit file from scene-linear pixels
+// (the sRGB curve; OCIO display views come with the colour issue).
+#pragma once
+#include "render/film.h"
+#include "render/image.h"
+#include <string>
+
+namespace kao {
+
+// A film composited over a flat background (scene-linear RGB).
+void write_png(const std::string& path, const Film& film, const Vec3f& background);
+void write_png(const std::string& path, const Image& image);
+
+}  // namespace kao
