@@ -2,7 +2,9 @@
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
 // and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
 #include "batch/atomic_output.h"
+#include "face/face_surface.h"
 #include "io/exr_writer.h"
+#include "io/face_file.h"
 #include "io/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -23,7 +26,38 @@ int main(int argc, char** argv) {
     app.add_option("--width", width);
     app.add_option("--height", height);
     app.add_option("--out", out, "Where the frame is written");
+    std::string face_path;
+    int rebuilds = 50;
+    app.add_option("--face", face_path, "Instead: time kao build's stages on this face file and repeated rebuilds");
+    app.add_option("--rebuilds", rebuilds, "Rebuilds to time with --face");
     CLI11_PARSE(app, argc, argv);
+    if (!face_path.empty()) {
+        // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
+        using clock = std::chrono::steady_clock;
+        const auto t0 = clock::now();
+        const kao::FaceDescription face = kao::load_face_file(face_path);
+        const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
+        const auto t1 = clock::now();
+        kao::FaceSurface s = kao::build_face_surface(kao::FaceBuildInput{rec.points, {}});
+        const auto t2 = clock::now();
+        std::vector<double> times;
+        for (int k = 0; k < rebuilds; ++k) {
+            kao::FaceBuildInput in{rec.points, {}};
+            in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
+            const auto a = clock::now();
+            s = kao::build_face_surface(in);
+            times.push_back(std::chrono::duration<double>(clock::now() - a).count());
+        }
+        std::sort(times.begin(), times.end());
+        nlohmann::json j = {{"face", face_path},
+                            {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                            {"first_build_seconds", std::chrono::duration<double>(t2 - t1).count()},
+                            {"rebuild_seconds_median", times[times.size() / 2]},
+                            {"rebuild_seconds_max", times.back()},
+                            {"patches", s.fine.u().spans() * s.fine.w().spans()}};
+        std::cout << j.dump() << std::endl;
+        return 0;
+    }
     try {
         auto t0 = std::chrono::steady_clock::now();
         kao::Shot shot = kao::load_shot(shot_path);

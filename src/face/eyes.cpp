@@ -3,6 +3,7 @@
 #include "face/eyes.h"
 #include "face/face_layout.h"
 #include <cmath>
+#include <vector>
 
 namespace kao {
 
@@ -21,18 +22,28 @@ EyeRegion eye_region(const std::string& side) {
     return {lo - pad, hi + pad, l.node.at("sci_" + side).y, l.node.at("or_" + side).y + 0.03};
 }
 
+// Skin samples over the eye's neighbourhood: a 49 x 49 grid in parameter space.
+std::vector<Vec3d> skin_samples(const SplineSurface& s, const std::string& side) {
+    const EyeRegion r = eye_region(side);
+    constexpr int kSteps = 48;
+    std::vector<Vec3d> out;
+    out.reserve((kSteps + 1) * (kSteps + 1));
+    for (int j = 0; j <= kSteps; ++j)
+        for (int i = 0; i <= kSteps; ++i)
+            out.push_back(s.evaluate(r.u0 + (r.u1 - r.u0) * i / kSteps, r.w0 + (r.w1 - r.w0) * j / kSteps));
+    return out;
+}
+
+int count_inside(const std::vector<Vec3d>& samples, const Eyeball& eye, double clearance) {
+    int inside = 0;
+    for (const Vec3d& p : samples) inside += (p - eye.center).length() < eye.radius + clearance;
+    return inside;
+}
+
 }  // namespace
 
 int eye_interference(const SplineSurface& s, const Eyeball& eye, double clearance) {
-    const EyeRegion r = eye_region(eye.side);
-    constexpr int kSteps = 48;
-    int inside = 0;
-    for (int j = 0; j <= kSteps; ++j)
-        for (int i = 0; i <= kSteps; ++i) {
-            const Vec3d p = s.evaluate(r.u0 + (r.u1 - r.u0) * i / kSteps, r.w0 + (r.w1 - r.w0) * j / kSteps);
-            inside += (p - eye.center).length() < eye.radius + clearance;
-        }
-    return inside;
+    return count_inside(skin_samples(s, eye.side), eye, clearance);
 }
 
 Eyeball place_eyeball(const SplineSurface& s, const std::string& side, const Vec3d& en, const Vec3d& ex,
@@ -43,7 +54,8 @@ Eyeball place_eyeball(const SplineSurface& s, const std::string& side, const Vec
     e.center = (en + ex) * 0.5 - e.forward * (params.depth_per_radius * e.radius);
     const double clearance = params.clearance_per_radius * e.radius;
     // Step back until no skin sample is inside (at most two radii).
-    for (int step = 0; step < 40 && (e.interference_samples = eye_interference(s, e, clearance)) > 0; ++step)
+    const std::vector<Vec3d> samples = skin_samples(s, side);
+    for (int step = 0; step < 40 && (e.interference_samples = count_inside(samples, e, clearance)) > 0; ++step)
         e.center -= e.forward * (0.05 * e.radius);
     return e;
 }

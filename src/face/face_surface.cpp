@@ -215,6 +215,34 @@ void solve_points(SplineSurface& s, const FaceBuildInput& in) {
     }
 }
 
+// The layout's splines and refinement maps, from the coarse grid through the levels to the fine
+// grid: they depend on the knots only, so every build shares one copy.
+struct LevelChain {
+    std::vector<QuarticSpline> u, w;                         // coarse, levels..., fine
+    std::vector<std::vector<QuarticSpline::Row>> ru, rw;     // from entry k to entry k + 1
+};
+
+const LevelChain& level_chain() {
+    static const LevelChain chain = [] {
+        const FaceLayout& l = face_layout();
+        LevelChain c;
+        c.u.emplace_back(l.coarse_u, true);
+        c.w.emplace_back(l.coarse_w, false);
+        for (size_t k = 0; k < l.level_u.size(); ++k) {
+            c.u.emplace_back(l.level_u[k], true);
+            c.w.emplace_back(l.level_w[k], false);
+        }
+        c.u.emplace_back(l.fine_u, true);
+        c.w.emplace_back(l.fine_w, false);
+        for (size_t k = 0; k + 1 < c.u.size(); ++k) {
+            c.ru.push_back(c.u[k].refinement(c.u[k + 1]));
+            c.rw.push_back(c.w[k].refinement(c.w[k + 1]));
+        }
+        return c;
+    }();
+    return chain;
+}
+
 }  // namespace
 
 const FeatureFit* FaceSurface::fit(const std::string& name) const {
@@ -226,13 +254,14 @@ const FeatureFit* FaceSurface::fit(const std::string& name) const {
 FaceSurface build_face_surface(const FaceBuildInput& in) {
     const FaceLayout& layout = face_layout();
     const HeadProfiles profiles = make_profiles(in);
+    const LevelChain& chain = level_chain();
     SplineSurface coarse = coarse_surface(profiles, in);
     SplineSurface level = coarse;
-    for (size_t k = 0; k < layout.level_u.size(); ++k) {
-        level = level.refined(QuarticSpline(layout.level_u[k], true), QuarticSpline(layout.level_w[k], false));
-        approximate_points(level, in);
+    for (size_t k = 0; k + 1 < chain.u.size(); ++k) {
+        level = level.refined(chain.u[k + 1], chain.w[k + 1], chain.ru[k], chain.rw[k]);
+        if (k + 2 < chain.u.size()) approximate_points(level, in);  // the smoothing levels
     }
-    SplineSurface fine = level.refined(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    SplineSurface fine = std::move(level);
     solve_points(fine, in);
     FaceSurface f{coarse, fine, {}, 0, {}};
     for (const FeaturePoint& p : in.points) {

@@ -78,7 +78,12 @@ std::vector<BiquarticPatch> SplineSurface::patches() const {
 }
 
 SplineSurface SplineSurface::refined(const QuarticSpline& fu, const QuarticSpline& fw) const {
-    const auto ru = u_.refinement(fu), rw = w_.refinement(fw);
+    return refined(fu, fw, u_.refinement(fu), w_.refinement(fw));
+}
+
+SplineSurface SplineSurface::refined(const QuarticSpline& fu, const QuarticSpline& fw,
+                                     const std::vector<QuarticSpline::Row>& ru,
+                                     const std::vector<QuarticSpline::Row>& rw) const {
     SplineSurface f(fu, fw);
     // Along u first, then w; sums over the exact nonzeros only.
     std::vector<Vec3d> tmp(size_t(fu.control_count()) * size_t(nw()), Vec3d(0.0));

@@ -34,6 +34,10 @@ public:
     std::vector<BiquarticPatch> patches() const;
     // The same surface over finer knots (exact: knot insertion).
     SplineSurface refined(const QuarticSpline& fine_u, const QuarticSpline& fine_w) const;
+    // The same with the refinement maps already computed (u().refinement(fine_u), ...): they
+    // depend on the knots only, so a surface rebuilt every frame computes them once.
+    SplineSurface refined(const QuarticSpline& fine_u, const QuarticSpline& fine_w,
+                          const std::vector<QuarticSpline::Row>& rows_u, const std::vector<QuarticSpline::Row>& rows_w) const;
 
 private:
     QuarticSpline u_, w_;
