@@ -8,6 +8,7 @@
 // +X looking along -X (image right = -Z). Both photos share one scale s (units per pixel) and the
 // vertical mapping y_px = cy - Y / s, so S4.3's y' = a y + b has a = 1, b = 0 exactly.
 #include "base/error.h"
+#include "base/exit_codes.h"
 #include "face/landmarks.h"
 #include "io/gltf_mesh.h"
 #include "io/json_document.h"
@@ -392,14 +393,8 @@ int main(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
     }
-    try {
+    return kao::run_with_exit_codes("photograph", [&] {
         photograph(o);
         return 0;
-    } catch (const InputError& e) {
-        std::cerr << "photograph: " << e.what() << std::endl;
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "photograph: " << e.what() << std::endl;
-        return 1;
-    }
+    });
 }

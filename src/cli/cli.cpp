@@ -2,6 +2,7 @@
 #include "cli/cli.h"
 #include "cli/build_command.h"
 #include "base/error.h"
+#include "base/exit_codes.h"
 #include "batch/render_batch.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
@@ -118,18 +119,12 @@ int run_cli(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
     }
-    try {
+    return run_with_exit_codes("kao", [&] {
         if (render->parsed()) return render_command(render_req);
         if (check->parsed()) return check_command(check_req);
         if (build->parsed()) return build_command(build_req);
-    } catch (const InputError& e) {
-        std::cerr << "kao: " << e.what() << std::endl;
         return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "kao: " << e.what() << std::endl;
-        return 1;
-    }
-    return 2;
+    });
 }
 
 }  // namespace kao

@@ -3,6 +3,7 @@
 // their reprojection through the calibration, the photo's colour at each landmark, hidden and
 // unknown landmarks.
 #include <OpenImageIO/imageio.h>
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -22,39 +23,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Vec3 = std::array<double, 3>;
 
-struct ToolRun {
-    int code;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
+kao::test::ToolRun run_photograph(const std::string& args, const fs::path& dir) {
+    return kao::test::run_tool(KAO_PHOTOGRAPH_BINARY, args, dir);
 }
 
-ToolRun run_photograph(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string(KAO_PHOTOGRAPH_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-// A scratch folder for one test, removed again when the test ends.
-struct ScratchDir {
-    fs::path path;
-    explicit ScratchDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("kao_photo_" + name + "_" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~ScratchDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    fs::path operator/(const std::string& p) const { return path / p; }
-};
 
 // ---------------------------------------------------------------------------------------------
 // The scene: a cube [-1, 1]^3, rotated 45 degrees about Y, then moved by kShift. Its six faces map
@@ -227,21 +199,21 @@ void check_point(const json& photo, const Photo& img, const std::string& name, i
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[size_t(k)], want[size_t(k)], 1) << "channel " << k;
 }
 
-std::string common_args(const ScratchDir& dir) {
+std::string common_args(const kao::test::ScratchDir& dir) {
     return (dir / "cube.glb").string() + " --texture " + (dir / "tex.png").string() + " --landmarks " +
            (dir / "lm.json").string() + " --out " + (dir / "photos").string() + " --size 96";
 }
 
-void make_inputs(const ScratchDir& dir) {
+void make_inputs(const kao::test::ScratchDir& dir) {
     write_cube_glb(dir / "cube.glb");
     write_texture(dir / "tex.png");
     write_landmarks(dir / "lm.json", kMarks);
 }
 
 TEST(Photograph, FrontAndRightSidePhotosWithReprojectingPoints) {
-    const ScratchDir dir("right");
+    const kao::test::ScratchDir dir("right");
     make_inputs(dir);
-    const ToolRun r = run_photograph(common_args(dir), dir.path);
+    const kao::test::ToolRun r = run_photograph(common_args(dir), dir.path);
     ASSERT_EQ(r.code, 0) << r.err;
     const Photo front = read_photo(dir / "photos/front.png"), side = read_photo(dir / "photos/side.png");
     ASSERT_EQ(front.height, 96);
@@ -250,7 +222,7 @@ TEST(Photograph, FrontAndRightSidePhotosWithReprojectingPoints) {
     EXPECT_NEAR(side.width, 96 * std::sqrt(2.0), 1.0);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(front.at(0, 0)[size_t(k)], 127.5, 1);  // grey background
 
-    const json face = json::parse(slurp(dir / "photos/face.json"));
+    const json face = json::parse(kao::test::slurp(dir / "photos/face.json"));
     EXPECT_EQ(face["kao_face"], 1);
     EXPECT_EQ(face["name"], "cube");
     const json& f = face["photos"]["front"];
@@ -271,11 +243,11 @@ TEST(Photograph, FrontAndRightSidePhotosWithReprojectingPoints) {
 }
 
 TEST(Photograph, LeftSidePhotoMirrorsDepth) {
-    const ScratchDir dir("left");
+    const kao::test::ScratchDir dir("left");
     make_inputs(dir);
-    const ToolRun r = run_photograph(common_args(dir) + " --side left", dir.path);
+    const kao::test::ToolRun r = run_photograph(common_args(dir) + " --side left", dir.path);
     ASSERT_EQ(r.code, 0) << r.err;
-    const json face = json::parse(slurp(dir / "photos/face.json"));
+    const json face = json::parse(kao::test::slurp(dir / "photos/face.json"));
     const json& s = face["photos"]["side"];
     EXPECT_EQ(s["shows"], "left");
     const Photo side = read_photo(dir / "photos/side.png");
@@ -286,10 +258,10 @@ TEST(Photograph, LeftSidePhotoMirrorsDepth) {
 }
 
 TEST(Photograph, AnUnknownLandmarkIsBadInput) {
-    const ScratchDir dir("unknown");
+    const kao::test::ScratchDir dir("unknown");
     make_inputs(dir);
     std::ofstream(dir / "lm.json") << R"({"prn": [0, 0, 1], "prm": [0, 0, 1]})";
-    const ToolRun r = run_photograph(common_args(dir), dir.path);
+    const kao::test::ToolRun r = run_photograph(common_args(dir), dir.path);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("/prm: unknown landmark \"prm\""), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "photos/front.png"));

@@ -2,6 +2,7 @@
 // OpenImageIO (channels, header attributes, alpha where the object is, depth of a known point);
 // bad input gives exit code 2, one clear message and no output file.
 #include <OpenImageIO/imageio.h>
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <cstdlib>
@@ -13,39 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct KaoRun {
-    int code;
-    std::string out, err;
-};
-
-KaoRun run_kao(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string(KAO_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    auto slurp = [](const fs::path& p) {
-        std::ifstream f(p);
-        std::stringstream s;
-        s << f.rdbuf();
-        return s.str();
-    };
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+kao::test::ToolRun run_kao(const std::string& args, const fs::path& dir) {
+    return kao::test::run_tool(KAO_BINARY, args, dir);
 }
 
-// A scratch folder for one test, removed again when the test ends.
-struct ScratchDir {
-    fs::path path;
-    explicit ScratchDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("kao_it_" + name + "_" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~ScratchDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    fs::path operator/(const std::string& p) const { return path / p; }
-    operator const fs::path&() const { return path; }
-};
 
 // A 2 x 2 square at z = 0 facing +Z (one bicubic patch), a camera 4 units away on the axis.
 std::string square_shot(const std::string& output, const std::string& extra = "") {
@@ -63,9 +35,9 @@ std::string square_shot(const std::string& output, const std::string& extra = ""
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
-    const ScratchDir dir("render");
+    const kao::test::ScratchDir dir("render");
     write(dir / "shot.json", square_shot("frames/sq.####.exr"));
-    const KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 2-3", dir);
+    const kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 2-3", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("FRAME 2 DONE"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("FRAME 3 DONE"), std::string::npos);
@@ -110,11 +82,11 @@ TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
 }
 
 TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {
-    const ScratchDir dir("bad");
+    const kao::test::ScratchDir dir("bad");
     std::string text = square_shot("out.####.exr");
     text.replace(text.find("\"focal_mm\": 50"), 14, "\"focal_mm\": \"50mm\"");
     write(dir / "shot.json", text);
-    const KaoRun r = run_kao("render " + (dir / "shot.json").string(), dir);
+    const kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string(), dir);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("shot.json"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("/camera/keys/0/focal_mm"), std::string::npos) << r.err;
@@ -122,9 +94,9 @@ TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {
 }
 
 TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
-    const ScratchDir dir("range");
+    const kao::test::ScratchDir dir("range");
     write(dir / "shot.json", square_shot("out.####.exr"));
-    KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 5-1", dir);
+    kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 5-1", dir);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
     r = run_kao("render " + (dir / "shot.json").string() + " --out " + (dir / "single.exr").string(), dir);
@@ -136,18 +108,18 @@ TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
 }
 
 TEST(RenderCli, UnwritableOutputFailsTheFrameWithExitOne) {
-    const ScratchDir dir("unwritable");
+    const kao::test::ScratchDir dir("unwritable");
     write(dir / "blocker", "a file where a folder should be");
     write(dir / "shot.json", square_shot("blocker/out.####.exr"));
-    const KaoRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 1", dir);
+    const kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 1", dir);
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.out.find("FRAME 1 FAILED"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("blocker"), std::string::npos) << r.out;
 }
 
 TEST(RenderCli, VersionAndHelp) {
-    const ScratchDir dir("version");
-    KaoRun r = run_kao("--version", dir);
+    const kao::test::ScratchDir dir("version");
+    kao::test::ToolRun r = run_kao("--version", dir);
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.out.find("kao "), std::string::npos);
     r = run_kao("--help", dir);

@@ -1,0 +1,29 @@
+// Test support for the integration tests: a scratch folder removed when the test ends, and
+// running one of kao's programs with its output captured.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace kao::test {
+
+struct ScratchDir {
+    std::filesystem::path path;
+    explicit ScratchDir(const std::string& name);
+    ~ScratchDir();
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    std::filesystem::path operator/(const std::string& p) const { return path / p; }
+    operator const std::filesystem::path&() const { return path; }
+};
+
+struct ToolRun {
+    int code;  // the exit code, -1 if the program did not exit normally
+    std::string out, err;
+};
+
+// Runs `binary args` with stdout and stderr captured in files under `dir`.
+ToolRun run_tool(const std::string& binary, const std::string& args, const std::filesystem::path& dir);
+
+std::string slurp(const std::filesystem::path& p);
+
+}  // namespace kao::test
