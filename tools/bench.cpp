@@ -38,11 +38,11 @@ int main(int argc, char** argv) {
         const kao::FaceDescription face = kao::load_face_file(face_path);
         const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
         const auto t1 = clock::now();
-        kao::FaceSurface s = kao::build_face_surface(kao::FaceBuildInput{rec.points, {}});
+        kao::FaceSurface s = kao::build_face_surface(kao::FaceBuildInput(rec.points));
         const auto t2 = clock::now();
         std::vector<double> times;
         for (int k = 0; k < rebuilds; ++k) {
-            kao::FaceBuildInput in{rec.points, {}};
+            kao::FaceBuildInput in(rec.points);
             in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
             const auto a = clock::now();
             s = kao::build_face_surface(in);

@@ -7,6 +7,8 @@
 #include "face/face_surface.h"
 #include "io/face_file.h"
 #include "io/face_inspection.h"
+#include "io/image_input.h"
+#include "io/photo_silhouette.h"
 #include "io/gltf_mesh.h"
 #include "face/face_layout.h"
 #include "render/surface_distance.h"
@@ -109,13 +111,25 @@ void add_build_options(CLI::App& cmd, BuildRequest& r) {
     cmd.add_option("--patches-out", r.patches_out, "Write the built patch network (JSON) here");
     cmd.add_option("--reference-mesh", r.reference_mesh, "A mesh (glTF/GLB) to measure the surface against");
     cmd.add_option("--inspect", r.inspect_dir, "Write inspection images into this folder");
+    cmd.add_flag("--snap-outline", r.snap_outline,
+                 "Pull the surface's outline onto the photos' silhouettes (plain backgrounds) [S4.2]");
 }
 
 int build_command(const BuildRequest& r) {
     const auto t0 = std::chrono::steady_clock::now();
     const FaceDescription face = load_face_file(r.face_path);
     const PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
-    const FaceSurface surface = build_face_surface(FaceBuildInput{rec.points, {}});
+    FaceBuildInput input(rec.points);
+    PhotoSilhouette front_sil, side_sil;
+    if (r.snap_outline) {
+        front_sil = photo_silhouette(load_image(face.photos.front.image, face.photos.front.color_space));
+        side_sil = photo_silhouette(load_image(face.photos.side.image, face.photos.side.color_space));
+        input.front_silhouette = &front_sil;
+        input.side_silhouette = &side_sil;
+        input.mapping = rec.mapping;
+        input.shows = face.photos.shows;
+    }
+    const FaceSurface surface = build_face_surface(input);
     const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const PatchNetwork net(surface.fine.patches());

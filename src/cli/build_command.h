@@ -12,6 +12,7 @@ struct BuildRequest {
     std::string patches_out;
     std::string reference_mesh;
     std::string inspect_dir;
+    bool snap_outline = false;
 };
 
 void add_build_options(CLI::App& cmd, BuildRequest& r);

@@ -56,6 +56,10 @@ private:
     std::vector<std::pair<double, double>> keys_;
 };
 
+// One pass per level: each further pass would carry a point one support further, past the
+// locality that S3 promises (the chin never reaching the eyes).
+constexpr int kSmoothingPasses = 1;
+
 // S3.1's key curves of one face.
 struct HeadProfiles {
     Profile x0, y_front{Profile::Crown::OneMinusCosine}, z_front{Profile::Crown::Sine},
@@ -156,12 +160,14 @@ NodeSupport node_support(const SplineSurface& s, const Vec2d& uw) {
 // its support for the share of its residual that the least change would give it; each control
 // point moves by the weighted mean of what it is asked. Local (a point reaches its support's
 // support) and smooth; it leaves small residuals for the exact solve.
-void approximate_points(SplineSurface& s, const FaceBuildInput& in) {
+void approximate_points(SplineSurface& s, const FaceBuildInput& in, const std::vector<OutlinePoint>& outline) {
     const FaceLayout& layout = face_layout();
+    std::vector<OutlinePoint> targets = outline;
+    for (const FeaturePoint& p : in.points)
+        if (p.name != "v") targets.push_back({layout.node.at(p.name), p.position, p.known});
     std::map<std::pair<int, int>, std::pair<Vec3d, Vec3d>> pull;  // control -> (sum w^2 phi, sum w^2) per axis
-    for (const FeaturePoint& p : in.points) {
-        if (p.name == "v") continue;
-        const Vec2d uw = layout.node.at(p.name);
+    for (const OutlinePoint& p : targets) {
+        const Vec2d uw = p.uw;
         const NodeSupport sup = node_support(s, uw);
         double norm2 = 0;
         for (double w : sup.weight) norm2 += w * w;
@@ -256,10 +262,14 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     const HeadProfiles profiles = make_profiles(in);
     const LevelChain& chain = level_chain();
     SplineSurface coarse = coarse_surface(profiles, in);
+    std::vector<OutlinePoint> outline;
+    if (in.front_silhouette && in.side_silhouette)
+        outline = outline_points(coarse, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
     SplineSurface level = coarse;
     for (size_t k = 0; k + 1 < chain.u.size(); ++k) {
         level = level.refined(chain.u[k + 1], chain.w[k + 1], chain.ru[k], chain.rw[k]);
-        if (k + 2 < chain.u.size()) approximate_points(level, in);  // the smoothing levels
+        if (k + 2 < chain.u.size())  // the smoothing levels, a few passes each
+            for (int pass = 0; pass < kSmoothingPasses; ++pass) approximate_points(level, in, outline);
     }
     SplineSurface fine = std::move(level);
     solve_points(fine, in);

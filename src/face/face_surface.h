@@ -7,6 +7,7 @@
 // nearby data, so moving one point leaves distant patches bit-for-bit unchanged.
 #pragma once
 #include "face/eyes.h"
+#include "face/outline.h"
 #include "face/photo_reconstruction.h"
 #include "surface/spline_surface.h"
 #include <map>
@@ -16,9 +17,17 @@
 namespace kao {
 
 struct FaceBuildInput {
+    FaceBuildInput() = default;
+    explicit FaceBuildInput(std::vector<FeaturePoint> p) : points(std::move(p)) {}
+
     std::vector<FeaturePoint> points;  // from reconstruct_points
     // S3.1 global-shape correction data: X-Z offsets of coarse control points (i, j).
     std::map<std::pair<int, int>, Vec2d> global_offsets;
+    // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
+    const PhotoSilhouette* front_silhouette = nullptr;
+    const PhotoSilhouette* side_silhouette = nullptr;
+    PhotoMapping mapping;
+    ShownSide shows = ShownSide::Right;
 };
 
 struct FeatureFit {

@@ -16,7 +16,7 @@ WorldSurfaces build_world_surfaces(const Shot& shot) {
     }
     for (size_t f = 0; f < shot.faces.size(); ++f) {
         const FaceInstance& face = shot.faces[f];
-        const FaceSurface built = build_face_surface(FaceBuildInput{face.reconstruction.points, {}});
+        const FaceSurface built = build_face_surface(FaceBuildInput(face.reconstruction.points));
         for (const BiquarticPatch& p : built.fine.patches()) {
             patches.push_back(p.transformed(face.transform));
             owner->push_back(uint32_t(shot.surfaces.size() + f));

@@ -42,7 +42,7 @@ std::map<std::string, Vec3d> synthetic_landmarks() {
 
 FaceSurface build(const FacePhotos& photos) {
     const PhotoReconstruction r = reconstruct_points(photos, "face.json");
-    return build_face_surface(FaceBuildInput{r.points, {}});
+    return build_face_surface(FaceBuildInput(r.points));
 }
 
 TEST(FaceLayout, EveryLandmarkHasItsOwnKnotNode) {
@@ -82,7 +82,7 @@ TEST(FaceSurface, PatchesJoinC2AndCloseTheHead) {
 // The locality of S3 is the build's: one feature point moved in 3D, all others as they were. (The
 // S4.3 fit of the photos' heights is global by nature: a point moved on one photo may shift a.)
 std::vector<BiquarticPatch> patches_after_moving(const std::string& name, const Vec3d& by) {
-    FaceBuildInput in{reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points, {}};
+    FaceBuildInput in(reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points);
     for (FeaturePoint& p : in.points)
         if (p.name == name) p.position += by;
     return build_face_surface(in).fine.patches();
@@ -122,7 +122,7 @@ TEST(FaceSurface, MovingAnEyeCornerLeavesTheChinBitIdentical) {
 
 TEST(FaceSurface, AFixingPointIsNotMovedByItsNeighbours) {
     // Moving the nose wing (al) must not move the nose tip (prn, a fixing point [S2.5]).
-    FaceBuildInput in{reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points, {}};
+    FaceBuildInput in(reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points);
     const FaceSurface base = build_face_surface(in);
     for (FeaturePoint& p : in.points)
         if (p.name == "al_l") p.position += Vec3d(0.004, -0.0025, 0.002);

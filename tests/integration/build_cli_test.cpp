@@ -77,3 +77,28 @@ TEST(BuildCli, BadFaceFileIsExitTwoNamingThePoint) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BuildCli, SnapOutlineStillPassesThroughEveryPoint) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_snap_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string src = KAO_SOURCE_DIR;
+    auto report = [&](const std::string& extra) {
+        const std::string cmd = std::string(KAO_BINARY) + " build " + src + "/scenes/faces/lee/face.json " + extra +
+                                " --reference-mesh " + src + "/scenes/faces/lee/scan/LeePerrySmith.glb --report " +
+                                (dir / "r.json").string() + " >/dev/null 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+        nlohmann::json r;
+        std::ifstream(dir / "r.json") >> r;
+        return r;
+    };
+    const nlohmann::json plain = report(""), snapped = report("--snap-outline");
+    EXPECT_LE(snapped["max_feature_residual"].get<double>(), 1e-9);
+    // The outline pulls the surface toward the scan's silhouette: no farther from it on average.
+    EXPECT_LE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>() + 1e-6);
+    EXPECT_NE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>());
+    fs::remove_all(dir);
+}
+
+}  // namespace
