@@ -95,7 +95,7 @@ int render_command(const RenderRequest& r) {
 int check_command(const RenderRequest& r) {
     const Prepared p = prepare(r);
     std::cout << p.shot.path << ": ok (" << p.batch.frames.size() << " frames, " << p.shot.surfaces.size()
-              << " surfaces, " << p.shot.format.width << "x" << p.shot.format.height << ")" << std::endl;
+              << " surfaces, " << p.shot.faces.size() << " faces, " << p.shot.format.width << "x" << p.shot.format.height << ")" << std::endl;
     return 0;
 }
 
