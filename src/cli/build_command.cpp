@@ -115,10 +115,20 @@ void add_build_options(CLI::App& cmd, BuildRequest& r) {
                  "Pull the surface's outline onto the photos' silhouettes (plain backgrounds) [S4.2]");
 }
 
-int build_command(const BuildRequest& r) {
+namespace {
+
+// The face surface as `kao build` makes it: reconstruction, optional outline snapping, the build.
+struct BuiltFace {
+    FaceDescription face;
+    PhotoReconstruction rec;
+    FaceSurface surface;
+    double seconds = 0;
+};
+
+BuiltFace build_face(const BuildRequest& r) {
     const auto t0 = std::chrono::steady_clock::now();
-    const FaceDescription face = load_face_file(r.face_path);
-    const PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
+    FaceDescription face = load_face_file(r.face_path);
+    PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
     FaceBuildInput input(rec.points);
     PhotoSilhouette front_sil, side_sil;
     if (r.snap_outline) {
@@ -129,25 +139,26 @@ int build_command(const BuildRequest& r) {
         input.mapping = rec.mapping;
         input.shows = face.photos.shows;
     }
-    const FaceSurface surface = build_face_surface(input);
-    const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    FaceSurface surface = build_face_surface(input);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return BuiltFace{std::move(face), std::move(rec), std::move(surface), seconds};
+}
 
-    const PatchNetwork net(surface.fine.patches());
-    const double width = surface.face_width > 0 ? surface.face_width : 1.0;
+// The --report contract (README: kao build).
+nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double width) {
     const ContinuityMeasure cont = measure_continuity(net, width);
     double max_residual = 0;
     nlohmann::json points = nlohmann::json::object();
-    for (const FeatureFit& f : surface.fits) {
+    for (const FeatureFit& f : b.surface.fits) {
         max_residual = std::max(max_residual, f.residual / width);
         points[f.name] = {{"target", vec(f.target)}, {"surface", vec(f.on_surface)}, {"known_axes", f.known},
                           {"residual", f.residual / width}};
     }
-    for (const std::string& w : rec.warnings) std::cerr << "kao: warning: " << face.path << ": " << w << std::endl;
-
-    nlohmann::json report = {
-        {"face", face.path},
-        {"face_width", surface.face_width},
-        {"feature_points", surface.fits.size()},
+    const Eyeball* e = b.surface.eyes;
+    return {
+        {"face", b.face.path},
+        {"face_width", b.surface.face_width},
+        {"feature_points", b.surface.fits.size()},
         {"patches", net.size()},
         {"max_feature_residual", max_residual},
         {"c2_borders", cont.shared_borders},
@@ -155,28 +166,38 @@ int build_command(const BuildRequest& r) {
         {"max_position_gap", cont.max_position_gap / width},
         {"max_tangent_gap", cont.max_tangent_gap},
         {"max_curvature_gap", cont.max_curvature_gap},
-        {"eye_interference_samples", surface.eyes[0].interference_samples + surface.eyes[1].interference_samples},
-        {"eyes", {{"l", {{"center", vec(surface.eyes[0].center)}, {"radius", surface.eyes[0].radius}}},
-                  {"r", {{"center", vec(surface.eyes[1].center)}, {"radius", surface.eyes[1].radius}}}}},
-        {"build_seconds", build_seconds},
-        {"photo_fit", {{"a", rec.a}, {"b", rec.b}}},
+        {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples},
+        {"eyes", {{"l", {{"center", vec(e[0].center)}, {"radius", e[0].radius}}},
+                  {"r", {{"center", vec(e[1].center)}, {"radius", e[1].radius}}}}},
+        {"build_seconds", b.seconds},
+        {"photo_fit", {{"a", b.rec.a}, {"b", b.rec.b}}},
         {"points", points},
     };
+}
+
+}  // namespace
+
+int build_command(const BuildRequest& r) {
+    const BuiltFace b = build_face(r);
+    for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
+    const PatchNetwork net(b.surface.fine.patches());
+    const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;
+    nlohmann::json report = build_report(b, net, width);
     if (!r.reference_mesh.empty()) {
-        const ReferenceFigures rf = reference_distances(r.reference_mesh, surface.fine, net, width);
+        const ReferenceFigures rf = reference_distances(r.reference_mesh, b.surface.fine, net, width);
         report["reference_mean_distance"] = rf.mean;
         report["reference_p95_distance"] = rf.p95;
         report["reference_points"] = rf.points;
         std::cout << "against " << r.reference_mesh << ": mean distance " << rf.mean << ", p95 " << rf.p95
                   << " of the face width over " << rf.points << " points" << std::endl;
     }
-    std::cout << face.path << ": " << face.name << ": " << surface.fits.size() << " feature points, " << net.size()
-              << " patches, face width " << surface.face_width << ", max residual " << max_residual
-              << " of the face width, built in " << build_seconds << " s" << std::endl;
+    std::cout << b.face.path << ": " << b.face.name << ": " << b.surface.fits.size() << " feature points, " << net.size()
+              << " patches, face width " << b.surface.face_width << ", max residual "
+              << report["max_feature_residual"].get<double>() << " of the face width, built in " << b.seconds << " s"
+              << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
-        const FaceInstance instance{face.name, face, rec, Mat4d()};
-        write_face_inspection(r.inspect_dir, instance, surface);
+        write_face_inspection(r.inspect_dir, FaceInstance{b.face.name, b.face, b.rec, Mat4d()}, b.surface);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
     if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net));
