@@ -273,7 +273,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     }
     SplineSurface fine = std::move(level);
     solve_points(fine, in);
-    FaceSurface f{coarse, fine, {}, 0, {}};
+    FaceSurface f{fine, {}, 0, {}};
     for (const FeaturePoint& p : in.points) {
         const Vec2d uw = layout.node.at(p.name);
         FeatureFit fit{p.name, p.position, fine.evaluate(uw.x, uw.y), p.known, 0};

@@ -39,7 +39,7 @@ struct FeatureFit {
 };
 
 struct FaceSurface {
-    SplineSurface coarse, fine;
+    SplineSurface fine;
     std::vector<FeatureFit> fits;
     double face_width = 0;  // zy_l - zy_r on the surface (bizygomatic breadth)
     Eyeball eyes[2];        // [S4.5] the subject's left, then right eye

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace kao {

@@ -8,7 +8,6 @@
 #include "render/ray_scene.h"
 #include "render/shader.h"
 #include "scene/shot.h"
-#include <atomic>
 #include <vector>
 
 namespace kao {
