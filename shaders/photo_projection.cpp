@@ -5,14 +5,16 @@
 namespace kao {
 
 PhotoProjectionShader::PhotoProjectionShader(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side,
-                                             PhotoMapping mapping, const Mat4d& world_to_face)
-    : front_(std::move(front)), side_(std::move(side)), mapping_(mapping), world_to_face_(world_to_face) {}
+                                             PhotoMapping mapping, const Mat4d& world_to_face, PhotoBlend blend)
+    : front_(std::move(front)), side_(std::move(side)), mapping_(mapping), world_to_face_(world_to_face), blend_(blend) {}
 
 Vec3f PhotoProjectionShader::albedo(const ShadingPoint& sp) const {
-    const Vec3d p = transform_point(world_to_face_, Vec3d(sp.p));
-    Vec3d n = transform_direction(world_to_face_, Vec3d(sp.n));
+    const Vec3d p = transform_point(world_to_face_, Vec3d(sp.pref));
+    Vec3d n = transform_direction(world_to_face_, Vec3d(sp.nref));
     n = n.length() > 0 ? n.normalized() : Vec3d(0, 0, 1);
-    const double wf = n.z > 0 ? n.z * n.z : 0.0, ws = n.x * n.x + (n.z < 0 ? n.z * n.z : 0.0);
+    double wf = n.z > 0 ? n.z * n.z : 0.0, ws = n.x * n.x + (n.z < 0 ? n.z * n.z : 0.0);
+    if (blend_ == PhotoBlend::Front) wf = 1, ws = 0;
+    if (blend_ == PhotoBlend::Side) wf = 0, ws = 1;
     const double sum = wf + ws;
     if (sum <= 0) return side_->bilinear(mapping_.side_pixel(p).x, mapping_.side_pixel(p).y);
     Vec3f c(0.0f);

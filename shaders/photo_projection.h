@@ -1,9 +1,12 @@
 // Photo projection [S4.8]: the face's skin coloured by its front and side photographs projected
 // back in parallel, each point blended between the two by its normal (the front photo where the
 // surface faces forward, the side photo toward the sides and the back; the side photo serves both
-// sides, as the paper's one side photo does). The colour is the albedo of a diffuse surface; the
-// photos' own baked lighting stays in it (the "photo" look the paper shows).
+// sides, as the paper's one side photo does), or from one photo only, as the face file chooses.
+// The point is the hit's reference position (Pref: the skin as photographed), so the texture stays
+// on the skin when lids, lips or expressions move it. The colour is the albedo of a diffuse
+// surface; the photos' own baked lighting stays in it (the "photo" look the paper shows).
 #pragma once
+#include "face/face_parameters.h"
 #include "face/photo_reconstruction.h"
 #include "render/image.h"
 #include "render/shader.h"
@@ -14,7 +17,7 @@ namespace kao {
 class PhotoProjectionShader : public SurfaceShader {
 public:
     PhotoProjectionShader(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side, PhotoMapping mapping,
-                          const Mat4d& world_to_face);
+                          const Mat4d& world_to_face, PhotoBlend blend = PhotoBlend::Normal);
     Vec3f evaluate(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint& sp) const override;
 
@@ -22,6 +25,7 @@ private:
     std::shared_ptr<const Image> front_, side_;
     PhotoMapping mapping_;
     Mat4d world_to_face_;
+    PhotoBlend blend_;
 };
 
 }  // namespace kao

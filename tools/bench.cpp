@@ -38,11 +38,14 @@ int main(int argc, char** argv) {
         const kao::FaceDescription face = kao::load_face_file(face_path);
         const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
         const auto t1 = clock::now();
-        kao::FaceSurface s = kao::build_face_surface(kao::FaceBuildInput(rec.points));
+        kao::FaceBuildInput first(rec.points);
+        first.params = face.params;
+        kao::FaceSurface s = kao::build_face_surface(first);
         const auto t2 = clock::now();
         std::vector<double> times;
         for (int k = 0; k < rebuilds; ++k) {
             kao::FaceBuildInput in(rec.points);
+            in.params = face.params;
             in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
             const auto a = clock::now();
             s = kao::build_face_surface(in);
@@ -54,7 +57,7 @@ int main(int argc, char** argv) {
                             {"first_build_seconds", std::chrono::duration<double>(t2 - t1).count()},
                             {"rebuild_seconds_median", times[times.size() / 2]},
                             {"rebuild_seconds_max", times.back()},
-                            {"patches", s.fine.u().spans() * s.fine.w().spans()}};
+                            {"patches", s.patches().patches.size()}};
         std::cout << j.dump() << std::endl;
         return 0;
     }

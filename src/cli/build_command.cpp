@@ -37,7 +37,8 @@ void write_json(const std::string& path, const nlohmann::json& j) {
 }
 
 // The patch network as other tools read it: nets, neighbours, joins.
-nlohmann::json patches_json(const PatchNetwork& net) {
+nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>& parts) {
+    static const char* const kPartNames[] = {"skin", "cavity", "teeth"};
     nlohmann::json patches = nlohmann::json::array();
     for (uint32_t p = 0; p < net.size(); ++p) {
         nlohmann::json cps = nlohmann::json::array();
@@ -54,7 +55,7 @@ nlohmann::json patches_json(const PatchNetwork& net) {
             }
             edges.push_back(edge);
         }
-        patches.push_back({{"control_points", cps}, {"edges", edges}});
+        patches.push_back({{"control_points", cps}, {"edges", edges}, {"part", kPartNames[int(parts[p])]}});
     }
     return {{"kao_patches", 1},
             {"control_point_index", "i + 5*j, i along u"},
@@ -130,6 +131,7 @@ BuiltFace build_face(const BuildRequest& r) {
     FaceDescription face = load_face_file(r.face_path);
     PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
     FaceBuildInput input(rec.points);
+    input.params = face.params;
     PhotoSilhouette front_sil, side_sil;
     if (r.snap_outline) {
         front_sil = photo_silhouette(load_image(face.photos.front.image, face.photos.front.color_space));
@@ -145,8 +147,23 @@ BuiltFace build_face(const BuildRequest& r) {
 }
 
 // The --report contract (README: kao build).
+// The skin's seams [S3.4]: borders above a span that is an opening's lower side, and how many
+// of them the network left open (a seam whose sides still coincide is joined).
+std::pair<int, int> seam_borders(const FaceSurface& s, const PatchNetwork& net) {
+    int seams = 0, open = 0;
+    const int su = s.fine.u().spans();
+    for (int kw = 1; kw < s.fine.w().spans(); ++kw)
+        for (int ku = 0; ku < su; ++ku)
+            if (is_seam_border(s.openings, s.fine, ku, kw)) {
+                ++seams;
+                open += !net.borders()[net.border_of(uint32_t(ku + su * kw), PatchEdge::W0)].shared;
+            }
+    return {seams, open};
+}
+
 nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double width) {
     const ContinuityMeasure cont = measure_continuity(net, width);
+    const auto [seams, open_seams] = seam_borders(b.surface, net);
     double max_residual = 0;
     nlohmann::json points = nlohmann::json::object();
     for (const FeatureFit& f : b.surface.fits) {
@@ -166,7 +183,10 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
         {"max_position_gap", cont.max_position_gap / width},
         {"max_tangent_gap", cont.max_tangent_gap},
         {"max_curvature_gap", cont.max_curvature_gap},
-        {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples},
+        {"open_borders", open_seams},
+        {"seam_borders", seams},
+        {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples + b.surface.eye_interference_samples},
+        {"mouth_interference_samples", b.surface.mouth.interference_samples},
         {"eyes", {{"l", {{"center", vec(e[0].center)}, {"radius", e[0].radius}}},
                   {"r", {{"center", vec(e[1].center)}, {"radius", e[1].radius}}}}},
         {"build_seconds", b.seconds},
@@ -180,11 +200,14 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 int build_command(const BuildRequest& r) {
     const BuiltFace b = build_face(r);
     for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
-    const PatchNetwork net(b.surface.fine.patches());
+    const FacePatches fp = b.surface.patches();
+    const PatchNetwork net(fp.patches);
     const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;
     nlohmann::json report = build_report(b, net, width);
     if (!r.reference_mesh.empty()) {
-        const ReferenceFigures rf = reference_distances(r.reference_mesh, b.surface.fine, net, width);
+        const size_t skin = size_t(b.surface.fine.u().spans()) * size_t(b.surface.fine.w().spans());
+        const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.patches.begin(), fp.patches.begin() + long(skin)));
+        const ReferenceFigures rf = reference_distances(r.reference_mesh, b.surface.fine, skin_net, width);
         report["reference_mean_distance"] = rf.mean;
         report["reference_p95_distance"] = rf.p95;
         report["reference_points"] = rf.points;
@@ -200,7 +223,7 @@ int build_command(const BuildRequest& r) {
         write_face_inspection(r.inspect_dir, FaceInstance{b.face.name, b.face, b.rec, Mat4d()}, b.surface);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
-    if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net));
+    if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net, fp.part));
     return 0;
 }
 

@@ -23,14 +23,17 @@ EyeRegion eye_region(const std::string& side) {
 }
 
 // Skin samples over the eye's neighbourhood: a 49 x 49 grid in parameter space.
-std::vector<Vec3d> skin_samples(const SplineSurface& s, const std::string& side) {
+std::vector<Vec3d> skin_samples(const SkinFunction& s, const std::string& side,
+                                const std::function<bool(double, double)>& ignore = {}) {
     const EyeRegion r = eye_region(side);
     constexpr int kSteps = 48;
     std::vector<Vec3d> out;
     out.reserve((kSteps + 1) * (kSteps + 1));
     for (int j = 0; j <= kSteps; ++j)
-        for (int i = 0; i <= kSteps; ++i)
-            out.push_back(s.evaluate(r.u0 + (r.u1 - r.u0) * i / kSteps, r.w0 + (r.w1 - r.w0) * j / kSteps));
+        for (int i = 0; i <= kSteps; ++i) {
+            const double u = r.u0 + (r.u1 - r.u0) * i / kSteps, w = r.w0 + (r.w1 - r.w0) * j / kSteps;
+            if (!ignore || !ignore(u, w)) out.push_back(s(u, w));
+        }
     return out;
 }
 
@@ -42,19 +45,19 @@ int count_inside(const std::vector<Vec3d>& samples, const Eyeball& eye, double c
 
 }  // namespace
 
-int eye_interference(const SplineSurface& s, const Eyeball& eye, double clearance) {
+int eye_interference(const SkinFunction& s, const Eyeball& eye, double clearance) {
     return count_inside(skin_samples(s, eye.side), eye, clearance);
 }
 
-Eyeball place_eyeball(const SplineSurface& s, const std::string& side, const Vec3d& en, const Vec3d& ex,
-                      const EyeParameters& params) {
+Eyeball place_eyeball(const SkinFunction& s, const std::string& side, const Vec3d& en, const Vec3d& ex,
+                      const EyeParameters& params, const std::function<bool(double, double)>& ignore) {
     Eyeball e;
     e.side = side;
     e.radius = params.radius_per_eye_width * (ex - en).length();
     e.center = (en + ex) * 0.5 - e.forward * (params.depth_per_radius * e.radius);
     const double clearance = params.clearance_per_radius * e.radius;
     // Step back until no skin sample is inside (at most two radii).
-    const std::vector<Vec3d> samples = skin_samples(s, side);
+    const std::vector<Vec3d> samples = skin_samples(s, side, ignore);
     for (int step = 0; step < 40 && (e.interference_samples = count_inside(samples, e, clearance)) > 0; ++step)
         e.center -= e.forward * (0.05 * e.radius);
     return e;

@@ -2,7 +2,8 @@
 // checked against the skin: sampled surface points of the eye's neighbourhood inside the sphere
 // are interference, and the eyeball is moved back until there is none (or reported).
 #pragma once
-#include "surface/spline_surface.h"
+#include "base/math.h"
+#include <functional>
 #include <string>
 
 namespace kao {
@@ -21,11 +22,15 @@ struct EyeParameters {
     double clearance_per_radius = 0.02;  // skin must stay this far outside the sphere
 };
 
-// Places both eyeballs on a built face surface. `en`/`ex` are the corner points (face frame).
-Eyeball place_eyeball(const SplineSurface& surface, const std::string& side, const Vec3d& en, const Vec3d& ex,
-                      const EyeParameters& params = {});
+// The skin at a parameter (u, w) of the face layout.
+using SkinFunction = std::function<Vec3d(double, double)>;
 
-// Skin samples of `surface` around `eye` that lie inside its sphere (grown by the clearance).
-int eye_interference(const SplineSurface& surface, const Eyeball& eye, double clearance);
+// Places an eyeball on a built face's skin. `en`/`ex` are the corner points (face frame). Skin
+// where `ignore(u, w)` holds (the lids, which will rest on the eyeball) does not push it back.
+Eyeball place_eyeball(const SkinFunction& skin, const std::string& side, const Vec3d& en, const Vec3d& ex,
+                      const EyeParameters& params = {}, const std::function<bool(double, double)>& ignore = {});
+
+// Skin samples around `eye` that lie inside its sphere (grown by the clearance).
+int eye_interference(const SkinFunction& skin, const Eyeball& eye, double clearance);
 
 }  // namespace kao

@@ -1,6 +1,7 @@
 // FaceDescription: a face as its face file gives it: the photos with their feature points [S4.2].
-// (The S3 build's correction data, eyes, teeth and texture choices join it with the surface build.)
+// and the build's choices: correction data, eyes, lids, mouth, teeth and texture (FaceParameters).
 #pragma once
+#include "face/face_parameters.h"
 #include "face/face_photos.h"
 #include <string>
 
@@ -10,6 +11,7 @@ struct FaceDescription {
     std::string path;  // the face file, for messages
     std::string name;
     FacePhotos photos;
+    FaceParameters params;
 };
 
 }  // namespace kao

@@ -130,8 +130,8 @@ SplineSurface coarse_surface(const HeadProfiles& h, const FaceBuildInput& in) {
     for (int j = 0; j < s.nw(); ++j)
         for (int i = 0; i < s.nu(); ++i) {
             Vec3d p = j == 0 ? h.vertex : h.shape(s.u().greville(i), s.w().greville(j));
-            const auto off = in.global_offsets.find({i, j});
-            if (off != in.global_offsets.end() && j > 0) p += Vec3d(off->second.x, 0, off->second.y);
+            const auto off = in.params.global_offsets.find({i, j});
+            if (off != in.params.global_offsets.end() && j > 0) p += Vec3d(off->second.x, 0, off->second.y);
             s.control(i, j) = p;
         }
     return s;
@@ -191,34 +191,80 @@ void approximate_points(SplineSurface& s, const FaceBuildInput& in, const std::v
     }
 }
 
-// S3.2: the least change of the support's control points that puts the surface through the
-// point on each known axis. Fixing points [S2.5] go first and their control points are then
-// frozen for every other point.
-void solve_points(SplineSurface& s, const FaceBuildInput& in) {
+// The least change of the support's control points (those `movable` allows) that puts the
+// surface through `target` at `uw` on each known axis.
+template <class Movable>
+void solve_point(SplineSurface& s, const Vec2d& uw, const Vec3d& target, unsigned known, const Movable& movable) {
+    const NodeSupport sup = node_support(s, uw);
+    double norm2 = 0;
+    for (size_t k = 0; k < sup.cp.size(); ++k)
+        if (movable(sup.cp[k])) norm2 += sup.weight[k] * sup.weight[k];
+    if (norm2 <= 0) return;
+    const Vec3d r = target - s.evaluate(uw.x, uw.y);
+    for (size_t k = 0; k < sup.cp.size(); ++k) {
+        if (!movable(sup.cp[k])) continue;
+        Vec3d& c = s.control(sup.cp[k].first, sup.cp[k].second);
+        const double f = sup.weight[k] / norm2;
+        if (known & kKnownX) c.x += f * r.x;
+        if (known & kKnownY) c.y += f * r.y;
+        if (known & kKnownZ) c.z += f * r.z;
+    }
+}
+
+using ControlSet = std::set<std::pair<int, int>>;
+
+// S3.2 on the shared spline: every point but those on an opening's seam (solved on that side's
+// copy, below). Fixing points [S2.5] go first and their control points are then frozen for
+// every other point; the frozen set is returned for the seams' solves.
+ControlSet solve_points(SplineSurface& s, const FaceBuildInput& in) {
     const FaceLayout& layout = face_layout();
-    std::set<std::pair<int, int>> frozen;
+    ControlSet frozen;
+    SeamLandmark seam;
     for (int pass = 0; pass < 2; ++pass) {
         for (const FeaturePoint& p : in.points) {
             const bool fixing = find_landmark(p.name)->has(kFixing);
-            if (p.name == "v" || fixing != (pass == 0)) continue;
-            const Vec2d uw = layout.node.at(p.name);
-            NodeSupport sup = node_support(s, uw);
-            double norm2 = 0;
-            for (size_t k = 0; k < sup.cp.size(); ++k)
-                if (pass == 0 || !frozen.count(sup.cp[k])) norm2 += sup.weight[k] * sup.weight[k];
-            if (norm2 <= 0) continue;
-            const Vec3d r = p.position - s.evaluate(uw.x, uw.y);
-            for (size_t k = 0; k < sup.cp.size(); ++k) {
-                if (pass == 1 && frozen.count(sup.cp[k])) continue;
-                Vec3d& c = s.control(sup.cp[k].first, sup.cp[k].second);
-                const double f = sup.weight[k] / norm2;
-                if (p.known & kKnownX) c.x += f * r.x;
-                if (p.known & kKnownY) c.y += f * r.y;
-                if (p.known & kKnownZ) c.z += f * r.z;
-            }
+            if (p.name == "v" || fixing != (pass == 0) || seam_landmark(p.name, seam)) continue;
+            const NodeSupport sup = node_support(s, layout.node.at(p.name));
+            solve_point(s, layout.node.at(p.name), p.position, p.known,
+                        [&](const std::pair<int, int>& cp) { return pass == 0 || !frozen.count(cp); });
             if (pass == 0) frozen.insert(sup.cp.begin(), sup.cp.end());
         }
     }
+    return frozen;
+}
+
+// S3.3: the face file's local corrections, added to the solved control points.
+void apply_corrections(SplineSurface& s, const FaceBuildInput& in) {
+    for (const auto& [ij, d] : in.params.local_corrections) {
+        if (ij.first < 0 || ij.second <= 0 || ij.first >= s.nu() || ij.second >= s.nw())
+            throw InputError("", "local_corrections", "control point [" + std::to_string(ij.first) + ", " +
+                                 std::to_string(ij.second) + "] is outside the fine grid (" + std::to_string(s.nu()) +
+                                 " x " + std::to_string(s.nw()) + ", row 0 is the crown's pole)");
+        s.control(ij.first, ij.second) += d;
+    }
+}
+
+// The openings' two sides: copies of the shared spline; the seam's own points solved on the
+// side(s) they belong to, moving only that opening's control points.
+std::vector<OpeningSides> open_seams(const SplineSurface& fine, const FaceBuildInput& in, const ControlSet& frozen,
+                                     const std::vector<OpeningRegion>& regions) {
+    const FaceLayout& layout = face_layout();
+    std::vector<OpeningSides> out;
+    for (const OpeningRegion& r : regions) {
+        OpeningSides o{&r, fine, fine};
+        const std::set<int> is(r.seam_i.begin(), r.seam_i.end()), js(r.j.begin(), r.j.end());
+        auto movable = [&](const std::pair<int, int>& cp) {
+            return is.count(cp.first) && js.count(cp.second) && !frozen.count(cp);
+        };
+        SeamLandmark seam;
+        for (const FeaturePoint& p : in.points) {
+            if (!seam_landmark(p.name, seam) || seam.opening != r.kind) continue;
+            if (seam.side != SeamSide::Lower) solve_point(o.upper, layout.node.at(p.name), p.position, p.known, movable);
+            if (seam.side != SeamSide::Upper) solve_point(o.lower, layout.node.at(p.name), p.position, p.known, movable);
+        }
+        out.push_back(std::move(o));
+    }
+    return out;
 }
 
 // The layout's splines and refinement maps, from the coarse grid through the levels to the fine
@@ -249,6 +295,12 @@ const LevelChain& level_chain() {
     return chain;
 }
 
+// The openings' regions: they depend on the fine knots only.
+const std::vector<OpeningRegion>& regions_of(const SplineSurface& fine) {
+    static const std::vector<OpeningRegion> regions = opening_regions(fine);
+    return regions;
+}
+
 }  // namespace
 
 const FeatureFit* FaceSurface::fit(const std::string& name) const {
@@ -257,8 +309,42 @@ const FeatureFit* FaceSurface::fit(const std::string& name) const {
     return nullptr;
 }
 
-FaceSurface build_face_surface(const FaceBuildInput& in) {
-    const FaceLayout& layout = face_layout();
+Vec3d FaceSurface::evaluate(double u, double w, bool lower) const { return evaluate_skin(fine, openings, u, w, lower); }
+
+Vec3d FaceSurface::evaluate_photographed(double u, double w, bool lower) const {
+    return evaluate_skin(fine, photographed, u, w, lower);
+}
+
+Vec3d FaceSurface::landmark_point(const std::string& name, bool as_photographed) const {
+    const Vec2d uw = face_layout().node.at(name);
+    SeamLandmark seam;
+    const bool lower = seam_landmark(name, seam) && seam.side == SeamSide::Lower;
+    return as_photographed ? evaluate_photographed(uw.x, uw.y, lower) : evaluate(uw.x, uw.y, lower);
+}
+
+FacePatches FaceSurface::patches() const {
+    FacePatches out;
+    out.patches = assemble_skin(fine, openings);
+    out.reference = assemble_skin(fine, photographed);
+    out.part.assign(out.patches.size(), FacePart::Skin);
+    auto add = [&](const SplineSurface& s, FacePart part) {
+        for (const BiquarticPatch& p : s.patches()) {
+            out.patches.push_back(p);
+            out.reference.push_back(p);
+            out.part.push_back(part);
+        }
+    };
+    add(mouth.cavity, FacePart::Cavity);
+    for (const auto& t : mouth.teeth)
+        if (t) add(*t, FacePart::Teeth);
+    return out;
+}
+
+namespace {
+
+// S3.1 and S3.2 on the shared spline: profiles, the coarse surface, the smoothing levels, the
+// exact solve and the local corrections.
+SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
     const HeadProfiles profiles = make_profiles(in);
     const LevelChain& chain = level_chain();
     SplineSurface coarse = coarse_surface(profiles, in);
@@ -271,12 +357,44 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
         if (k + 2 < chain.u.size())  // the smoothing levels, a few passes each
             for (int pass = 0; pass < kSmoothingPasses; ++pass) approximate_points(level, in, outline);
     }
-    SplineSurface fine = std::move(level);
-    solve_points(fine, in);
-    FaceSurface f{fine, {}, 0, {}};
+    frozen = solve_points(level, in);
+    apply_corrections(level, in);
+    return level;
+}
+
+// The lids about their eyeball's centre, the lower lip about the jaw axis.
+void pose_openings(FaceSurface& f, const FaceParameters& params) {
+    for (OpeningSides& o : f.openings) {
+        OpeningPose pose;
+        if (o.region->kind == OpeningKind::Mouth) {
+            pose.center = f.jaw.point;
+            pose.axis = f.jaw.direction;
+            pose.lower_angle = params.mouth.lips_part_deg * kPi / 180;
+            pose.tuck = params.mouth.tuck;
+        } else {
+            const Eyeball& e = f.eyes[o.region->kind == OpeningKind::EyeLeft ? 0 : 1];
+            pose.center = e.center;
+            pose.upper_angle = params.lids.upper_deg * kPi / 180;
+            pose.lower_angle = params.lids.lower_deg * kPi / 180;
+            pose.tuck = params.lids.tuck;
+            // Lid skin a little thicker than the clearance, so the sag between control points stays clear.
+            pose.rest_radius = e.radius * (1 + 4 * params.eyes.clearance_per_radius);
+            pose.rest_above = o.region->seam_w - o.region->top_w;
+            pose.rest_below = o.region->bottom_w - o.region->seam_w;
+        }
+        pose_opening(o, pose);
+    }
+}
+
+}  // namespace
+
+FaceSurface build_face_surface(const FaceBuildInput& in) {
+    ControlSet frozen;
+    FaceSurface f;
+    f.fine = build_shared_spline(in, frozen);
+    f.photographed = open_seams(f.fine, in, frozen, regions_of(f.fine));
     for (const FeaturePoint& p : in.points) {
-        const Vec2d uw = layout.node.at(p.name);
-        FeatureFit fit{p.name, p.position, fine.evaluate(uw.x, uw.y), p.known, 0};
+        FeatureFit fit{p.name, p.position, f.landmark_point(p.name, true), p.known, 0};
         const Vec3d d = fit.on_surface - fit.target;
         fit.residual = std::sqrt((p.known & kKnownX ? d.x * d.x : 0) + (p.known & kKnownY ? d.y * d.y : 0) +
                                  (p.known & kKnownZ ? d.z * d.z : 0));
@@ -284,10 +402,24 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     }
     const FeatureFit *zl = f.fit("zy_l"), *zr = f.fit("zy_r");
     if (zl && zr) f.face_width = (zl->on_surface - zr->on_surface).length();
+    const SkinFunction photographed = [&](double u, double w) { return f.evaluate_photographed(u, w); };
     for (int k = 0; k < 2; ++k) {
         const std::string side = k == 0 ? "l" : "r";
-        f.eyes[k] = place_eyeball(f.fine, side, f.fit("en_" + side)->on_surface, f.fit("ex_" + side)->on_surface);
+        const OpeningRegion& eye = *f.photographed[size_t(k)].region;
+        auto on_lid = [&](double u, double w) {
+            return u > eye.u0 && u < eye.u1 && w > eye.top_w && w < eye.bottom_w;
+        };
+        f.eyes[k] = place_eyeball(photographed, side, f.fit("en_" + side)->on_surface, f.fit("ex_" + side)->on_surface,
+                                  in.params.eyes, on_lid);
     }
+    f.jaw = jaw_axis(f.fit("t_l")->on_surface, f.fit("t_r")->on_surface, f.face_width);
+    f.openings = f.photographed;
+    pose_openings(f, in.params);
+    const SkinFunction posed = [&](double u, double w) { return f.evaluate(u, w); };
+    for (const Eyeball& e : f.eyes)
+        f.eye_interference_samples += eye_interference(posed, e, in.params.eyes.clearance_per_radius * e.radius);
+    f.mouth = build_mouth_interior(f.fit("ch_l")->on_surface, f.fit("ch_r")->on_surface, f.fit("sto")->on_surface,
+                                   f.jaw, in.params.mouth.lips_part_deg * kPi / 180, in.params.teeth, posed);
     return f;
 }
 

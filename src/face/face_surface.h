@@ -4,9 +4,14 @@
 // plus the face's global-shape X-Z offsets of coarse control points. S3.2: refine (exact knot
 // insertion), then for every feature point move only the control points of its support, by the
 // least change that puts the surface through it on the axes its photos give. Each step reads only
-// nearby data, so moving one point leaves distant patches bit-for-bit unchanged.
+// nearby data, so moving one point leaves distant patches bit-for-bit unchanged. S3.3: the face
+// file's local corrections are added to the solved control points. S3.4: the eyes and the mouth
+// open along their seams (openings.h); behind the mouth, the oral cavity and the teeth [S4.6].
 #pragma once
 #include "face/eyes.h"
+#include "face/face_parameters.h"
+#include "face/mouth_interior.h"
+#include "face/openings.h"
 #include "face/outline.h"
 #include "face/photo_reconstruction.h"
 #include "surface/spline_surface.h"
@@ -21,8 +26,7 @@ struct FaceBuildInput {
     explicit FaceBuildInput(std::vector<FeaturePoint> p) : points(std::move(p)) {}
 
     std::vector<FeaturePoint> points;  // from reconstruct_points
-    // S3.1 global-shape correction data: X-Z offsets of coarse control points (i, j).
-    std::map<std::pair<int, int>, Vec2d> global_offsets;
+    FaceParameters params;             // global offsets, corrections, eyes, lids, mouth, teeth
     // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
     const PhotoSilhouette* front_silhouette = nullptr;
     const PhotoSilhouette* side_silhouette = nullptr;
@@ -38,12 +42,36 @@ struct FeatureFit {
     double residual = 0;  // distance over the known axes
 };
 
+// What each patch of a built face is.
+enum class FacePart : uint32_t { Skin = 0, Cavity = 1, Teeth = 2 };
+constexpr uint32_t kFacePartCount = 3;
+
+// The patches of a built face, with their part and the reference patch of each (the same patch
+// as the photos show the face: the photo projection reads it, so the texture stays on the skin
+// when the face moves).
+struct FacePatches {
+    std::vector<BiquarticPatch> patches, reference;
+    std::vector<FacePart> part;
+};
+
 struct FaceSurface {
-    SplineSurface fine;
-    std::vector<FeatureFit> fits;
+    SplineSurface fine;                      // the C2 spline, closed across the openings
+    std::vector<OpeningSides> openings;      // posed (the face file's lids and lips)
+    std::vector<OpeningSides> photographed;  // as the photos show them
+    MouthInterior mouth;
+    std::vector<FeatureFit> fits;            // measured on the skin as photographed
     double face_width = 0;  // zy_l - zy_r on the surface (bizygomatic breadth)
     Eyeball eyes[2];        // [S4.5] the subject's left, then right eye
+    JawAxis jaw;            // [S5.1]
+    int eye_interference_samples = 0;  // skin inside an eyeball after the lids are posed
+
     const FeatureFit* fit(const std::string& name) const;
+    // The posed skin, and the skin as photographed; on a seam, `lower` picks the lower margin.
+    Vec3d evaluate(double u, double w, bool lower = false) const;
+    Vec3d evaluate_photographed(double u, double w, bool lower = false) const;
+    // A landmark's point on the skin (a seam landmark on its own side's margin).
+    Vec3d landmark_point(const std::string& name, bool photographed = false) const;
+    FacePatches patches() const;
 };
 
 FaceSurface build_face_surface(const FaceBuildInput& input);

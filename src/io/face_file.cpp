@@ -105,12 +105,93 @@ void check_sides(const JsonField& points, const FacePhoto& front) {
     }
 }
 
+// An optional number at `key`, within [lo, hi].
+void read_number(const JsonField& f, const char* key, double lo, double hi, double& out) {
+    if (!f.has(key)) return;
+    const JsonField v = f.at(key);
+    const double x = v.number("a number");
+    if (x < lo || x > hi) v.expected("a number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    out = x;
+}
+
+// A control point index [i, j] of a grid.
+std::pair<int, int> read_control(const JsonField& f) {
+    f.expect_array("a control point index [i, j]", 2);
+    return {f.at(size_t(0)).integer_in(0, 100000, "a control point index i >= 0"),
+            f.at(size_t(1)).integer_in(1, 100000, "a control point row j >= 1 (row 0 is the crown's pole)")};
+}
+
+void read_parameters(const JsonField& root, FaceParameters& p) {
+    if (root.has("eyes")) {
+        const JsonField e = root.at("eyes");
+        e.expect_object({"radius_per_eye_width", "depth_per_radius", "upper_lid_deg", "lower_lid_deg", "lid_tuck"},
+                        "the eye parameters");
+        read_number(e, "radius_per_eye_width", 0.2, 0.8, p.eyes.radius_per_eye_width);
+        read_number(e, "depth_per_radius", 0.0, 2.0, p.eyes.depth_per_radius);
+        read_number(e, "upper_lid_deg", -30, 60, p.lids.upper_deg);
+        read_number(e, "lower_lid_deg", -30, 40, p.lids.lower_deg);
+        read_number(e, "lid_tuck", 0, 0.5, p.lids.tuck);
+    }
+    if (root.has("mouth")) {
+        const JsonField m = root.at("mouth");
+        m.expect_object({"lips_part_deg", "lip_tuck"}, "the mouth parameters");
+        read_number(m, "lips_part_deg", 0, 30, p.mouth.lips_part_deg);
+        read_number(m, "lip_tuck", 0, 0.5, p.mouth.tuck);
+    }
+    if (root.has("teeth")) {
+        const JsonField t = root.at("teeth");
+        t.expect_object({"enabled", "depth", "arch_width", "arch_depth", "height", "thickness"}, "the teeth parameters");
+        if (t.has("enabled")) p.teeth.enabled = t.at("enabled").boolean("true or false");
+        read_number(t, "depth", 0.02, 1.0, p.teeth.depth);
+        read_number(t, "arch_width", 0.3, 2.0, p.teeth.arch_width);
+        read_number(t, "arch_depth", 0.1, 2.0, p.teeth.arch_depth);
+        read_number(t, "height", 0.05, 0.6, p.teeth.height);
+        read_number(t, "thickness", 0.02, 0.5, p.teeth.thickness);
+    }
+    if (root.has("texture")) {
+        const JsonField t = root.at("texture");
+        t.expect_object({"blend"}, "the texture choices");
+        if (t.has("blend")) {
+            const JsonField b = t.at("blend");
+            const std::string v = b.string("\"normal\", \"front\" or \"side\"");
+            if (v == "normal") p.photo_blend = PhotoBlend::Normal;
+            else if (v == "front") p.photo_blend = PhotoBlend::Front;
+            else if (v == "side") p.photo_blend = PhotoBlend::Side;
+            else b.expected("\"normal\", \"front\" or \"side\"");
+        }
+    }
+    if (root.has("global_offsets")) {
+        const JsonField g = root.at("global_offsets");
+        const size_t n = g.expect_array("a list of {control: [i, j], offset_xz: [dx, dz]}");
+        for (size_t k = 0; k < n; ++k) {
+            const JsonField item = g.at(k);
+            item.expect_object({"control", "offset_xz"}, "a global-shape offset {control, offset_xz}");
+            const JsonField o = item.required("offset_xz", "the X-Z offset [dx, dz]");
+            o.expect_array("an offset [dx, dz]", 2);
+            p.global_offsets[read_control(item.required("control", "the coarse control point [i, j]"))] =
+                Vec2d(o.at(size_t(0)).number("a number"), o.at(size_t(1)).number("a number"));
+        }
+    }
+    if (root.has("local_corrections")) {
+        const JsonField c = root.at("local_corrections");
+        const size_t n = c.expect_array("a list of {control: [i, j], offset: [dx, dy, dz]}");
+        for (size_t k = 0; k < n; ++k) {
+            const JsonField item = c.at(k);
+            item.expect_object({"control", "offset"}, "a local correction {control, offset}");
+            p.local_corrections[read_control(item.required("control", "the fine control point [i, j]"))] =
+                item.required("offset", "the displacement [dx, dy, dz]").vec3("a displacement [dx, dy, dz]");
+        }
+    }
+}
+
 }  // namespace
 
 FaceDescription load_face_file(const std::string& path) {
     const JsonDocument doc = load_json_file(path, "face file");
     const JsonField root = doc.root();
-    root.expect_object({"kao_face", "name", "photos"}, "a face file object");
+    root.expect_object({"kao_face", "name", "photos", "eyes", "mouth", "teeth", "texture", "global_offsets",
+                        "local_corrections"},
+                       "a face file object");
     const JsonField version = root.required("kao_face", "the face file version");
     if (version.integer("the face file version 1") != 1) version.expected("the face file version 1");
     FaceDescription face;
@@ -125,6 +206,7 @@ FaceDescription load_face_file(const std::string& path) {
     const JsonField front = photos.required("front", "the front photo");
     face.photos.front = read_photo(front, path, true, shows);
     check_sides(front.at("points"), face.photos.front);
+    read_parameters(root, face.params);
     return face;
 }
 

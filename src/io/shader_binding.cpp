@@ -1,5 +1,5 @@
 // Shader binding: surfaces are Lambert with their albedo; faces are their photos projected back
-// [S4.8] (skin, eye and teeth shaders: issue 5).
+// [S4.8], the oral cavity dark and the teeth ivory Lambert (skin, eye and teeth shaders: issue 5).
 #include "io/shader_binding.h"
 #include "io/image_input.h"
 #include "shaders/eye.h"
@@ -15,7 +15,11 @@ BoundShaders bind_shaders(const Shot& shot) {
         const FacePhotos& ph = f.description.photos;
         auto front = std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space));
         auto side = std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space));
-        b.owned.push_back(std::make_unique<PhotoProjectionShader>(front, side, f.reconstruction.mapping, f.transform.inverse()));
+        // In slot order (face_slot): skin, cavity, teeth.
+        b.owned.push_back(std::make_unique<PhotoProjectionShader>(front, side, f.reconstruction.mapping,
+                                                                  f.transform.inverse(), f.description.params.photo_blend));
+        b.owned.push_back(std::make_unique<LambertShader>(Vec3f(0.05f, 0.012f, 0.012f)));
+        b.owned.push_back(std::make_unique<LambertShader>(Vec3f(0.78f, 0.74f, 0.66f)));
     }
     for (size_t k = 0; k < 2 * shot.faces.size(); ++k) b.owned.push_back(std::make_unique<EyeShader>());
     return b;

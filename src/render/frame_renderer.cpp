@@ -35,7 +35,8 @@ FrameResult FrameRenderer::render(int frame) const {
     std::vector<RaySphere> spheres;
     for (const WorldSphere& s : state.spheres)
         spheres.push_back({to_float(s.center), float(s.radius), to_float(s.forward), s.slot});
-    const RayScene scene(device_, std::move(mesh), *state.patch_surface, std::move(spheres));
+    RayScene scene(device_, std::move(mesh), *state.patch_surface, std::move(spheres));
+    scene.set_reference(state.reference);
     r.seconds.bvh = since(t0);
 
     t0 = std::chrono::steady_clock::now();

@@ -59,6 +59,8 @@ ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
     sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
     sp.patch = UINT32_MAX;
     sp.surface = s.slot;
+    sp.pref = sp.p;
+    sp.nref = sp.n;
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
     return sp;
 }
@@ -80,7 +82,15 @@ ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     sp.patch = m.triangle_patch[t];
     sp.surface = scene.surface_of_patch(sp.patch);
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
-    if (sp.n.dot(sp.ng) < 0) sp.n = -sp.n;
+    const bool flipped = sp.n.dot(sp.ng) < 0;
+    if (flipped) sp.n = -sp.n;
+    sp.pref = sp.p;
+    sp.nref = sp.n;
+    if (const BiquarticPatch* ref = scene.reference_patch(sp.patch)) {
+        sp.pref = to_float(ref->evaluate(sp.uw.x, sp.uw.y));
+        const Vec3f nr = to_float(ref->normal(sp.uw.x, sp.uw.y));
+        sp.nref = flipped ? -nr : nr;
+    }
     return sp;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include "tessellate/triangle_mesh.h"
 #include <embree3/rtcore.h>
+#include "surface/biquartic_patch.h"
 #include <memory>
 #include <vector>
 
@@ -48,8 +49,15 @@ public:
     size_t primitive_count() const { return prim_triangle_.size(); }
     const std::vector<RaySphere>& spheres() const { return spheres_; }
     uint32_t surface_of_patch(uint32_t patch) const { return patch_surface_[patch]; }
+    // Reference patches (Pref: each patch as its texture sees it), indexed like the mesh's
+    // patches; null when the scene has none.
+    void set_reference(std::shared_ptr<const std::vector<BiquarticPatch>> r) { reference_ = std::move(r); }
+    const BiquarticPatch* reference_patch(uint32_t patch) const {
+        return reference_ && patch < reference_->size() ? &(*reference_)[patch] : nullptr;
+    }
 
 private:
+    std::shared_ptr<const std::vector<BiquarticPatch>> reference_;
     TriangleMesh mesh_;
     std::vector<uint32_t> patch_surface_;
     std::vector<uint32_t> prim_triangle_;  // first triangle of each Embree quad; high bit: a pair

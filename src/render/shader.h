@@ -12,6 +12,7 @@ struct ShadingPoint {
     Vec3f ng;  // geometric normal
     Vec3f n;   // shading normal (evaluated on the patch, interpolated)
     Vec2f uw;  // (u, w) on the patch
+    Vec3f pref, nref;  // the point and its normal on the reference patch (Pref; else p and n)
     uint32_t patch = 0;
     uint32_t surface = 0;
 };

@@ -4,32 +4,45 @@
 
 namespace kao {
 
+uint32_t face_slot(const Shot& shot, size_t face, FacePart part) {
+    return uint32_t(shot.surfaces.size() + kFacePartCount * face + size_t(part));
+}
+
+uint32_t eye_slot(const Shot& shot, size_t face, int eye) {
+    return uint32_t(shot.surfaces.size() + kFacePartCount * shot.faces.size() + 2 * face + size_t(eye));
+}
+
 WorldSurfaces build_world_surfaces(const Shot& shot) {
     std::vector<BiquarticPatch> patches;
+    auto reference = std::make_shared<std::vector<BiquarticPatch>>();
     std::vector<WorldSphere> spheres;
     auto owner = std::make_shared<std::vector<uint32_t>>();
     for (size_t s = 0; s < shot.surfaces.size(); ++s) {
         for (const BiquarticPatch& p : shot.surfaces[s].patches) {
             patches.push_back(p.transformed(shot.surfaces[s].transform));
+            reference->push_back(patches.back());
             owner->push_back(uint32_t(s));
         }
     }
     for (size_t f = 0; f < shot.faces.size(); ++f) {
         const FaceInstance& face = shot.faces[f];
-        const FaceSurface built = build_face_surface(FaceBuildInput(face.reconstruction.points));
-        for (const BiquarticPatch& p : built.fine.patches()) {
-            patches.push_back(p.transformed(face.transform));
-            owner->push_back(uint32_t(shot.surfaces.size() + f));
+        FaceBuildInput input(face.reconstruction.points);
+        input.params = face.description.params;
+        const FaceSurface built = build_face_surface(input);
+        const FacePatches fp = built.patches();
+        for (size_t k = 0; k < fp.patches.size(); ++k) {
+            patches.push_back(fp.patches[k].transformed(face.transform));
+            reference->push_back(fp.reference[k].transformed(face.transform));
+            owner->push_back(face_slot(shot, f, fp.part[k]));
         }
         for (int k = 0; k < 2; ++k) {
             const Eyeball& e = built.eyes[k];
             const double scale = transform_direction(face.transform, Vec3d(1, 0, 0)).length();
             spheres.push_back({transform_point(face.transform, e.center), e.radius * scale,
-                               transform_direction(face.transform, e.forward).normalized(),
-                               uint32_t(shot.surfaces.size() + shot.faces.size() + 2 * f + size_t(k))});
+                               transform_direction(face.transform, e.forward).normalized(), eye_slot(shot, f, k)});
         }
     }
-    return {std::make_shared<PatchNetwork>(std::move(patches)), owner, spheres};
+    return {std::make_shared<PatchNetwork>(std::move(patches)), owner, reference, spheres};
 }
 
 FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame) {
@@ -37,6 +50,7 @@ FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame) 
     fs.frame = frame;
     fs.network = world.network;
     fs.patch_surface = world.patch_surface;
+    fs.reference = world.reference;
     fs.spheres = world.spheres;
     fs.camera = shot.camera.at(frame);
     return fs;

@@ -3,6 +3,7 @@
 #pragma once
 #include "scene/camera_path.h"
 #include "face/face_description.h"
+#include "face/face_surface.h"
 #include "face/photo_reconstruction.h"
 #include "scene/frame_rate.h"
 #include "surface/patch_network.h"
@@ -65,7 +66,7 @@ struct Shot {
     FrameRate rate;
     int frame_start = 1, frame_end = 1;
     std::vector<Surface> surfaces;
-    std::vector<FaceInstance> faces;  // shading slots after the surfaces: slot surfaces.size() + k
+    std::vector<FaceInstance> faces;  // shading slots after the surfaces: see face_slot
     CameraPath camera;
     DistantLight light;
     Sky sky;
@@ -73,8 +74,12 @@ struct Shot {
     std::string output;  // frame pattern, relative paths already resolved against the shot file
 };
 
-// An eyeball in the world: a sphere with its gaze axis and shading slot (after the faces: slot
-// surfaces.size() + faces.size() + 2 * face + eye).
+// Shading slots: the shot's surfaces first, then each face's parts (skin, cavity, teeth), then
+// the eyeballs (two per face).
+uint32_t face_slot(const Shot& shot, size_t face, FacePart part);
+uint32_t eye_slot(const Shot& shot, size_t face, int eye);
+
+// An eyeball in the world: a sphere with its gaze axis and shading slot.
 struct WorldSphere {
     Vec3d center;
     double radius = 0;
@@ -88,6 +93,7 @@ struct FrameState {
     double frame = 0;
     std::shared_ptr<const PatchNetwork> network;
     std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+    std::shared_ptr<const std::vector<BiquarticPatch>> reference;  // per patch, as photographed
     std::vector<WorldSphere> spheres;
     CameraState camera;
 };
@@ -96,6 +102,8 @@ struct FrameState {
 struct WorldSurfaces {
     std::shared_ptr<const PatchNetwork> network;
     std::shared_ptr<const std::vector<uint32_t>> patch_surface;
+    // Each patch as the photos show it (Pref): faces' textures are projected from it.
+    std::shared_ptr<const std::vector<BiquarticPatch>> reference;
     std::vector<WorldSphere> spheres;
 };
 WorldSurfaces build_world_surfaces(const Shot& shot);

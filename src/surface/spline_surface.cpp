@@ -1,5 +1,6 @@
 // SplineSurface: evaluation, Bezier extraction into patches, refinement.
 #include "surface/spline_surface.h"
+#include <functional>
 #include <stdexcept>
 
 namespace kao {
@@ -35,46 +36,57 @@ Vec3d SplineSurface::evaluate(double u, double w) const {
     return p;
 }
 
+BiquarticPatch SplineSurface::patch(int ku, int kw) const {
+    const std::vector<double>& eu = u_.extraction(ku);
+    const std::vector<double>& ew = w_.extraction(kw);
+    Vec3d tmp[5][5];  // [r in u][b over w's active points]
+    for (int r = 0; r < 5; ++r)
+        for (int b = 0; b < 5; ++b) {
+            tmp[r][b] = Vec3d(0.0);
+            for (int a = 0; a < 5; ++a)
+                if (eu[size_t(5 * r + a)] != 0.0) tmp[r][b] += control(u_.active(ku, a), w_.active(kw, b)) * eu[size_t(5 * r + a)];
+        }
+    BiquarticPatch p;
+    for (int r = 0; r < 5; ++r)
+        for (int s = 0; s < 5; ++s) {
+            Vec3d v(0.0);
+            for (int b = 0; b < 5; ++b)
+                if (ew[size_t(5 * s + b)] != 0.0) v += tmp[r][b] * ew[size_t(5 * s + b)];
+            p.cp(r, s) = v;
+        }
+    return p;
+}
+
 std::vector<BiquarticPatch> SplineSurface::patches() const {
     const int su = u_.spans(), sw = w_.spans();
     std::vector<BiquarticPatch> out(size_t(su) * size_t(sw));
-    for (int kw = 0; kw < sw; ++kw) {
-        const std::vector<double>& ew = w_.extraction(kw);
-        for (int ku = 0; ku < su; ++ku) {
-            const std::vector<double>& eu = u_.extraction(ku);
-            Vec3d tmp[5][5];  // [r in u][b over w's active points]
-            for (int r = 0; r < 5; ++r)
-                for (int b = 0; b < 5; ++b) {
-                    tmp[r][b] = Vec3d(0.0);
-                    for (int a = 0; a < 5; ++a)
-                        if (eu[size_t(5 * r + a)] != 0.0) tmp[r][b] += control(u_.active(ku, a), w_.active(kw, b)) * eu[size_t(5 * r + a)];
-                }
-            BiquarticPatch& p = out[size_t(ku) + size_t(su) * size_t(kw)];
-            for (int r = 0; r < 5; ++r)
-                for (int s = 0; s < 5; ++s) {
-                    Vec3d v(0.0);
-                    for (int b = 0; b < 5; ++b)
-                        if (ew[size_t(5 * s + b)] != 0.0) v += tmp[r][b] * ew[size_t(5 * s + b)];
-                    p.cp(r, s) = v;
-                }
-        }
-    }
-    // Shared borders bit-identical: each patch takes its u = 0 column from its left neighbour and
-    // its w = 0 row from the one above (the exact values differ from its own only by rounding).
+    for (int kw = 0; kw < sw; ++kw)
+        for (int ku = 0; ku < su; ++ku) out[size_t(ku) + size_t(su) * size_t(kw)] = patch(ku, kw);
+    share_grid_borders(out, su, sw, u_.periodic());
+    return out;
+}
+
+void share_grid_borders(std::vector<BiquarticPatch>& grid, int su, int sw, bool periodic_u,
+                        const std::function<bool(int, int)>& open_above) {
+    auto at = [&](int ku, int kw) -> BiquarticPatch& { return grid[size_t(ku) + size_t(su) * size_t(kw)]; };
     for (int kw = 0; kw < sw; ++kw)
         for (int ku = 1; ku <= su; ++ku) {
-            if (ku == su && !u_.periodic()) break;
-            const BiquarticPatch& left = out[size_t(ku - 1) + size_t(su) * size_t(kw)];
-            BiquarticPatch& right = out[size_t(ku % su) + size_t(su) * size_t(kw)];
-            for (int s = 0; s < 5; ++s) right.cp(0, s) = left.cp(4, s);
+            if (ku == su && !periodic_u) break;
+            for (int s = 0; s < 5; ++s) at(ku % su, kw).cp(0, s) = at(ku - 1, kw).cp(4, s);
         }
     for (int kw = 1; kw < sw; ++kw)
         for (int ku = 0; ku < su; ++ku) {
-            const BiquarticPatch& up = out[size_t(ku) + size_t(su) * size_t(kw - 1)];
-            BiquarticPatch& down = out[size_t(ku) + size_t(su) * size_t(kw)];
-            for (int r = 0; r < 5; ++r) down.cp(r, 0) = up.cp(r, 4);
+            if (open_above && open_above(ku, kw)) {
+                // An open seam keeps its own curve; only the corners that it shares with its
+                // neighbours along the row (joined ends) are taken from above.
+                const bool left_joined = !open_above((ku + su - 1) % su, kw);
+                const bool right_joined = !open_above((ku + 1) % su, kw);
+                if (left_joined && (periodic_u || ku > 0)) at(ku, kw).cp(0, 0) = at(ku, kw - 1).cp(0, 4);
+                if (right_joined && (periodic_u || ku + 1 < su)) at(ku, kw).cp(4, 0) = at(ku, kw - 1).cp(4, 4);
+                continue;
+            }
+            for (int r = 0; r < 5; ++r) at(ku, kw).cp(r, 0) = at(ku, kw - 1).cp(r, 4);
         }
-    return out;
 }
 
 SplineSurface SplineSurface::refined(const QuarticSpline& fu, const QuarticSpline& fw) const {

@@ -4,12 +4,14 @@
 #pragma once
 #include "surface/biquartic_patch.h"
 #include "surface/quartic_spline.h"
+#include <functional>
 #include <vector>
 
 namespace kao {
 
 class SplineSurface {
 public:
+    SplineSurface() : SplineSurface(QuarticSpline({0.0, 1.0}, false), QuarticSpline({0.0, 1.0}, false)) {}
     SplineSurface(QuarticSpline u, QuarticSpline w);  // all control points at the origin
     SplineSurface(QuarticSpline u, QuarticSpline w, std::vector<Vec3d> control);
 
@@ -32,6 +34,8 @@ public:
     // The Bezier patches, span (ku, kw) at index ku + spans_u * kw. Borders shared by two patches
     // hold bit-identical control points (copied from one side), so the network joins them exactly.
     std::vector<BiquarticPatch> patches() const;
+    // One span's patch as extracted (its borders not yet shared with its neighbours).
+    BiquarticPatch patch(int ku, int kw) const;
     // The same surface over finer knots (exact: knot insertion).
     SplineSurface refined(const QuarticSpline& fine_u, const QuarticSpline& fine_w) const;
     // The same with the refinement maps already computed (u().refinement(fine_u), ...): they
@@ -43,5 +47,12 @@ private:
     QuarticSpline u_, w_;
     std::vector<Vec3d> control_;
 };
+
+// Makes the borders of a grid of extracted patches (span (ku, kw) at ku + su * kw) bit-identical:
+// each patch takes its u = 0 column from its left neighbour and its w = 0 row from the one above.
+// `open_above(ku, kw)`, if given, marks the border between (ku, kw - 1) and (ku, kw) as an open
+// seam [S3.4]: both sides keep their own curve, and only the seam's end corners are shared.
+void share_grid_borders(std::vector<BiquarticPatch>& grid, int su, int sw, bool periodic_u,
+                        const std::function<bool(int, int)>& open_above = {});
 
 }  // namespace kao

@@ -4,41 +4,19 @@
 #include "face/face_layout.h"
 #include "face/face_surface.h"
 #include "face/landmarks.h"
+#include "support/synthetic_face.h"
+#include "surface/continuity.h"
 #include "surface/patch_network.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace kao {
 namespace {
 
-// A synthetic head: an ellipsoid (metres) with a nose; landmarks where the layout's chart puts
-// them, seen on calibrated photos (so positions come back in metres).
-Vec3d head_point(double u, double w) {
-    const double lat = kPi * (0.5 - 0.8 * w), t = face_angle(u);
-    Vec3d p(0.075 * std::cos(lat) * std::sin(t), 0.12 * std::sin(lat), 0.095 * std::cos(lat) * std::cos(t));
-    const double nose = std::exp(-std::pow((w - 0.45) / 0.05, 2) - std::pow(t / 0.15, 2));
-    p.z += 0.02 * nose;
-    return p;
-}
-
-FacePhotos photos_of(const std::map<std::string, Vec3d>& world) {
-    FacePhotos ph;
-    ph.front.calibration = PhotoCalibration{0.0005, Vec2d(500, 500)};
-    ph.side.calibration = PhotoCalibration{0.0005, Vec2d(500, 500)};
-    for (const Landmark& l : landmark_table()) {
-        const Vec3d& p = world.at(l.name);
-        if (l.on_front) ph.front.points[l.name] = Vec2d(500 + p.x / 0.0005, 500 - p.y / 0.0005);
-        if (l.on_side && l.side != Side::Left) ph.side.points[l.name] = Vec2d(500 + p.z / 0.0005, 500 - p.y / 0.0005);
-    }
-    return ph;
-}
-
-std::map<std::string, Vec3d> synthetic_landmarks() {
-    std::map<std::string, Vec3d> world;
-    for (const auto& [name, uw] : face_layout().node) world[name] = head_point(uw.x, uw.y);
-    return world;
-}
+using test::photos_of;
+using test::synthetic_landmarks;
 
 FaceSurface build(const FacePhotos& photos) {
     const PhotoReconstruction r = reconstruct_points(photos, "face.json");
@@ -47,9 +25,12 @@ FaceSurface build(const FacePhotos& photos) {
 
 TEST(FaceLayout, EveryLandmarkHasItsOwnKnotNode) {
     const FaceLayout& l = face_layout();
-    std::set<std::pair<double, double>> nodes;
+    std::set<std::tuple<double, double, int>> nodes;
     for (const auto& [name, uw] : l.node) {
-        EXPECT_TRUE(nodes.insert({std::fmod(uw.x, 1.0), uw.y}).second) << name << " shares a node";
+        // The lid points ps and pi share a node on the eye's seam, one on each side of it [S3.4].
+        SeamLandmark seam{OpeningKind::Mouth, SeamSide::Both};
+        const int side = seam_landmark(name, seam) ? int(seam.side) : -1;
+        EXPECT_TRUE(nodes.insert({std::fmod(uw.x, 1.0), uw.y, side}).second) << name << " shares a node";
         if (name == "v") continue;
         EXPECT_TRUE(std::count(l.fine_u.begin(), l.fine_u.end(), std::fmod(uw.x, 1.0))) << name;
         EXPECT_TRUE(std::count(l.fine_w.begin(), l.fine_w.end(), uw.y)) << name;
@@ -67,25 +48,13 @@ TEST(FaceSurface, PassesThroughEveryFeaturePoint) {
     EXPECT_EQ(f.fits.size(), landmark_table().size());
 }
 
-TEST(FaceSurface, PatchesJoinC2AndCloseTheHead) {
-    const FaceSurface f = build(photos_of(synthetic_landmarks()));
-    const PatchNetwork net(f.fine.patches());
-    int open = 0, collapsed = 0;
-    for (const Border& b : net.borders()) {
-        open += !b.shared && !b.collapsed;
-        collapsed += b.collapsed;
-    }
-    EXPECT_EQ(collapsed, f.fine.u().spans());  // the crown
-    EXPECT_EQ(open, f.fine.u().spans());       // only the neck's end is open
-}
-
 // The locality of S3 is the build's: one feature point moved in 3D, all others as they were. (The
 // S4.3 fit of the photos' heights is global by nature: a point moved on one photo may shift a.)
 std::vector<BiquarticPatch> patches_after_moving(const std::string& name, const Vec3d& by) {
     FaceBuildInput in(reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points);
     for (FeaturePoint& p : in.points)
         if (p.name == name) p.position += by;
-    return build_face_surface(in).fine.patches();
+    return build_face_surface(in).patches().patches;
 }
 
 // Patches whose w range lies inside [w0, w1].
@@ -100,7 +69,7 @@ std::vector<size_t> patches_between(const SplineSurface& s, double w0, double w1
 
 TEST(FaceSurface, MovingTheChinLeavesTheForeheadBitIdentical) {
     const FaceSurface base = build(photos_of(synthetic_landmarks()));
-    const auto before = base.fine.patches();
+    const auto before = base.patches().patches;
     const auto after = patches_after_moving("gn", Vec3d(0.003, -0.004, 0.006));
     size_t changed = 0;
     for (size_t k = 0; k < before.size(); ++k) changed += before[k].net() != after[k].net();
@@ -111,7 +80,7 @@ TEST(FaceSurface, MovingTheChinLeavesTheForeheadBitIdentical) {
 
 TEST(FaceSurface, MovingAnEyeCornerLeavesTheChinBitIdentical) {
     const FaceSurface base = build(photos_of(synthetic_landmarks()));
-    const auto before = base.fine.patches();
+    const auto before = base.patches().patches;
     const auto after = patches_after_moving("ex_l", Vec3d(-0.002, 0.0015, -0.003));
     size_t changed = 0;
     for (size_t k = 0; k < before.size(); ++k) changed += before[k].net() != after[k].net();
@@ -144,14 +113,14 @@ TEST(Eyes, PlacedFromTheCornersBehindTheSkinWithNoInterference) {
         EXPECT_NEAR(e.radius, 0.42 * (ex - en).length(), 1e-12);
         EXPECT_LT(e.center.z, 0.5 * (en.z + ex.z));  // behind the corners
         EXPECT_EQ(e.interference_samples, 0);
-        EXPECT_EQ(eye_interference(f.fine, e, 0.0), 0);
+        EXPECT_EQ(eye_interference([&](double u, double w) { return f.evaluate(u, w); }, e, 0.0), 0);
         // Left eye on the subject's left (+X).
         EXPECT_EQ(e.center.x > 0, e.side == "l");
     }
     // An eyeball pushed forward into the skin is interference.
     Eyeball forward = f.eyes[0];
     forward.center.z += 2 * forward.radius;
-    EXPECT_GT(eye_interference(f.fine, forward, 0.0), 0);
+    EXPECT_GT(eye_interference([&](double u, double w) { return f.evaluate(u, w); }, forward, 0.0), 0);
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+// FaceParameters: the face file's choices beyond the feature points: the S3.1 global-shape
+// offsets, the S3.3 local corrections, the eyes [S4.5] and their lids, the mouth and teeth
+// [S4.6], and how the photos are projected [S4.8]. Every field has a default that suits a face
+// photographed as the paper asks (neutral, eyes open, lips closed).
+#pragma once
+#include "base/math.h"
+#include "face/eyes.h"
+#include <map>
+#include <utility>
+
+namespace kao {
+
+// The lids' pose in the built face, beyond the photos: degrees about the eyeball's centre
+// (positive opens: the upper lid up, the lower lid down). A face photographed with its eyes
+// closed is opened here.
+struct LidParameters {
+    double upper_deg = 0, lower_deg = 0;
+    double tuck = 0.12;  // how far each lid margin draws toward the eyeball's centre (fraction)
+};
+
+struct MouthParameters {
+    double lips_part_deg = 0;  // the lower lip rotated about the jaw axis [S5.1], degrees
+    double tuck = 0.04;        // the lip margins drawn toward the oral cavity (fraction)
+};
+
+// The teeth rows [S4.6], as fractions of the mouth's width (ch_r - ch_l).
+struct TeethParameters {
+    double depth = 0.16;      // the incisors' front behind the stomion
+    double arch_width = 0.9;  // across the molars
+    double arch_depth = 0.75; // from the incisors back to the molars
+    double height = 0.2;      // each row's visible crown
+    double thickness = 0.12;  // front to back
+    bool enabled = true;
+};
+
+enum class PhotoBlend { Normal, Front, Side };  // S4.8: blend by normal, or one photo only
+
+struct FaceParameters {
+    // S3.1: X-Z offsets of coarse control points (i around the head, j down from the crown).
+    std::map<std::pair<int, int>, Vec2d> global_offsets;
+    // S3.3: displacements of fine control points from their S3.2 positions, re-applied on
+    // every rebuild.
+    std::map<std::pair<int, int>, Vec3d> local_corrections;
+    EyeParameters eyes;
+    LidParameters lids;
+    MouthParameters mouth;
+    TeethParameters teeth;
+    PhotoBlend photo_blend = PhotoBlend::Normal;
+};
+
+}  // namespace kao

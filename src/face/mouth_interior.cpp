@@ -1,0 +1,115 @@
+// The mouth's interior: the jaw axis, the oral cavity (an ellipsoid-like closed spline fitted
+// behind the lips and shrunk until the skin stays outside it), and the teeth rows (closed tubes
+// of a rounded-box section swept along a parabolic dental arch).
+#include "face/mouth_interior.h"
+#include "face/face_layout.h"
+#include <cmath>
+
+namespace kao {
+
+namespace {
+
+std::vector<double> uniform_breaks(int spans) {
+    std::vector<double> b;
+    for (int k = 0; k <= spans; ++k) b.push_back(double(k) / spans);
+    return b;
+}
+
+// A signed power that squares a circle toward a rounded box (e < 1).
+double squared(double c, double e) { return std::copysign(std::pow(std::abs(c), e), c); }
+
+Vec3d rotate_about(const Vec3d& p, const JawAxis& jaw, double angle) {
+    const Vec3d a = jaw.direction.normalized(), v = p - jaw.point;
+    const double c = std::cos(angle), s = std::sin(angle);
+    return jaw.point + v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+}
+
+struct Ellipsoid {
+    Vec3d center, radii;
+    double level(const Vec3d& p) const {  // < 1 inside
+        const Vec3d d = p - center;
+        return d.x * d.x / (radii.x * radii.x) + d.y * d.y / (radii.y * radii.y) + d.z * d.z / (radii.z * radii.z);
+    }
+};
+
+SplineSurface ellipsoid_surface(const Ellipsoid& e) {
+    SplineSurface s(QuarticSpline(uniform_breaks(8), true), QuarticSpline(uniform_breaks(6), false));
+    for (int j = 0; j < s.nw(); ++j)
+        for (int i = 0; i < s.nu(); ++i) {
+            const double th = 2 * kPi * s.u().greville(i), ph = kPi * s.w().greville(j);
+            const double sp = j == 0 || j == s.nw() - 1 ? 0.0 : std::sin(ph);
+            s.control(i, j) = e.center + Vec3d(e.radii.x * sp * std::cos(th), e.radii.y * std::cos(ph),
+                                               e.radii.z * sp * std::sin(th));
+        }
+    return s;
+}
+
+// The skin around the mouth, sampled on a grid of the layout (corners +- 15 degrees, from the
+// subnasale to the menton).
+std::vector<Vec3d> mouth_skin(const std::function<Vec3d(double, double)>& skin) {
+    const FaceLayout& l = face_layout();
+    const double u0 = l.node.at("ch_r").x - 15.0 / 360, u1 = l.node.at("ch_l").x + 15.0 / 360;
+    const double w0 = l.node.at("sn").y, w1 = l.node.at("me").y;
+    std::vector<Vec3d> out;
+    for (int j = 0; j <= 40; ++j)
+        for (int i = 0; i <= 40; ++i) out.push_back(skin(u0 + (u1 - u0) * i / 40, w0 + (w1 - w0) * j / 40));
+    return out;
+}
+
+// A tube of rounded-box section (`thickness` deep, `height` tall, its top at `top`) along the
+// parabola through the incisors' front `front` and the molars `half_width` to either side and
+// `depth` behind.
+SplineSurface tooth_row(const Vec3d& front, double half_width, double depth, double top, double height, double thickness) {
+    SplineSurface s(QuarticSpline(uniform_breaks(8), true), QuarticSpline(uniform_breaks(8), false));
+    for (int j = 0; j < s.nw(); ++j) {
+        const double a = 2 * s.w().greville(j) - 1;  // -1 .. 1 along the arch
+        const Vec3d arch(front.x + half_width * a, 0, front.z - depth * a * a);
+        const Vec3d tangent = Vec3d(half_width, 0, -2 * depth * a).normalized();
+        const Vec3d outward(-tangent.z, 0, tangent.x);
+        for (int i = 0; i < s.nu(); ++i) {
+            const double th = 2 * kPi * s.u().greville(i);
+            const Vec3d c = arch - outward * (0.5 * thickness) + Vec3d(0, top - 0.5 * height, 0);
+            s.control(i, j) = c + outward * (0.5 * thickness * squared(std::cos(th), 0.4)) +
+                              Vec3d(0, 0.5 * height * squared(std::sin(th), 0.4), 0);
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+JawAxis jaw_axis(const Vec3d& t_l, const Vec3d& t_r, double face_width) {
+    JawAxis j;
+    j.point = (t_l + t_r) * 0.5 + Vec3d(0, -0.06 * face_width, 0.04 * face_width);
+    j.direction = (t_l - t_r).normalized();
+    return j;
+}
+
+MouthInterior build_mouth_interior(const Vec3d& ch_l, const Vec3d& ch_r, const Vec3d& sto, const JawAxis& jaw,
+                                   double jaw_angle, const TeethParameters& t,
+                                   const std::function<Vec3d(double, double)>& skin) {
+    const double width = (ch_l - ch_r).length();
+    const Vec3d front(0.5 * (ch_l.x + ch_r.x), sto.y, sto.z - t.depth * width);
+    const double thick = t.thickness * width;
+    Ellipsoid e{front + Vec3d(0, -0.05 * width, -0.5 * thick - 0.6 * width), Vec3d(0.6, 0.5, 0.6) * width};
+    const std::vector<Vec3d> samples = mouth_skin(skin);
+    MouthInterior m{ellipsoid_surface(e), {}, 0};
+    for (int step = 0; step < 30; ++step) {
+        m.interference_samples = 0;
+        for (const Vec3d& p : samples) m.interference_samples += e.level(p) < 1.05;
+        if (m.interference_samples == 0) break;
+        e.radii = Vec3d(e.radii.x * 0.95, e.radii.y * 0.95, e.radii.z);
+        e.center.z -= 0.02 * width;
+    }
+    m.cavity = ellipsoid_surface(e);
+    if (!t.enabled) return m;
+    const double half = 0.5 * t.arch_width * width, depth = t.arch_depth * width, h = t.height * width;
+    m.teeth[0] = tooth_row(front, half, depth, sto.y - 0.03 * width + h, h, thick);
+    SplineSurface lower = tooth_row(front - Vec3d(0, 0, 0.6 * thick), 0.92 * half, 0.92 * depth, sto.y - 0.01 * width, h, thick);
+    for (int j = 0; j < lower.nw(); ++j)
+        for (int i = 0; i < lower.nu(); ++i) lower.control(i, j) = rotate_about(lower.control(i, j), jaw, jaw_angle);
+    m.teeth[1] = std::move(lower);
+    return m;
+}
+
+}  // namespace kao

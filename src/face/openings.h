@@ -1,0 +1,80 @@
+// Openings [S3.4]: the eyes and the mouth as cut seams of the face surface (FACE-SURFACE.md). A
+// seam runs along one knot line of the fine grid between two corner landmarks (en-ex, ch-ch) and
+// is left open there: the patches above it (upper lid, upper lip) and below it (lower lid, lower
+// lip) each come from their own copy of the C2 spline, which differs from the shared one only in
+// control points whose support lies inside the opening's region. Each side is therefore C2 with
+// everything around it, the two sides meet only at the seam's end corners, and the margins can
+// part: a lid rotates about the eyeball's centre, a lower lip about the jaw axis [S5.1].
+#pragma once
+#include "surface/spline_surface.h"
+#include <string>
+#include <vector>
+
+namespace kao {
+
+enum class OpeningKind { EyeLeft, EyeRight, Mouth };
+
+// Where an opening sits on the face layout: the seam's knot line, its u range between the
+// corners, and the region in w that its two sides may change (from above the upper side's top
+// to below the lower side's bottom).
+struct OpeningRegion {
+    OpeningKind kind;
+    std::string name;        // "eye_l", "eye_r", "mouth"
+    double seam_u0 = 0, seam_u1 = 0;  // the corners' u (seam_u0 < seam_u1): the open seam
+    double u0 = 0, u1 = 0;   // the region in u: the seam's, widened for the eyes to the orbit
+    double seam_w = 0;       // the seam's knot line
+    double top_w = 0, bottom_w = 0;
+    // Control points each side may move: u support inside [u0, u1], w support in [top_w, bottom_w];
+    // `seam_i`: those of `i` whose support lies inside the seam's own range, the only ones that
+    // may move one side differently from the other.
+    std::vector<int> i, j, seam_i;
+};
+
+// The three openings of the face layout, with the control points of `fine`'s grid they may move.
+std::vector<OpeningRegion> opening_regions(const SplineSurface& fine);
+
+// The landmarks that sit on a seam and belong to one side of it (solved on that side's copy):
+// ps (upper lid), pi (lower lid); sto belongs to both lips. Empty when the landmark is elsewhere.
+enum class SeamSide { Upper, Lower, Both };
+struct SeamLandmark {
+    OpeningKind opening;
+    SeamSide side;
+};
+bool seam_landmark(const std::string& name, SeamLandmark& out);
+
+// One opening as built: the shared spline's two copies.
+struct OpeningSides {
+    const OpeningRegion* region = nullptr;
+    SplineSurface upper, lower;
+};
+
+// A pose of an opening's sides: rotations of the sides' movable control points about an axis
+// (radians; positive opens: the upper side up, the lower side down), faded out toward the region's
+// top and bottom and toward the corners; and a tuck that draws each margin toward `center` (a
+// fraction of the distance), so a lid or lip shows thickness instead of a paper edge.
+struct OpeningPose {
+    Vec3d center;                // the eyeball's centre, or a point on the jaw axis
+    Vec3d axis{1, 0, 0};         // rotation axis (face frame), toward the subject's left:
+                                 // a positive turn about it carries a point in front downward
+    double upper_angle = 0, lower_angle = 0;
+    double tuck = 0;
+    // Lids rest on the eyeball: before turning, movable control points from `rest_above` above
+    // the seam to `rest_below` below it (in w) are pushed out to at least this distance from
+    // `center` (0: no rest).
+    double rest_radius = 0, rest_above = 0, rest_below = 0;
+};
+
+void pose_opening(OpeningSides& sides, const OpeningPose& pose);
+
+// The posed skin's patches: the shared spline's, with each opening's region taken from its sides;
+// borders shared bit-for-bit except along the seams. `open_border(ku, kw)` says whether the border
+// above span (ku, kw) is a seam.
+std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings);
+bool is_seam_border(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw);
+
+// The skin at (u, w): the side's copy inside an opening's region; on a seam itself, the upper
+// side's margin unless `lower` asks for the lower one.
+Vec3d evaluate_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings, double u, double w,
+                    bool lower = false);
+
+}  // namespace kao

@@ -1,0 +1,136 @@
+// Openings [S3.4]: the eyes and the mouth are open seams joined at their corners; everything else
+// stays C2; posing a lid moves its margin and nothing outside its own region; the lids rest on
+// the eyeball.
+#include "face/face_layout.h"
+#include "face/face_surface.h"
+#include "support/synthetic_face.h"
+#include "surface/continuity.h"
+#include "surface/patch_network.h"
+#include <gtest/gtest.h>
+#include <cmath>
+
+namespace kao {
+namespace {
+
+FaceBuildInput opened_input() {
+    FaceBuildInput in = test::synthetic_face_input();
+    in.params.lids.upper_deg = 20;
+    in.params.lids.lower_deg = 5;
+    in.params.mouth.lips_part_deg = 6;
+    return in;
+}
+
+size_t skin_count(const FaceSurface& f) { return size_t(f.fine.u().spans()) * size_t(f.fine.w().spans()); }
+
+std::vector<BiquarticPatch> skin_patches(const FaceSurface& f) {
+    std::vector<BiquarticPatch> p = f.patches().patches;
+    p.resize(skin_count(f));
+    return p;
+}
+
+int seam_count(const FaceSurface& f) {
+    int n = 0;
+    for (int kw = 1; kw < f.fine.w().spans(); ++kw)
+        for (int ku = 0; ku < f.fine.u().spans(); ++ku) n += is_seam_border(f.openings, f.fine, ku, kw);
+    return n;
+}
+
+TEST(Openings, SeamsOpenEverythingElseJoinsC2AndTheHeadIsClosed) {
+    const FaceSurface f = build_face_surface(opened_input());
+    const PatchNetwork net(skin_patches(f));
+    int open = 0, collapsed = 0;
+    for (const Border& b : net.borders()) {
+        open += !b.shared && !b.collapsed;
+        collapsed += b.collapsed;
+    }
+    EXPECT_EQ(collapsed, f.fine.u().spans());  // the crown
+    EXPECT_GE(seam_count(f), 6);               // two eyes and a mouth, each a few spans long
+    // Open: the neck's end, and both sides of every seam span.
+    EXPECT_EQ(open, f.fine.u().spans() + 2 * seam_count(f));
+    const ContinuityMeasure c = measure_continuity(net, f.face_width);
+    EXPECT_LE(c.max_position_gap, 1e-9 * f.face_width);
+    // The sampled curvature jump of a C2 build is ~1e-5 (second differences on spans a thousandth
+    // of the face wide); a broken C2 join measures 1e-2 and more (SplineSurface tests).
+    EXPECT_LE(c.max_curvature_gap, 1e-4);
+    EXPECT_LE(c.max_tangent_gap, 1e-6);
+}
+
+TEST(Openings, TheSeamsCornersAreOneVertexOnBothSides) {
+    const FaceSurface f = build_face_surface(opened_input());
+    const PatchNetwork net(skin_patches(f));
+    const int su = f.fine.u().spans();
+    int corners = 0;
+    for (int kw = 1; kw < f.fine.w().spans(); ++kw)
+        for (int ku = 0; ku < su; ++ku) {
+            if (!is_seam_border(f.openings, f.fine, ku, kw)) continue;
+            const uint32_t lower = uint32_t(ku + su * kw), upper = uint32_t(ku + su * (kw - 1));
+            if (!is_seam_border(f.openings, f.fine, (ku + su - 1) % su, kw)) {  // the seam's first span
+                EXPECT_EQ(net.corner_of(lower, 0), net.corner_of(upper, 3));
+                ++corners;
+            }
+            if (!is_seam_border(f.openings, f.fine, (ku + 1) % su, kw)) {  // its last
+                EXPECT_EQ(net.corner_of(lower, 1), net.corner_of(upper, 2));
+                ++corners;
+            } else {  // inside the seam the two margins have parted
+                EXPECT_NE(net.corner_of(lower, 1), net.corner_of(upper, 2));
+            }
+        }
+    EXPECT_EQ(corners, 6);  // two per opening
+}
+
+TEST(Openings, OpeningTheLidsLiftsTheUpperMarginAndLowersTheLowerOne) {
+    const FaceSurface closed = build_face_surface(test::synthetic_face_input());
+    const FaceSurface open = build_face_surface(opened_input());
+    for (const std::string side : {"l", "r"}) {
+        const double up = open.landmark_point("ps_" + side).y - closed.landmark_point("ps_" + side).y;
+        const double down = open.landmark_point("pi_" + side).y - closed.landmark_point("pi_" + side).y;
+        EXPECT_GT(up, 0.1 * open.eyes[0].radius) << side;
+        EXPECT_LT(down, 0.0) << side;
+        EXPECT_GT(up, -2 * down) << side;  // 20 degrees up against 5 down
+    }
+    // The lip part lowers the lower lip's margin at the stomion, not the upper one's.
+    const Vec2d sto = face_layout().node.at("sto");
+    EXPECT_LT(open.evaluate(sto.x, sto.y, true).y, closed.evaluate(sto.x, sto.y, true).y - 1e-4);
+    EXPECT_NEAR(open.evaluate(sto.x, sto.y, false).y, closed.evaluate(sto.x, sto.y, false).y, 1e-3);
+}
+
+TEST(Openings, AnOpeningsPoseChangesOnlyItsOwnRegion) {
+    FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface base = build_face_surface(in);
+    in.params.mouth.lips_part_deg = 10;
+    const FaceSurface parted = build_face_surface(in);
+    const std::vector<BiquarticPatch> a = skin_patches(base), b = skin_patches(parted);
+    const auto& bw = base.fine.w().breaks();
+    const double mouth_top = face_layout().node.at("sn").y;
+    int changed = 0;
+    for (size_t k = 0; k < a.size(); ++k) {
+        const int kw = int(k) / base.fine.u().spans();
+        if (bw[size_t(kw + 1)] <= mouth_top) {  // the eyes and above
+            EXPECT_EQ(a[k].net(), b[k].net()) << "patch " << k;
+        }
+        changed += a[k].net() != b[k].net();
+    }
+    EXPECT_GT(changed, 0);
+}
+
+TEST(Openings, LidsRestOnTheEyeballAndTheFeaturePointsStayOnThePhotographedSkin) {
+    const FaceSurface f = build_face_surface(opened_input());
+    EXPECT_EQ(f.eye_interference_samples, 0);
+    for (const FeatureFit& fit : f.fits) EXPECT_LE(fit.residual, 1e-9 * f.face_width) << fit.name;
+}
+
+TEST(Openings, TheReferenceSkinIsThePhotographedOne) {
+    const FaceSurface f = build_face_surface(opened_input());
+    const FacePatches p = f.patches();
+    ASSERT_EQ(p.patches.size(), p.reference.size());
+    // The reference (Pref) of the skin is the skin before posing: the photographed seam points lie
+    // on it, and the posed lid differs from it.
+    const Vec2d ps = face_layout().node.at("ps_l");
+    EXPECT_NEAR((f.evaluate_photographed(ps.x, ps.y) - f.fit("ps_l")->target).length(), 0.0, 1e-9);
+    int differ = 0;
+    for (size_t k = 0; k < skin_count(f); ++k) differ += p.patches[k].net() != p.reference[k].net();
+    EXPECT_GT(differ, 0);
+}
+
+}  // namespace
+}  // namespace kao
