@@ -1,4 +1,4 @@
-// Integrator: direct light + occluded sky, per pixel, per sample.
+// Integrator: emission + direct light + occluded sky, per pixel, per sample.
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include <tbb/blocked_range2d.h>
@@ -114,6 +114,7 @@ Radiance shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, const P
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
     const float eps = 1e-4f * std::max(1.0f, std::max({std::abs(sp.p.x), std::abs(sp.p.y), std::abs(sp.p.z)}));
     const Vec3f origin = sp.p + sp.ng * eps;
+    r.rgb += shader.emission(sp, wo);
     const float cos_l = sp.n.dot(L.light_dir);
     if (cos_l > 0 && sp.ng.dot(L.light_dir) > 0) {
         ++rays;

@@ -1,6 +1,7 @@
 // The integrator: renders one frame of a RayScene through a FilmCamera into a Film. Direct
 // lighting from one distant light with ray-traced shadows, plus a sky term with occlusion (one
-// cosine-distributed sky ray per sample); tent-filtered pixels by filter importance sampling;
+// cosine-distributed sky ray per sample), plus the shader's emission (zero but for diagnostic
+// shaders such as zebra); tent-filtered pixels by filter importance sampling;
 // TBB over 16x16 tiles; every sample from the counter-based PixelSampler.
 #pragma once
 #include "render/film.h"

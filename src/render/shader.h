@@ -23,6 +23,9 @@ public:
     virtual Vec3f evaluate(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const = 0;
     // Directional-hemispherical reflectance: the sky term's weight and the albedo AOV.
     virtual Vec3f albedo(const ShadingPoint& sp) const = 0;
+    // Radiance the surface gives off toward wo by itself, unlit and unshadowed; zero for every
+    // physical material. Diagnostic shaders (shaders/zebra) draw with it so lights do not mix in.
+    virtual Vec3f emission(const ShadingPoint& sp, const Vec3f& wo) const { return Vec3f(0.0f); }
 };
 
 }  // namespace kao
