@@ -1,9 +1,13 @@
 // Face inspection: overlays drawn into the photos; renders through the normal frame pipeline.
 #include "io/face_inspection.h"
+#include "io/image_drawing.h"
 #include "io/image_input.h"
 #include "io/png_output.h"
 #include "io/shader_binding.h"
 #include "render/frame_renderer.h"
+#include "shaders/zebra.h"
+#include "surface/bicubic_comparison.h"
+#include "surface/silhouette.h"
 #include <cmath>
 #include <filesystem>
 
@@ -11,67 +15,104 @@ namespace kao {
 
 namespace {
 
-void dot(Image& img, const Vec2d& c, double r, const Vec3f& col) {
-    for (int y = int(c.y - r); y <= int(c.y + r); ++y)
-        for (int x = int(c.x - r); x <= int(c.x + r); ++x) {
-            if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
-            if ((Vec2d(x + 0.5, y + 0.5) - c).length() > r) continue;
-            float* p = &img.rgb[3 * (size_t(y) * size_t(img.width) + size_t(x))];
-            p[0] = col.x;
-            p[1] = col.y;
-            p[2] = col.z;
-        }
+const Vec3f kBorderColour(0.1f, 0.6f, 1.0f), kPointColour(1.0f, 0.15f, 0.1f), kOutlineColour(1.0f, 0.85f, 0.0f);
+
+// Where a surface point is on one photo.
+Vec2d photo_pixel(const PhotoMapping& m, bool front, const Vec3d& p) { return front ? m.front_pixel(p) : m.side_pixel(p); }
+
+// The direction each photo's parallel camera looks from (toward it from the head).
+Vec3d photo_view(const PhotoMapping& m, bool front) { return front ? Vec3d(0, 0, 1) : Vec3d(m.side_sign < 0 ? 1 : -1, 0, 0); }
+
+void draw_points(Image& img, const FaceInstance& face, bool front) {
+    const auto& points = front ? face.description.photos.front.points : face.description.photos.side.points;
+    for (const auto& [name, p] : points) draw_disc(img, p, 3.0, kPointColour);
 }
 
-void line(Image& img, const Vec2d& a, const Vec2d& b, const Vec3f& col) {
-    const int n = std::max(1, int((b - a).length()));
-    for (int k = 0; k <= n; ++k) dot(img, a + (b - a) * (double(k) / n), 0.6, col);
-}
-
-// The patch borders of the part of the surface that faces the photo's camera, and the points.
-void overlay(Image& img, const FaceSurface& s, const FaceInstance& face, bool front) {
+// [S4.2, Fig. 16] The surface's outline as the photo's camera sees it: where the normal is
+// perpendicular to the view, drawn over the photo to compare with the photographed outline.
+void draw_outline(Image& img, const FaceSurface& s, const FaceInstance& face, bool front) {
     const PhotoMapping& m = face.reconstruction.mapping;
-    auto px = [&](const Vec3d& p) { return front ? m.front_pixel(p) : m.side_pixel(p); };
-    const Vec3d view = front ? Vec3d(0, 0, 1) : Vec3d(m.side_sign < 0 ? 1 : -1, 0, 0);
+    for (const SilhouetteSegment& seg : silhouette_segments(s.fine.patches(), photo_view(m, front)))
+        draw_line(img, photo_pixel(m, front, seg.a), photo_pixel(m, front, seg.b), 2.0, kOutlineColour);
+}
+
+// [Fig. 6/9] The patch borders of the part of the surface that faces the front photo's camera
+// (u = 0.5 is the front midline; a border is drawn where u is within about 87 degrees of it).
+void draw_patch_layout(Image& img, const FaceSurface& s, const FaceInstance& face) {
+    const PhotoMapping& m = face.reconstruction.mapping;
     const auto& bu = s.fine.u().breaks();
     const auto& bw = s.fine.w().breaks();
-    const Vec3f border(0.1f, 0.6f, 1.0f), point(1.0f, 0.15f, 0.1f);
     for (int pass = 0; pass < 2; ++pass) {
         const auto& along = pass == 0 ? bu : bw;
         const auto& across = pass == 0 ? bw : bu;
         for (double c : across)
             for (size_t k = 0; k + 1 < along.size(); ++k)
-                for (int t = 0; t < 4; ++t) {
+                for (int t = 0; t < 4; ++t) {  // each border span as four straight pieces
                     const double a0 = along[k] + (along[k + 1] - along[k]) * t / 4.0, a1 = along[k] + (along[k + 1] - along[k]) * (t + 1) / 4.0;
                     const Vec3d p0 = pass == 0 ? s.fine.evaluate(a0, c) : s.fine.evaluate(c, a0);
                     const Vec3d p1 = pass == 0 ? s.fine.evaluate(a1, c) : s.fine.evaluate(c, a1);
                     const double u = pass == 0 ? a0 : c;
-                    const double facing = std::cos(2 * kPi * (u - 0.5)) * view.z + std::sin(2 * kPi * (u - 0.5)) * view.x;
-                    if (facing > 0.05) line(img, px(p0), px(p1), border);
+                    if (std::cos(2 * kPi * (u - 0.5)) > 0.05) draw_line(img, m.front_pixel(p0), m.front_pixel(p1), 1.2, kBorderColour);
                 }
     }
-    const auto& points = front ? face.description.photos.front.points : face.description.photos.side.points;
-    for (const auto& [name, p] : points) dot(img, p, 3.0, point);
 }
 
-void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir) {
+Image photo_of(const FaceInstance& face, bool front) {
+    const FacePhoto& photo = front ? face.description.photos.front : face.description.photos.side;
+    return load_image(photo.image, photo.color_space);
+}
+
+// The feature points' centre: where the head renders look.
+Vec3d points_centre(const FaceSurface& s) {
+    Vec3d centre(0.0);
+    for (const FeatureFit& f : s.fits) centre += f.on_surface / double(s.fits.size());
+    return centre;
+}
+
+// The middle of the face between the cheekbones and the nose tip: where the close views look.
+Vec3d face_centre(const FaceSurface& s) {
+    return (s.fit("zy_l")->on_surface + s.fit("zy_r")->on_surface + s.fit("prn")->on_surface * 2.0) / 4.0;
+}
+
+// A square 640 px shot looking at `centre` from direction `dir`, lit from about there, its frame
+// `height` times the head's height (vertex to chin).
+Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& centre, const Vec3d& dir, double height) {
     Shot shot;
     shot.path = face.description.path;
     shot.format = Format{640, 640, 1.0};
-    shot.faces = {face};
     shot.settings.samples = 4;
-    Vec3d centre(0.0);
-    for (const FeatureFit& f : s.fits) centre += f.on_surface / double(s.fits.size());
-    const double size = (s.fit("v")->on_surface - s.fit("me")->on_surface).length() * 1.6;
+    const double size = (s.fit("v")->on_surface - s.fit("me")->on_surface).length() * height;
     CameraKey key;
     key.position = centre + dir.normalized() * (size * 4.0);
     key.look_at = centre;
-    key.focal_mm = 36.0 * 4.0;  // the head's height and a half fills the frame
+    key.focal_mm = 36.0 * 4.0;  // at 4 frame sizes away, `size` fills the frame
     shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 36);
     shot.light.direction = dir.normalized() + Vec3d(0.2, 0.5, 0.0);
+    return shot;
+}
+
+const Vec3f kBackground(0.18f, 0.18f, 0.18f);
+
+// [Fig. 11/19] The face with its photos projected back, as a shot renders it.
+void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir) {
+    Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
+    shot.faces = {face};
     const BoundShaders shaders = bind_shaders(shot);
     const FrameRenderer renderer(shot, shaders.per_surface());
-    write_png(path, renderer.render(1).film, Vec3f(0.18f, 0.18f, 0.18f));
+    write_png(path, renderer.render(1).film, kBackground);
+}
+
+// [S3.5, Fig. 12] Patches in the face's place with reflection lines, unlit. Framed closer than the
+// photo renders, so the face's small patches (and a G1 build's kinks at their borders) are large
+// enough to see; more samples, as the stripes are fine.
+void render_zebra(const std::string& path, const FaceInstance& face, const FaceSurface& s,
+                  std::vector<BiquarticPatch> patches, const Vec3d& dir) {
+    Shot shot = view_shot(face, s, face_centre(s), dir, 1.0);
+    shot.settings.samples = 16;
+    shot.surfaces = {Surface{"face", std::move(patches), face.transform, {}}};
+    const ZebraShader zebra;
+    const FrameRenderer renderer(shot, {&zebra});
+    write_png(path, renderer.render(1).film, kBackground);
 }
 
 }  // namespace
@@ -79,18 +120,30 @@ void render_view(const std::string& path, const FaceInstance& face, const FaceSu
 void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s) {
     namespace fs = std::filesystem;
     fs::create_directories(dir);
-    const FacePhotos& ph = face.description.photos;
+    auto out = [&](const char* name) { return (fs::path(dir) / name).string(); };
     for (bool front : {true, false}) {
-        const FacePhoto& photo = front ? ph.front : ph.side;
-        Image img = load_image(photo.image, photo.color_space);
-        overlay(img, s, face, front);
-        write_png((fs::path(dir) / (front ? "front_points.png" : "side_points.png")).string(), img);
+        Image img = photo_of(face, front);
+        draw_outline(img, s, face, front);
+        draw_points(img, face, front);
+        write_png(out(front ? "front_points.png" : "side_points.png"), img);
     }
+    Image layout = photo_of(face, true);
+    draw_patch_layout(layout, s, face);
+    draw_points(layout, face, true);
+    write_png(out("front_patches.png"), layout);
+
     const double side = face.reconstruction.mapping.side_sign;
-    render_view((fs::path(dir) / "model_front.png").string(), face, s, Vec3d(0, 0, 1));
-    render_view((fs::path(dir) / "model_side.png").string(), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001));
-    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7));
-    render_view((fs::path(dir) / "model_top.png").string(), face, s, Vec3d(0, 1, 0.05));
+    const Vec3d three_quarter(0.7, 0.25, 0.7);
+    render_view(out("model_front.png"), face, s, Vec3d(0, 0, 1));
+    render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001));
+    render_view(out("model_three_quarter.png"), face, s, three_quarter);
+    render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05));
+
+    const std::vector<BiquarticPatch> c2 = s.fine.patches();
+    std::vector<BiquarticPatch> g1;
+    for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
+    render_zebra(out("zebra_c2.png"), face, s, c2, three_quarter);
+    render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), three_quarter);
 }
 
 }  // namespace kao

@@ -1,7 +1,10 @@
 // Face inspection images (kao build --inspect DIR): what a user looks at instead of numbers
-// [S4.7]: the feature points and the built surface's patch layout drawn over both photos (the
-// paper's Fig. 6/9, 15/16), and the model rendered with its photos from the front, the side, a
-// three-quarter view and the top (Fig. 11/19).
+// [S4.7]. Over both photos, the feature points and the built surface's outline as each photo's
+// parallel camera sees it (front_points.png, side_points.png; the paper's Fig. 15/16); the patch
+// layout over the front photo (front_patches.png; Fig. 6/9); the model rendered with its photos
+// from the front, the side, a three-quarter view and the top (model_*.png; Fig. 11/19); and
+// reflection lines (zebra) on the bi-quartic C2 surface beside the same build with bicubic G1
+// patches (zebra_c2.png, zebra_g1_bicubic.png; S3.5, Fig. 12), from one three-quarter camera.
 #pragma once
 #include "face/face_surface.h"
 #include "scene/shot.h"

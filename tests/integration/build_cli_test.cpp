@@ -1,8 +1,11 @@
 // `kao build` on the demo face (scenes/faces/lee, photographed from the CC BY 3.0 scan): the
 // report's contract fields, interpolation and continuity, and the distance to the scan held at the
 // level reached (a regression test: the targets are 0.02 mean and 0.05 p95).
+#include "io/image_input.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -46,14 +49,52 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
 
 namespace {
 
+// Pixels of `img` within 0.03 (linear) of `colour` on every channel.
+size_t pixels_of_colour(const kao::Image& img, const kao::Vec3f& colour) {
+    size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const kao::Vec3f d = img.texel(x, y) - colour;
+            n += std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) < 0.03f;
+        }
+    return n;
+}
+
+// Pixels where two same-sized images differ by more than 0.1 on some channel.
+size_t pixels_differing(const kao::Image& a, const kao::Image& b) {
+    size_t n = 0;
+    for (size_t k = 0; k < a.rgb.size(); k += 3)
+        n += std::abs(a.rgb[k] - b.rgb[k]) > 0.1f || std::abs(a.rgb[k + 1] - b.rgb[k + 1]) > 0.1f ||
+             std::abs(a.rgb[k + 2] - b.rgb[k + 2]) > 0.1f;
+    return n;
+}
+
 TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
     const fs::path dir = fs::temp_directory_path() / ("kao_inspect_" + std::to_string(::getpid()));
-    const std::string cmd = std::string(KAO_BINARY) + " build " + KAO_SOURCE_DIR + "/scenes/faces/lee/face.json --inspect " +
-                            dir.string() + " >/dev/null 2>&1";
+    const std::string lee = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/";
+    const std::string cmd = std::string(KAO_BINARY) + " build " + lee + "face.json --inspect " + dir.string() + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
-    for (const char* f : {"front_points.png", "side_points.png", "model_front.png", "model_side.png",
-                          "model_three_quarter.png", "model_top.png"})
+    for (const char* f : {"front_points.png", "side_points.png", "front_patches.png", "model_front.png", "model_side.png",
+                          "model_three_quarter.png", "model_top.png", "zebra_c2.png", "zebra_g1_bicubic.png"})
         EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0, 1000u) << f;
+    // The outline is drawn over both photos: its colour (face_inspection.cpp) along the head's
+    // sides, hundreds of pixels of it where the photos themselves have next to none.
+    const kao::Vec3f outline(1.0f, 0.85f, 0.0f);
+    for (const char* photo : {"front", "side"}) {
+        const size_t drawn = pixels_of_colour(kao::load_image((dir / (std::string(photo) + "_points.png")).string(), "sRGB"), outline);
+        const size_t before = pixels_of_colour(kao::load_image(lee + photo + ".png", "sRGB"), outline);
+        EXPECT_GT(drawn, before + 1000) << photo;
+    }
+    // The bicubic G1 build's reflection lines differ from the C2 build's, the same camera and
+    // stripes; and both show stripes (light and dark).
+    const kao::Image c2 = kao::load_image((dir / "zebra_c2.png").string(), "sRGB");
+    const kao::Image g1 = kao::load_image((dir / "zebra_g1_bicubic.png").string(), "sRGB");
+    ASSERT_EQ(c2.rgb.size(), g1.rgb.size());
+    EXPECT_GT(pixels_differing(c2, g1), c2.rgb.size() / 3 / 100);  // over 1% of the pixels
+    for (const kao::Image* z : {&c2, &g1}) {
+        EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.9f)), 10000u);
+        EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.02f)), 10000u);
+    }
     fs::remove_all(dir);
 }
 
