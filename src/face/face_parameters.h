@@ -15,12 +15,13 @@ namespace kao {
 // closed is opened here.
 struct LidParameters {
     double upper_deg = 0, lower_deg = 0;
-    double tuck = 0.12;  // how far each lid margin draws toward the eyeball's centre (fraction)
+    double tuck = 0.12;  // how far each lid margin draws toward the eyeball's centre (fraction),
+                         // in full once the lids are 15 degrees open; closed lids meet
 };
 
 struct MouthParameters {
     double lips_part_deg = 0;  // the lower lip rotated about the jaw axis [S5.1], degrees
-    double tuck = 0.04;        // the lip margins drawn toward the oral cavity (fraction)
+    double tuck = 0.04;        // the lip margins drawn toward the jaw axis (fraction), as the lids'
 };
 
 // The teeth rows [S4.6], as fractions of the mouth's width (ch_r - ch_l).

@@ -362,6 +362,9 @@ SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) 
     return level;
 }
 
+// A margin tucks in as its opening opens, fully from this angle on: closed lids and lips meet.
+constexpr double kFullTuckDeg = 15.0;
+
 // The lids about their eyeball's centre, the lower lip about the jaw axis.
 void pose_openings(FaceSurface& f, const FaceParameters& params) {
     for (OpeningSides& o : f.openings) {
@@ -370,13 +373,13 @@ void pose_openings(FaceSurface& f, const FaceParameters& params) {
             pose.center = f.jaw.point;
             pose.axis = f.jaw.direction;
             pose.lower_angle = params.mouth.lips_part_deg * kPi / 180;
-            pose.tuck = params.mouth.tuck;
+            pose.tuck = params.mouth.tuck * std::clamp(params.mouth.lips_part_deg / kFullTuckDeg, 0.0, 1.0);
         } else {
             const Eyeball& e = f.eyes[o.region->kind == OpeningKind::EyeLeft ? 0 : 1];
             pose.center = e.center;
             pose.upper_angle = params.lids.upper_deg * kPi / 180;
             pose.lower_angle = params.lids.lower_deg * kPi / 180;
-            pose.tuck = params.lids.tuck;
+            pose.tuck = params.lids.tuck * std::clamp((params.lids.upper_deg + params.lids.lower_deg) / kFullTuckDeg, 0.0, 1.0);
             // Lid skin a little thicker than the clearance, so the sag between control points stays clear.
             pose.rest_radius = e.radius * (1 + 4 * params.eyes.clearance_per_radius);
             pose.rest_above = o.region->seam_w - o.region->top_w;

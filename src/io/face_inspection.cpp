@@ -15,6 +15,15 @@ namespace kao {
 
 namespace {
 
+// The skin's patches (without the mouth's interior): as photographed (the outline over the photos)
+// or as posed.
+std::vector<BiquarticPatch> skin_patches(const FaceSurface& s, bool photographed) {
+    FacePatches p = s.patches();
+    std::vector<BiquarticPatch> skin = photographed ? std::move(p.reference) : std::move(p.patches);
+    skin.resize(size_t(s.fine.u().spans()) * size_t(s.fine.w().spans()));
+    return skin;
+}
+
 const Vec3f kBorderColour(0.1f, 0.6f, 1.0f), kPointColour(1.0f, 0.15f, 0.1f), kOutlineColour(1.0f, 0.85f, 0.0f);
 
 // Where a surface point is on one photo.
@@ -32,7 +41,7 @@ void draw_points(Image& img, const FaceInstance& face, bool front) {
 // perpendicular to the view, drawn over the photo to compare with the photographed outline.
 void draw_outline(Image& img, const FaceSurface& s, const FaceInstance& face, bool front) {
     const PhotoMapping& m = face.reconstruction.mapping;
-    for (const SilhouetteSegment& seg : silhouette_segments(s.fine.patches(), photo_view(m, front)))
+    for (const SilhouetteSegment& seg : silhouette_segments(skin_patches(s, true), photo_view(m, front)))
         draw_line(img, photo_pixel(m, front, seg.a), photo_pixel(m, front, seg.b), 2.0, kOutlineColour);
 }
 
@@ -49,8 +58,8 @@ void draw_patch_layout(Image& img, const FaceSurface& s, const FaceInstance& fac
             for (size_t k = 0; k + 1 < along.size(); ++k)
                 for (int t = 0; t < 4; ++t) {  // each border span as four straight pieces
                     const double a0 = along[k] + (along[k + 1] - along[k]) * t / 4.0, a1 = along[k] + (along[k + 1] - along[k]) * (t + 1) / 4.0;
-                    const Vec3d p0 = pass == 0 ? s.fine.evaluate(a0, c) : s.fine.evaluate(c, a0);
-                    const Vec3d p1 = pass == 0 ? s.fine.evaluate(a1, c) : s.fine.evaluate(c, a1);
+                    const Vec3d p0 = pass == 0 ? s.evaluate_photographed(a0, c) : s.evaluate_photographed(c, a0);
+                    const Vec3d p1 = pass == 0 ? s.evaluate_photographed(a1, c) : s.evaluate_photographed(c, a1);
                     const double u = pass == 0 ? a0 : c;
                     if (std::cos(2 * kPi * (u - 0.5)) > 0.05) draw_line(img, m.front_pixel(p0), m.front_pixel(p1), 1.2, kBorderColour);
                 }
@@ -139,7 +148,7 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     render_view(out("model_three_quarter.png"), face, s, three_quarter);
     render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05));
 
-    const std::vector<BiquarticPatch> c2 = s.fine.patches();
+    const std::vector<BiquarticPatch> c2 = skin_patches(s, false);
     std::vector<BiquarticPatch> g1;
     for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
     render_zebra(out("zebra_c2.png"), face, s, c2, three_quarter);

@@ -29,7 +29,8 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     std::ifstream(dir / "r.json") >> r;
     for (const char* key : {"face_width", "feature_points", "patches", "max_feature_residual", "c2_borders", "g1_borders",
                             "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
-                            "build_seconds", "reference_mean_distance", "reference_p95_distance"})
+                            "build_seconds", "reference_mean_distance", "reference_p95_distance", "open_borders",
+                            "seam_borders", "mouth_interference_samples"})
         EXPECT_TRUE(r.contains(key)) << key;
     EXPECT_NEAR(r["face_width"].get<double>(), 2.80, 0.05);  // zy-zy of the scan, in its units
     EXPECT_EQ(r["feature_points"].get<int>(), 50);
@@ -38,10 +39,32 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LE(r["max_tangent_gap"].get<double>(), 1e-3);  // the crown pole's normals aside, C2
     EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.07);
     EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.25);
+    // The demo face's eyes are opened (its face file), its lips closed: the eye seams are open,
+    // the lips' seam meets itself again [S3.4].
+    EXPECT_GE(r["open_borders"].get<int>(), 6);
+    EXPECT_LT(r["open_borders"].get<int>(), r["seam_borders"].get<int>());
+    EXPECT_EQ(r["eye_interference_samples"].get<int>(), 0);
+    EXPECT_EQ(r["mouth_interference_samples"].get<int>(), 0);
     nlohmann::json p;
     std::ifstream(dir / "p.json") >> p;
     EXPECT_EQ(p["patches"].size(), r["patches"].get<size_t>());
     EXPECT_EQ(p["patches"][0]["control_points"].size(), 25u);
+    // The parts and the joins other tools read: open edges on the skin, a closed cavity.
+    int open_skin_edges = 0, cavity = 0, teeth = 0;
+    for (const auto& patch : p["patches"]) {
+        const std::string part = patch["part"];
+        cavity += part == "cavity";
+        teeth += part == "teeth";
+        for (const auto& e : patch["edges"]) {
+            if (part == "skin") open_skin_edges += e["join"] == "open";
+            if (part == "cavity") {
+                EXPECT_NE(e["join"], "open");
+            }
+        }
+    }
+    EXPECT_GT(cavity, 0);
+    EXPECT_GT(teeth, 0);
+    EXPECT_GE(open_skin_edges, 2 * r["open_borders"].get<int>());  // both sides of each seam span, and the neck
     fs::remove_all(dir);
 }
 

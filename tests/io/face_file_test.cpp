@@ -130,5 +130,37 @@ TEST_F(FaceFileTest, ShowsMustBeLeftOrRight) {
         << error();
 }
 
+TEST_F(FaceFileTest, BuildParametersLoad) {
+    face["eyes"] = {{"upper_lid_deg", 25}, {"lower_lid_deg", 3}, {"radius_per_eye_width", 0.4}};
+    face["mouth"] = {{"lips_part_deg", 4}};
+    face["teeth"] = {{"enabled", false}, {"height", 0.25}};
+    face["texture"] = {{"blend", "front"}};
+    face["global_offsets"] = {{{"control", {3, 2}}, {"offset_xz", {0.01, -0.02}}}};
+    face["local_corrections"] = {{{"control", {40, 12}}, {"offset", {0.0, 0.001, 0.002}}}};
+    const FaceDescription d = load_face_file(save());
+    EXPECT_EQ(d.params.lids.upper_deg, 25);
+    EXPECT_EQ(d.params.lids.lower_deg, 3);
+    EXPECT_EQ(d.params.eyes.radius_per_eye_width, 0.4);
+    EXPECT_EQ(d.params.mouth.lips_part_deg, 4);
+    EXPECT_FALSE(d.params.teeth.enabled);
+    EXPECT_EQ(d.params.teeth.height, 0.25);
+    EXPECT_EQ(d.params.photo_blend, PhotoBlend::Front);
+    EXPECT_EQ(d.params.global_offsets.at({3, 2}).y, -0.02);
+    EXPECT_EQ(d.params.local_corrections.at({40, 12}).z, 0.002);
+}
+
+TEST_F(FaceFileTest, BadBuildParametersNameTheirPlace) {
+    face["eyes"] = {{"upper_lid_deg", 95}};
+    EXPECT_NE(error().find("/eyes/upper_lid_deg"), std::string::npos) << error();
+    face["eyes"] = {{"uper_lid_deg", 5}};
+    EXPECT_NE(error().find("upper_lid_deg"), std::string::npos) << error();  // did you mean
+    face.erase("eyes");
+    face["texture"] = {{"blend", "both"}};
+    EXPECT_NE(error().find("/texture/blend"), std::string::npos) << error();
+    face.erase("texture");
+    face["local_corrections"] = {{{"control", {4, 0}}, {"offset", {0, 0, 0}}}};
+    EXPECT_NE(error().find("/local_corrections/0/control/1"), std::string::npos) << error();
+}
+
 }  // namespace
 }  // namespace kao
