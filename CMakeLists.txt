@@ -50,7 +50,8 @@ kao_layer(base       USES Imath::Imath TBB::tbb)
 kao_layer(surface    USES kao_base Eigen3::Eigen)
 kao_layer(tessellate USES kao_surface TBB::tbb)
 kao_layer(face       USES kao_surface)
-kao_layer(scene      USES kao_face kao_surface)
+kao_layer(expression USES kao_face kao_surface Eigen3::Eigen)
+kao_layer(scene      USES kao_expression kao_face kao_surface)
 kao_layer(render     USES kao_tessellate kao_scene embree TBB::tbb)
 # shaders/ implement render's shader interface; one model per file.
 file(GLOB kao_shader_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.cpp)
@@ -58,7 +59,7 @@ add_library(kao_shaders STATIC ${kao_shader_srcs})
 target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
-kao_layer(io         USES kao_shaders kao_render kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+kao_layer(io         USES kao_shaders kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 kao_layer(batch      USES kao_io)
 kao_layer(cli        USES kao_batch CLI11::CLI11)

@@ -1,5 +1,6 @@
 // `kao build`: face file -> S4.3 reconstruction -> S3 build -> measurements -> report.
 #include "cli/build_command.h"
+#include "cli/built_face.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
 #include "face/landmarks.h"
@@ -118,34 +119,6 @@ void add_build_options(CLI::App& cmd, BuildRequest& r) {
 
 namespace {
 
-// The face surface as `kao build` makes it: reconstruction, optional outline snapping, the build.
-struct BuiltFace {
-    FaceDescription face;
-    PhotoReconstruction rec;
-    FaceSurface surface;
-    double seconds = 0;
-};
-
-BuiltFace build_face(const BuildRequest& r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    FaceDescription face = load_face_file(r.face_path);
-    PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
-    FaceBuildInput input(rec.points);
-    input.params = face.params;
-    PhotoSilhouette front_sil, side_sil;
-    if (r.snap_outline) {
-        front_sil = photo_silhouette(load_image(face.photos.front.image, face.photos.front.color_space));
-        side_sil = photo_silhouette(load_image(face.photos.side.image, face.photos.side.color_space));
-        input.front_silhouette = &front_sil;
-        input.side_silhouette = &side_sil;
-        input.mapping = rec.mapping;
-        input.shows = face.photos.shows;
-    }
-    FaceSurface surface = build_face_surface(input);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return BuiltFace{std::move(face), std::move(rec), std::move(surface), seconds};
-}
-
 // The --report contract (README: kao build).
 // The skin's seams [S3.4]: borders above a span that is an opening's lower side, and how many
 // of them the network left open (a seam whose sides still coincide is joined).
@@ -198,7 +171,7 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 }  // namespace
 
 int build_command(const BuildRequest& r) {
-    const BuiltFace b = build_face(r);
+    const BuiltFace b = build_face(r.face_path, r.snap_outline);
     for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
     const FacePatches fp = b.surface.patches();
     const PatchNetwork net(fp.patches);
@@ -220,7 +193,7 @@ int build_command(const BuildRequest& r) {
               << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
-        write_face_inspection(r.inspect_dir, FaceInstance{b.face.name, b.face, b.rec, Mat4d()}, b.surface);
+        write_face_inspection(r.inspect_dir, FaceInstance{b.face.name, b.face, b.rec, Mat4d(), nullptr}, b.surface);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
     if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net, fp.part));

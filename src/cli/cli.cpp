@@ -1,6 +1,7 @@
 // The kao command line with CLI11: render, check.
 #include "cli/cli.h"
 #include "cli/build_command.h"
+#include "cli/expression_command.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "batch/render_batch.h"
@@ -113,6 +114,8 @@ int run_cli(int argc, char** argv) {
     BuildRequest build_req;
     CLI::App* build = app.add_subcommand("build", "Build a neutral face from its face file (photos and feature points)");
     add_build_options(*build, build_req);
+    ExpressionRequest expr_req;
+    const ExpressionCommands expr = add_expression_commands(app, expr_req);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -123,6 +126,8 @@ int run_cli(int argc, char** argv) {
         if (render->parsed()) return render_command(render_req);
         if (check->parsed()) return check_command(check_req);
         if (build->parsed()) return build_command(build_req);
+        if (expr.encode->parsed()) return expression_encode_command(expr_req);
+        if (expr.apply->parsed()) return expression_apply_command(expr_req);
         return 2;
     });
 }

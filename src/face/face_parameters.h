@@ -34,6 +34,17 @@ struct TeethParameters {
     bool enabled = true;
 };
 
+// A pose of the face's moving parts [S5.1], on top of the face file's own lids and lips: the jaw
+// about its axis, each eye's lids about its eyeball's centre, each eyeball's gaze. Degrees;
+// index 0 is the subject's left eye, 1 the right.
+struct FacePose {
+    double jaw_deg = 0;                        // positive opens the mouth
+    double upper_lid_deg[2] = {0, 0};          // positive opens (lifts the upper lid)
+    double lower_lid_deg[2] = {0, 0};          // positive opens (lowers the lower lid)
+    double eye_yaw_deg[2] = {0, 0};            // positive toward the subject's left
+    double eye_pitch_deg[2] = {0, 0};          // positive up
+};
+
 enum class PhotoBlend { Normal, Front, Side };  // S4.8: blend by normal, or one photo only
 
 struct FaceParameters {

@@ -312,7 +312,7 @@ const FeatureFit* FaceSurface::fit(const std::string& name) const {
 Vec3d FaceSurface::evaluate(double u, double w, bool lower) const { return evaluate_skin(fine, openings, u, w, lower); }
 
 Vec3d FaceSurface::evaluate_photographed(double u, double w, bool lower) const {
-    return evaluate_skin(fine, photographed, u, w, lower);
+    return evaluate_skin(fine_photographed, photographed, u, w, lower);
 }
 
 Vec3d FaceSurface::landmark_point(const std::string& name, bool as_photographed) const {
@@ -325,7 +325,7 @@ Vec3d FaceSurface::landmark_point(const std::string& name, bool as_photographed)
 FacePatches FaceSurface::patches() const {
     FacePatches out;
     out.patches = assemble_skin(fine, openings);
-    out.reference = assemble_skin(fine, photographed);
+    out.reference = assemble_skin(fine_photographed, photographed);
     out.part.assign(out.patches.size(), FacePart::Skin);
     auto add = [&](const SplineSurface& s, FacePart part) {
         for (const BiquarticPatch& p : s.patches()) {
@@ -365,22 +365,32 @@ SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) 
 // A margin tucks in as its opening opens, fully from this angle on: closed lids and lips meet.
 constexpr double kFullTuckDeg = 15.0;
 
-// The lids about their eyeball's centre, the lower lip about the jaw axis.
-void pose_openings(FaceSurface& f, const FaceParameters& params) {
+// The lids about their eyeball's centre, the lower lip about the jaw axis: the face file's
+// angles plus the pose's.
+void pose_openings(FaceSurface& f, const FaceParameters& params, const FacePose& fp) {
+    auto tuck_share = [](double open_deg) { return std::clamp(open_deg / kFullTuckDeg, 0.0, 1.0); };
     for (OpeningSides& o : f.openings) {
         OpeningPose pose;
         if (o.region->kind == OpeningKind::Mouth) {
+            // The lips' part turns the lower lip alone; the lower lip also takes the share of the
+            // jaw's turn that the jaw weight leaves it (so its middle follows the jaw in full).
             pose.center = f.jaw.point;
             pose.axis = f.jaw.direction;
             pose.lower_angle = params.mouth.lips_part_deg * kPi / 180;
-            pose.tuck = params.mouth.tuck * std::clamp(params.mouth.lips_part_deg / kFullTuckDeg, 0.0, 1.0);
+            const double jaw = fp.jaw_deg * kPi / 180;
+            const double u_mid = 0.5 * (o.region->seam_u0 + o.region->seam_u1);
+            pose.lower_rigid = [jaw, u_mid](double w) { return jaw * (1 - jaw_weight(u_mid, w)); };
+            pose.tuck = params.mouth.tuck * tuck_share(params.mouth.lips_part_deg + fp.jaw_deg);
         } else {
-            const Eyeball& e = f.eyes[o.region->kind == OpeningKind::EyeLeft ? 0 : 1];
+            const int k = o.region->kind == OpeningKind::EyeLeft ? 0 : 1;
+            const Eyeball& e = f.eyes[k];
+            const double up = params.lids.upper_deg + fp.upper_lid_deg[k], down = params.lids.lower_deg + fp.lower_lid_deg[k];
             pose.center = e.center;
-            pose.upper_angle = params.lids.upper_deg * kPi / 180;
-            pose.lower_angle = params.lids.lower_deg * kPi / 180;
-            pose.tuck = params.lids.tuck * std::clamp((params.lids.upper_deg + params.lids.lower_deg) / kFullTuckDeg, 0.0, 1.0);
-            // Lid skin a little thicker than the clearance, so the sag between control points stays clear.
+            pose.upper_angle = up * kPi / 180;
+            pose.lower_angle = down * kPi / 180;
+            pose.tuck = params.lids.tuck * tuck_share(up + down);
+            // Lid skin a little thicker than the clearance, so the sag between control points
+            // stays clear.
             pose.rest_radius = e.radius * (1 + 4 * params.eyes.clearance_per_radius);
             pose.rest_above = o.region->seam_w - o.region->top_w;
             pose.rest_below = o.region->bottom_w - o.region->seam_w;
@@ -389,13 +399,21 @@ void pose_openings(FaceSurface& f, const FaceParameters& params) {
     }
 }
 
+// The gaze [S5.1]: each eyeball's axis turned by the pose's yaw (about +Y) and pitch.
+void turn_eyes(FaceSurface& f, const FacePose& fp) {
+    for (int k = 0; k < 2; ++k) {
+        const double yaw = fp.eye_yaw_deg[k] * kPi / 180, pitch = fp.eye_pitch_deg[k] * kPi / 180;
+        f.eyes[k].forward = Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+    }
+}
+
 }  // namespace
 
 FaceSurface build_face_surface(const FaceBuildInput& in) {
     ControlSet frozen;
     FaceSurface f;
-    f.fine = build_shared_spline(in, frozen);
-    f.photographed = open_seams(f.fine, in, frozen, regions_of(f.fine));
+    f.fine_photographed = build_shared_spline(in, frozen);
+    f.photographed = open_seams(f.fine_photographed, in, frozen, regions_of(f.fine_photographed));
     for (const FeaturePoint& p : in.points) {
         FeatureFit fit{p.name, p.position, f.landmark_point(p.name, true), p.known, 0};
         const Vec3d d = fit.on_surface - fit.target;
@@ -416,13 +434,23 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
                                   in.params.eyes, on_lid);
     }
     f.jaw = jaw_axis(f.fit("t_l")->on_surface, f.fit("t_r")->on_surface, f.face_width);
+    // The pose [S5.1]: the jaw turns the lower face, then the openings' own poses.
+    f.fine = f.fine_photographed;
     f.openings = f.photographed;
-    pose_openings(f, in.params);
+    const double jaw = in.pose.jaw_deg * kPi / 180;
+    turn_jaw(f.fine, f.jaw, jaw);
+    for (OpeningSides& o : f.openings) {
+        turn_jaw(o.upper, f.jaw, jaw);
+        turn_jaw(o.lower, f.jaw, jaw);
+    }
+    pose_openings(f, in.params, in.pose);
+    turn_eyes(f, in.pose);
     const SkinFunction posed = [&](double u, double w) { return f.evaluate(u, w); };
     for (const Eyeball& e : f.eyes)
         f.eye_interference_samples += eye_interference(posed, e, in.params.eyes.clearance_per_radius * e.radius);
     f.mouth = build_mouth_interior(f.fit("ch_l")->on_surface, f.fit("ch_r")->on_surface, f.fit("sto")->on_surface,
-                                   f.jaw, in.params.mouth.lips_part_deg * kPi / 180, in.params.teeth, posed);
+                                   f.jaw, (in.params.mouth.lips_part_deg + in.pose.jaw_deg) * kPi / 180, in.params.teeth,
+                                   posed);
     return f;
 }
 

@@ -27,6 +27,8 @@ struct FaceBuildInput {
 
     std::vector<FeaturePoint> points;  // from reconstruct_points
     FaceParameters params;             // global offsets, corrections, eyes, lids, mouth, teeth
+    FacePose pose;                     // [S5.1] jaw, lids and gaze on top of the parameters
+
     // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
     const PhotoSilhouette* front_silhouette = nullptr;
     const PhotoSilhouette* side_silhouette = nullptr;
@@ -55,7 +57,8 @@ struct FacePatches {
 };
 
 struct FaceSurface {
-    SplineSurface fine;                      // the C2 spline, closed across the openings
+    SplineSurface fine;                      // the C2 spline, closed across the openings, posed
+    SplineSurface fine_photographed;         // the same as the photos show it (before the pose)
     std::vector<OpeningSides> openings;      // posed (the face file's lids and lips)
     std::vector<OpeningSides> photographed;  // as the photos show them
     MouthInterior mouth;

@@ -3,6 +3,7 @@
 // of a rounded-box section swept along a parabolic dental arch).
 #include "face/mouth_interior.h"
 #include "face/face_layout.h"
+#include <algorithm>
 #include <cmath>
 
 namespace kao {
@@ -83,6 +84,52 @@ JawAxis jaw_axis(const Vec3d& t_l, const Vec3d& t_r, double face_width) {
     j.point = (t_l + t_r) * 0.5 + Vec3d(0, -0.06 * face_width, 0.04 * face_width);
     j.direction = (t_l - t_r).normalized();
     return j;
+}
+
+namespace {
+
+double smoothstep(double a, double b, double x) {
+    const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+    return t * t * (3 - 2 * t);
+}
+
+}  // namespace
+
+namespace {
+
+// The jaw weight's two factors: down the face (w) and around the head (u).
+struct JawBand {
+    double seam, chin, neck;
+    JawBand() {
+        const FaceLayout& l = face_layout();
+        seam = l.node.at("sto").y;
+        chin = l.node.at("pg").y - 0.01;
+        neck = l.node.at("me").y;
+    }
+    double down(double w) const { return smoothstep(seam, chin, w) * (1 - smoothstep(neck + 0.03, neck + 0.15, w)); }
+    static double around(double u) { return 1 - smoothstep(75, 110, std::abs(face_angle(u)) * 180 / kPi); }
+};
+
+const JawBand& jaw_band() {
+    static const JawBand band;
+    return band;
+}
+
+}  // namespace
+
+double jaw_weight(double u, double w) { return jaw_band().down(w) * JawBand::around(u); }
+
+void turn_jaw(SplineSurface& s, const JawAxis& jaw, double angle) {
+    if (angle == 0) return;
+    const JawBand& band = jaw_band();
+    for (int j = 0; j < s.nw(); ++j) {
+        const double down = band.down(s.w().greville(j));
+        if (down == 0) continue;
+        for (int i = 0; i < s.nu(); ++i) {
+            const double k = down * JawBand::around(s.u().greville(i));
+            if (k > 0) s.control(i, j) = rotate_about(s.control(i, j), jaw, angle * k);
+        }
+    }
 }
 
 MouthInterior build_mouth_interior(const Vec3d& ch_l, const Vec3d& ch_r, const Vec3d& sto, const JawAxis& jaw,

@@ -18,6 +18,15 @@ struct JawAxis {
 };
 JawAxis jaw_axis(const Vec3d& t_l, const Vec3d& t_r, double face_width);
 
+// How much of the jaw's turn a point of the face layout at (u, w) takes [S5.1]: nothing from the
+// lips' seam up, all of it over the chin (from a little below the lower lip to under the chin),
+// fading out down the neck and back toward the ears.
+double jaw_weight(double u, double w);
+
+// Turns the control points of `s` about the jaw axis by `angle` (radians) times their jaw weight
+// (at their Greville abscissae).
+void turn_jaw(SplineSurface& s, const JawAxis& jaw, double angle);
+
 struct MouthInterior {
     SplineSurface cavity;                // closed (poles at both ends), facing outward
     std::optional<SplineSurface> teeth[2];  // upper, lower (closed tubes along the dental arch)

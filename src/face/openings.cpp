@@ -109,7 +109,8 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose) {
                 const double taper = std::sin(kPi * std::clamp(t, 0.0, 1.0));
                 up = pose.center + rotate(up - pose.center, axis, -pose.upper_angle * fade_up * taper);
                 if (g > r.seam_w) up += (pose.center - up) * (pose.tuck * taper);
-                lo = pose.center + rotate(lo - pose.center, axis, pose.lower_angle * fade_down * taper);
+                const double rigid = pose.lower_rigid ? pose.lower_rigid(g) : 0.0;
+                lo = pose.center + rotate(lo - pose.center, axis, (pose.lower_angle * fade_down + rigid) * taper);
                 if (g < r.seam_w) lo += (pose.center - lo) * (pose.tuck * taper);
             }
             rest(up, g);

@@ -7,6 +7,7 @@
 // part: a lid rotates about the eyeball's centre, a lower lip about the jaw axis [S5.1].
 #pragma once
 #include "surface/spline_surface.h"
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ struct OpeningPose {
     Vec3d axis{1, 0, 0};         // rotation axis (face frame), toward the subject's left:
                                  // a positive turn about it carries a point in front downward
     double upper_angle = 0, lower_angle = 0;
+    // A further turn of the lower side, not faded toward the region's bottom (tapered toward the
+    // corners only), as a function of the control point's w: the jaw's share for the lower lip.
+    std::function<double(double)> lower_rigid;
     double tuck = 0;
     // Lids rest on the eyeball: before turning, movable control points from `rest_above` above
     // the seam to `rest_below` below it (in w) are pushed out to at least this distance from

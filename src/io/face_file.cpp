@@ -121,67 +121,74 @@ std::pair<int, int> read_control(const JsonField& f) {
             f.at(size_t(1)).integer_in(1, 100000, "a control point row j >= 1 (row 0 is the crown's pole)")};
 }
 
-void read_parameters(const JsonField& root, FaceParameters& p) {
-    if (root.has("eyes")) {
-        const JsonField e = root.at("eyes");
-        e.expect_object({"radius_per_eye_width", "depth_per_radius", "upper_lid_deg", "lower_lid_deg", "lid_tuck"},
-                        "the eye parameters");
-        read_number(e, "radius_per_eye_width", 0.2, 0.8, p.eyes.radius_per_eye_width);
-        read_number(e, "depth_per_radius", 0.0, 2.0, p.eyes.depth_per_radius);
-        read_number(e, "upper_lid_deg", -30, 60, p.lids.upper_deg);
-        read_number(e, "lower_lid_deg", -30, 40, p.lids.lower_deg);
-        read_number(e, "lid_tuck", 0, 0.5, p.lids.tuck);
-    }
+void read_eyes(const JsonField& e, FaceParameters& p) {
+    e.expect_object({"radius_per_eye_width", "depth_per_radius", "upper_lid_deg", "lower_lid_deg", "lid_tuck"},
+                    "the eye parameters");
+    read_number(e, "radius_per_eye_width", 0.2, 0.8, p.eyes.radius_per_eye_width);
+    read_number(e, "depth_per_radius", 0.0, 2.0, p.eyes.depth_per_radius);
+    read_number(e, "upper_lid_deg", -30, 60, p.lids.upper_deg);
+    read_number(e, "lower_lid_deg", -30, 40, p.lids.lower_deg);
+    read_number(e, "lid_tuck", 0, 0.5, p.lids.tuck);
+}
+
+void read_mouth_and_teeth(const JsonField& root, FaceParameters& p) {
     if (root.has("mouth")) {
         const JsonField m = root.at("mouth");
         m.expect_object({"lips_part_deg", "lip_tuck"}, "the mouth parameters");
         read_number(m, "lips_part_deg", 0, 30, p.mouth.lips_part_deg);
         read_number(m, "lip_tuck", 0, 0.5, p.mouth.tuck);
     }
-    if (root.has("teeth")) {
-        const JsonField t = root.at("teeth");
-        t.expect_object({"enabled", "depth", "arch_width", "arch_depth", "height", "thickness"}, "the teeth parameters");
-        if (t.has("enabled")) p.teeth.enabled = t.at("enabled").boolean("true or false");
-        read_number(t, "depth", 0.02, 1.0, p.teeth.depth);
-        read_number(t, "arch_width", 0.3, 2.0, p.teeth.arch_width);
-        read_number(t, "arch_depth", 0.1, 2.0, p.teeth.arch_depth);
-        read_number(t, "height", 0.05, 0.6, p.teeth.height);
-        read_number(t, "thickness", 0.02, 0.5, p.teeth.thickness);
+    if (!root.has("teeth")) return;
+    const JsonField t = root.at("teeth");
+    t.expect_object({"enabled", "depth", "arch_width", "arch_depth", "height", "thickness"}, "the teeth parameters");
+    if (t.has("enabled")) p.teeth.enabled = t.at("enabled").boolean("true or false");
+    read_number(t, "depth", 0.02, 1.0, p.teeth.depth);
+    read_number(t, "arch_width", 0.3, 2.0, p.teeth.arch_width);
+    read_number(t, "arch_depth", 0.1, 2.0, p.teeth.arch_depth);
+    read_number(t, "height", 0.05, 0.6, p.teeth.height);
+    read_number(t, "thickness", 0.02, 0.5, p.teeth.thickness);
+}
+
+void read_texture(const JsonField& t, FaceParameters& p) {
+    t.expect_object({"blend"}, "the texture choices");
+    if (!t.has("blend")) return;
+    const JsonField b = t.at("blend");
+    const std::string expectation = "\"normal\", \"front\" or \"side\"";
+    const std::string v = b.string(expectation);
+    if (v == "normal") p.photo_blend = PhotoBlend::Normal;
+    else if (v == "front") p.photo_blend = PhotoBlend::Front;
+    else if (v == "side") p.photo_blend = PhotoBlend::Side;
+    else b.expected(expectation);
+}
+
+// A list of {control: [i, j], <value_key>: [...]} at `key`: each control point and its value.
+template <class Read>
+void read_control_list(const JsonField& root, const char* key, const char* value_key, const std::string& what,
+                       const Read& read) {
+    if (!root.has(key)) return;
+    const JsonField list = root.at(key);
+    const size_t n = list.expect_array("a list of " + what);
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField item = list.at(k);
+        item.expect_object({"control", value_key}, what);
+        read(read_control(item.required("control", "the control point [i, j]")),
+             item.required(value_key, std::string("the ") + value_key));
     }
-    if (root.has("texture")) {
-        const JsonField t = root.at("texture");
-        t.expect_object({"blend"}, "the texture choices");
-        if (t.has("blend")) {
-            const JsonField b = t.at("blend");
-            const std::string v = b.string("\"normal\", \"front\" or \"side\"");
-            if (v == "normal") p.photo_blend = PhotoBlend::Normal;
-            else if (v == "front") p.photo_blend = PhotoBlend::Front;
-            else if (v == "side") p.photo_blend = PhotoBlend::Side;
-            else b.expected("\"normal\", \"front\" or \"side\"");
-        }
-    }
-    if (root.has("global_offsets")) {
-        const JsonField g = root.at("global_offsets");
-        const size_t n = g.expect_array("a list of {control: [i, j], offset_xz: [dx, dz]}");
-        for (size_t k = 0; k < n; ++k) {
-            const JsonField item = g.at(k);
-            item.expect_object({"control", "offset_xz"}, "a global-shape offset {control, offset_xz}");
-            const JsonField o = item.required("offset_xz", "the X-Z offset [dx, dz]");
-            o.expect_array("an offset [dx, dz]", 2);
-            p.global_offsets[read_control(item.required("control", "the coarse control point [i, j]"))] =
-                Vec2d(o.at(size_t(0)).number("a number"), o.at(size_t(1)).number("a number"));
-        }
-    }
-    if (root.has("local_corrections")) {
-        const JsonField c = root.at("local_corrections");
-        const size_t n = c.expect_array("a list of {control: [i, j], offset: [dx, dy, dz]}");
-        for (size_t k = 0; k < n; ++k) {
-            const JsonField item = c.at(k);
-            item.expect_object({"control", "offset"}, "a local correction {control, offset}");
-            p.local_corrections[read_control(item.required("control", "the fine control point [i, j]"))] =
-                item.required("offset", "the displacement [dx, dy, dz]").vec3("a displacement [dx, dy, dz]");
-        }
-    }
+}
+
+void read_parameters(const JsonField& root, FaceParameters& p) {
+    if (root.has("eyes")) read_eyes(root.at("eyes"), p);
+    read_mouth_and_teeth(root, p);
+    if (root.has("texture")) read_texture(root.at("texture"), p);
+    read_control_list(root, "global_offsets", "offset_xz", "{control: [i, j], offset_xz: [dx, dz]}",
+                      [&](std::pair<int, int> ij, const JsonField& o) {
+                          o.expect_array("an offset [dx, dz]", 2);
+                          p.global_offsets[ij] = Vec2d(o.at(size_t(0)).number("a number"), o.at(size_t(1)).number("a number"));
+                      });
+    read_control_list(root, "local_corrections", "offset", "{control: [i, j], offset: [dx, dy, dz]}",
+                      [&](std::pair<int, int> ij, const JsonField& o) {
+                          p.local_corrections[ij] = o.vec3("a displacement [dx, dy, dz]");
+                      });
 }
 
 }  // namespace

@@ -106,6 +106,7 @@ const Vec3f kBackground(0.18f, 0.18f, 0.18f);
 void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir) {
     Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
     shot.faces = {face};
+    shot.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
     const BoundShaders shaders = bind_shaders(shot);
     const FrameRenderer renderer(shot, shaders.per_surface());
     write_png(path, renderer.render(1).film, kBackground);
@@ -125,6 +126,13 @@ void render_zebra(const std::string& path, const FaceInstance& face, const FaceS
 }
 
 }  // namespace
+
+void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& s) {
+    namespace fs = std::filesystem;
+    fs::create_directories(dir);
+    render_view((fs::path(dir) / "model_front.png").string(), face, s, Vec3d(0, 0, 1));
+    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7));
+}
 
 void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s) {
     namespace fs = std::filesystem;

@@ -13,5 +13,8 @@
 namespace kao {
 
 void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& surface);
+// The face rendered front and three-quarter (model_front.png, model_three_quarter.png): what
+// `kao expression apply --inspect` shows of a posed face.
+void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& surface);
 
 }  // namespace kao

@@ -26,9 +26,13 @@ WorldSurfaces build_world_surfaces(const Shot& shot) {
     }
     for (size_t f = 0; f < shot.faces.size(); ++f) {
         const FaceInstance& face = shot.faces[f];
-        FaceBuildInput input(face.reconstruction.points);
-        input.params = face.description.params;
-        const FaceSurface built = build_face_surface(input);
+        std::shared_ptr<const FaceSurface> own;
+        if (!face.built) {
+            FaceBuildInput input(face.reconstruction.points);
+            input.params = face.description.params;
+            own = std::make_shared<const FaceSurface>(build_face_surface(input));
+        }
+        const FaceSurface& built = face.built ? *face.built : *own;
         const FacePatches fp = built.patches();
         for (size_t k = 0; k < fp.patches.size(); ++k) {
             patches.push_back(fp.patches[k].transformed(face.transform));

@@ -38,6 +38,9 @@ struct FaceInstance {
     FaceDescription description;
     PhotoReconstruction reconstruction;
     Mat4d transform;  // face to world
+    // A surface already built (a posed face, or one built with options the shot cannot
+    // express): rendered as it is instead of being built from the description.
+    std::shared_ptr<const FaceSurface> built;
 };
 
 struct DistantLight {

@@ -1,0 +1,31 @@
+// BuiltFace: the face file's path to a neutral surface.
+#include "cli/built_face.h"
+#include "io/face_file.h"
+#include "io/image_input.h"
+#include "io/photo_silhouette.h"
+#include <chrono>
+
+namespace kao {
+
+BuiltFace build_face(const std::string& face_path, bool snap_outline) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BuiltFace b;
+    b.face = load_face_file(face_path);
+    b.rec = reconstruct_points(b.face.photos, b.face.path);
+    b.input = FaceBuildInput(b.rec.points);
+    b.input.params = b.face.params;
+    if (snap_outline) {
+        const FacePhotos& ph = b.face.photos;
+        b.front_silhouette = std::make_shared<PhotoSilhouette>(photo_silhouette(load_image(ph.front.image, ph.front.color_space)));
+        b.side_silhouette = std::make_shared<PhotoSilhouette>(photo_silhouette(load_image(ph.side.image, ph.side.color_space)));
+        b.input.front_silhouette = b.front_silhouette.get();
+        b.input.side_silhouette = b.side_silhouette.get();
+        b.input.mapping = b.rec.mapping;
+        b.input.shows = ph.shows;
+    }
+    b.surface = build_face_surface(b.input);
+    b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return b;
+}
+
+}  // namespace kao

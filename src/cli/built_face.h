@@ -1,0 +1,26 @@
+// BuiltFace: a face file taken through the whole neutral build, as the face commands need it
+// (`kao build`, `kao expression`): the description, the S4.3 reconstruction, the build input
+// (kept, so a posed rebuild starts from it) and the surface.
+#pragma once
+#include "face/face_description.h"
+#include "face/face_surface.h"
+#include "face/outline.h"
+#include "face/photo_reconstruction.h"
+#include <memory>
+#include <string>
+
+namespace kao {
+
+struct BuiltFace {
+    FaceDescription face;
+    PhotoReconstruction rec;
+    std::shared_ptr<PhotoSilhouette> front_silhouette, side_silhouette;  // --snap-outline
+    FaceBuildInput input;
+    FaceSurface surface;
+    double seconds = 0;
+};
+
+// Loads, reconstructs and builds; `snap_outline` pulls the outline onto the photos' silhouettes.
+BuiltFace build_face(const std::string& face_path, bool snap_outline = false);
+
+}  // namespace kao

@@ -1,0 +1,99 @@
+// Expression: encoding against the derivative frames, decoding and blending, the jaw's turn.
+#include "expression/expression.h"
+#include "expression/derivative_frame.h"
+#include "face/face_layout.h"
+#include "face/landmarks.h"
+#include <cmath>
+
+namespace kao {
+
+namespace {
+
+// A point turned about the jaw axis by its node's share of the jaw's angle [S5.1].
+Vec3d turned_by_jaw(const FaceSurface& f, const std::string& landmark, const Vec3d& p, double jaw) {
+    const Vec2d uw = face_layout().node.at(landmark);
+    const double angle = jaw * jaw_weight(uw.x, uw.y);
+    const Vec3d a = f.jaw.direction.normalized(), v = p - f.jaw.point;
+    const double c = std::cos(angle), s = std::sin(angle);
+    return f.jaw.point + v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+}
+
+// The neutral position of a landmark: on the skin as photographed, where the S3 solve puts it
+// (the face file's lid and lip poses come after the solve, and so do an expression's angles).
+Vec3d neutral_point(const FaceSurface& f, const std::string& name) { return f.landmark_point(name, true); }
+
+// The weighted sum of a landmark's decoded displacements; false when no expression moves it.
+bool displacement(const FaceSurface& neutral, const std::string& name, const std::vector<WeightedExpression>& blend,
+                  Vec3d& out) {
+    bool any = false;
+    out = Vec3d(0.0);
+    for (const WeightedExpression& we : blend) {
+        const auto it = we.expression->points.find(name);
+        if (it == we.expression->points.end() || we.weight == 0) continue;
+        const EncodedDisplacement& d = it->second;
+        out += derivative_frame(neutral, name, d.forward_u, d.forward_w).decode(d.abc) * we.weight;
+        any = true;
+    }
+    return any;
+}
+
+}  // namespace
+
+Expression encode_expression(const std::string& name, const FaceSurface& neutral, const std::map<std::string, Vec3d>& posed,
+                             const FacePose& pose) {
+    Expression e;
+    e.name = name;
+    e.pose = pose;
+    const double jaw = pose.jaw_deg * kPi / 180;
+    for (const auto& [landmark, target] : posed) {
+        // The jaw turns the rebuilt surface after the solve: the displacement is what is left
+        // once the target is turned back.
+        const Vec3d d = turned_by_jaw(neutral, landmark, target, -jaw) - neutral_point(neutral, landmark);
+        // The direction of motion picks the derivatives: forward where it runs with u (w).
+        const DerivativeFrame f0 = derivative_frame(neutral, landmark, true, true);
+        EncodedDisplacement enc;
+        enc.forward_u = d.dot(f0.su) >= 0;
+        enc.forward_w = d.dot(f0.sw) >= 0;
+        enc.abc = derivative_frame(neutral, landmark, enc.forward_u, enc.forward_w).encode(d);
+        e.points[landmark] = enc;
+    }
+    return e;
+}
+
+FacePose blended_pose(const std::vector<WeightedExpression>& blend) {
+    FacePose p;
+    for (const WeightedExpression& we : blend) {
+        const FacePose& q = we.expression->pose;
+        const double w = we.weight;
+        p.jaw_deg += w * q.jaw_deg;
+        for (int k = 0; k < 2; ++k) {
+            p.upper_lid_deg[k] += w * q.upper_lid_deg[k];
+            p.lower_lid_deg[k] += w * q.lower_lid_deg[k];
+            p.eye_yaw_deg[k] += w * q.eye_yaw_deg[k];
+            p.eye_pitch_deg[k] += w * q.eye_pitch_deg[k];
+        }
+    }
+    return p;
+}
+
+std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
+                                       const std::vector<WeightedExpression>& blend) {
+    std::vector<FeaturePoint> out = photographed;
+    for (FeaturePoint& p : out) {
+        Vec3d d;
+        if (!displacement(neutral, p.name, blend, d)) continue;  // as the photos give it: weight 0 is neutral
+        p.known = kKnownAll;
+        p.position = neutral_point(neutral, p.name) + d;
+    }
+    return out;
+}
+
+FaceBuildInput posed_input(const FaceBuildInput& neutral_input, const FaceSurface& neutral,
+                           const std::vector<WeightedExpression>& blend) {
+    FaceBuildInput in = neutral_input;
+    in.points = posed_points(neutral, neutral_input.points, blend);
+    in.pose = blended_pose(blend);
+    return in;
+}
+
+}  // namespace kao

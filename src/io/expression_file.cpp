@@ -1,0 +1,146 @@
+// Expression and posed-target files through JsonDocument; written atomically.
+#include "io/expression_file.h"
+#include "base/error.h"
+#include "face/landmarks.h"
+#include "io/json_document.h"
+#include <cmath>
+#include <fstream>
+
+namespace kao {
+
+namespace {
+
+// A landmark name key: known, and one that expressions move [S2.4].
+std::string moving_landmark(const JsonField& f, const std::string& key) {
+    const auto l = find_landmark(key);
+    if (!l) {
+        std::vector<std::string> names;
+        for (const Landmark& m : landmark_table()) names.push_back(m.name);
+        const std::string near = closest_name(key, names);
+        f.fail("unknown feature point \"" + key + "\"" + (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"));
+    }
+    if (!l->has(kMoving))
+        f.fail("feature point \"" + key + "\" does not move in expressions (S2.4: it is not a moving point)");
+    return key;
+}
+
+struct AngleLimit {
+    const char* key;
+    double lo, hi;
+};
+// Physiological limits (degrees): beyond them a warning, not an error (stylised characters).
+constexpr AngleLimit kLimits[] = {{"jaw_deg", -5, 35},       {"upper_lid_deg", -60, 45}, {"lower_lid_deg", -20, 30},
+                                  {"eye_yaw_deg", -45, 45},  {"eye_pitch_deg", -35, 35}};
+
+void check_limit(const JsonField& f, const AngleLimit& lim, double v, std::vector<std::string>* warnings) {
+    if (warnings && (v < lim.lo || v > lim.hi))
+        warnings->push_back(f.pointer() + ": " + std::to_string(v) + " degrees is beyond the physiological range " +
+                            std::to_string(int(lim.lo)) + " to " + std::to_string(int(lim.hi)));
+}
+
+void read_pair(const JsonField& f, const AngleLimit& lim, double out[2], std::vector<std::string>* warnings) {
+    f.expect_array("[left, right] in degrees", 2);
+    for (size_t k = 0; k < 2; ++k) {
+        out[k] = f.at(k).number("an angle in degrees");
+        check_limit(f.at(k), lim, out[k], warnings);
+    }
+}
+
+FacePose read_angles(const JsonField& root, std::vector<std::string>* warnings) {
+    FacePose p;
+    if (!root.has("angles")) return p;
+    const JsonField a = root.at("angles");
+    a.expect_object({"jaw_deg", "upper_lid_deg", "lower_lid_deg", "eye_yaw_deg", "eye_pitch_deg"}, "the angles");
+    if (a.has("jaw_deg")) {
+        p.jaw_deg = a.at("jaw_deg").number("an angle in degrees");
+        check_limit(a.at("jaw_deg"), kLimits[0], p.jaw_deg, warnings);
+    }
+    double* pairs[] = {p.upper_lid_deg, p.lower_lid_deg, p.eye_yaw_deg, p.eye_pitch_deg};
+    for (int k = 1; k < 5; ++k)
+        if (a.has(kLimits[k].key)) read_pair(a.at(kLimits[k].key), kLimits[k], pairs[k - 1], warnings);
+    return p;
+}
+
+nlohmann::json angles_json(const FacePose& p) {
+    return {{"jaw_deg", p.jaw_deg},
+            {"upper_lid_deg", {p.upper_lid_deg[0], p.upper_lid_deg[1]}},
+            {"lower_lid_deg", {p.lower_lid_deg[0], p.lower_lid_deg[1]}},
+            {"eye_yaw_deg", {p.eye_yaw_deg[0], p.eye_yaw_deg[1]}},
+            {"eye_pitch_deg", {p.eye_pitch_deg[0], p.eye_pitch_deg[1]}}};
+}
+
+bool read_direction(const JsonField& f) {
+    const std::string v = f.string("\"forward\" or \"backward\"");
+    if (v != "forward" && v != "backward") f.expected("\"forward\" or \"backward\"");
+    return v == "forward";
+}
+
+}  // namespace
+
+Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings) {
+    const JsonDocument doc = load_json_file(path, "expression file");
+    const JsonField root = doc.root();
+    root.expect_object({"kao_expression", "name", "length_scale", "angles", "points"}, "an expression file object");
+    if (root.required("kao_expression", "the expression file version").integer("version 1") != 1)
+        root.at("kao_expression").expected("version 1");
+    if (root.has("length_scale") && root.at("length_scale").string("\"face_width\"") != "face_width")
+        root.at("length_scale").expected("\"face_width\" (gamma is a normal displacement over the face width)");
+    Expression e;
+    e.name = root.required("name", "the expression's name").string("a name");
+    e.pose = read_angles(root, warnings);
+    if (!root.has("points")) return e;
+    const JsonField points = root.at("points");
+    if (!points.value().is_object()) points.expected("an object of feature point names");
+    for (const auto& item : points.value().items()) {
+        const JsonField p = points.at(item.key());
+        const std::string name = moving_landmark(p, item.key());
+        p.expect_object({"alpha", "beta", "gamma", "derivatives"}, "an encoded displacement {alpha, beta, gamma, derivatives}");
+        EncodedDisplacement d;
+        d.abc = Vec3d(p.required("alpha", "alpha").number("a number"), p.required("beta", "beta").number("a number"),
+                      p.required("gamma", "gamma").number("a number"));
+        if (p.has("derivatives")) {
+            const JsonField dir = p.at("derivatives");
+            dir.expect_array("[u, w] derivative sides", 2);
+            d.forward_u = read_direction(dir.at(size_t(0)));
+            d.forward_w = read_direction(dir.at(size_t(1)));
+        }
+        e.points[name] = d;
+    }
+    return e;
+}
+
+PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* warnings) {
+    const JsonDocument doc = load_json_file(path, "posed file");
+    const JsonField root = doc.root();
+    root.expect_object({"kao_posed", "name", "angles", "points"}, "a posed file object");
+    if (root.required("kao_posed", "the posed file version").integer("version 1") != 1) root.at("kao_posed").expected("version 1");
+    PosedTargets t;
+    if (root.has("name")) t.name = root.at("name").string("a name");
+    t.pose = read_angles(root, warnings);
+    if (!root.has("points")) return t;
+    const JsonField points = root.at("points");
+    if (!points.value().is_object()) points.expected("an object of feature point names to [x, y, z]");
+    for (const auto& item : points.value().items()) {
+        const JsonField p = points.at(item.key());
+        t.points[moving_landmark(p, item.key())] = p.vec3("a position [x, y, z] in the face's frame");
+    }
+    return t;
+}
+
+void write_expression_file(const std::string& path, const Expression& e) {
+    nlohmann::json points = nlohmann::json::object();
+    for (const auto& [name, d] : e.points)
+        points[name] = {{"alpha", d.abc.x}, {"beta", d.abc.y}, {"gamma", d.abc.z},
+                        {"derivatives", {d.forward_u ? "forward" : "backward", d.forward_w ? "forward" : "backward"}}};
+    const nlohmann::json j = {{"kao_expression", 1}, {"name", e.name}, {"length_scale", "face_width"},
+                              {"angles", angles_json(e.pose)}, {"points", points}};
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream out(temp);
+        out << j.dump(1) << "\n";
+        if (!out) throw RenderError(path + ": cannot write");
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) throw RenderError(path + ": cannot write");
+}
+
+}  // namespace kao

@@ -1,0 +1,29 @@
+// Expression files (scenes/expressions/*.json) and posed-target files (the input of
+// `kao expression encode`): reading with one clear message per mistake (file, JSON pointer, what
+// was expected), and writing. Angles beyond what a face can do are warnings naming the limit.
+//
+// Expression file:
+//   {"kao_expression": 1, "name": "smile", "length_scale": "face_width",
+//    "angles": {"jaw_deg": 0, "upper_lid_deg": [l, r], "lower_lid_deg": [l, r],
+//               "eye_yaw_deg": [l, r], "eye_pitch_deg": [l, r]},          all optional
+//    "points": {"ch_l": {"alpha": a, "beta": b, "gamma": c, "derivatives": ["forward", "backward"]}}}
+// Posed file: {"kao_posed": 1, "name"?: "smile", "angles"?: {...}, "points": {"ch_l": [x, y, z]}}
+#pragma once
+#include "expression/expression.h"
+#include <string>
+#include <vector>
+
+namespace kao {
+
+struct PosedTargets {
+    std::string name;
+    FacePose pose;
+    std::map<std::string, Vec3d> points;
+};
+
+// `warnings` collects angles beyond their physiological limits (the file still loads).
+Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+void write_expression_file(const std::string& path, const Expression& e);
+
+}  // namespace kao
