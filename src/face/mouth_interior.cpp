@@ -103,7 +103,7 @@ struct JawBand {
     JawBand() {
         const FaceLayout& l = face_layout();
         seam = l.node.at("sto").y;
-        chin = l.node.at("pg").y - 0.01;
+        chin = l.node.at("sl").y;
         neck = l.node.at("me").y;
     }
     double down(double w) const { return smoothstep(seam, chin, w) * (1 - smoothstep(neck + 0.03, neck + 0.15, w)); }

@@ -91,10 +91,12 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose) {
     const Vec3d axis = pose.axis.normalized();
     // Lids rest on the eyeball (radial, so it commutes with the turns about its centre): done
     // last, it also stops a tucked margin at the eyeball's surface.
-    auto rest = [&](Vec3d& p, double g) {
-        if (pose.rest_radius <= 0 || g <= r.seam_w - pose.rest_above || g >= r.seam_w + pose.rest_below) return;
+    // The upper lid rests a little further out (inside the seam's range, where the two sides may
+    // differ), so that closed past the lower lid it covers it.
+    auto rest = [&](Vec3d& p, double g, double radius) {
+        if (radius <= 0 || g <= r.seam_w - pose.rest_above || g >= r.seam_w + pose.rest_below) return;
         const Vec3d d = p - pose.center;
-        if (d.length() < pose.rest_radius) p = pose.center + d.normalized() * pose.rest_radius;
+        if (d.length() < radius) p = pose.center + d.normalized() * radius;
     };
     const std::set<int> seam(r.seam_i.begin(), r.seam_i.end());
     for (int j : r.j) {
@@ -113,8 +115,8 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose) {
                 lo = pose.center + rotate(lo - pose.center, axis, (pose.lower_angle * fade_down + rigid) * taper);
                 if (g < r.seam_w) lo += (pose.center - lo) * (pose.tuck * taper);
             }
-            rest(up, g);
-            rest(lo, g);
+            rest(up, g, pose.rest_radius * (seam.count(i) ? 1.03 : 1.0));
+            rest(lo, g, pose.rest_radius);
         }
     }
 }

@@ -24,13 +24,14 @@ struct FaceScene {
 // The demo face with its own parameters, the upper lids at `upper_lid_deg` (0: both lids as the
 // photos show them, closed) and the lips parted by `lips_deg`, diced for
 // a frontal camera, with its eyeballs.
-FaceScene demo_face(double lips_deg, double upper_lid_deg) {
+FaceScene demo_face(double lips_deg, double upper_lid_deg, double lower_lid_deg = -1) {
     const FaceDescription d = load_face_file(std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/face.json");
     FaceBuildInput in(reconstruct_points(d.photos, d.path).points);
     in.params = d.params;
     in.params.mouth.lips_part_deg = lips_deg;
     in.params.lids.upper_deg = upper_lid_deg;
     if (upper_lid_deg == 0) in.params.lids.lower_deg = 0;  // closed: both lids as photographed
+    if (lower_lid_deg >= 0) in.params.lids.lower_deg = lower_lid_deg;
     FaceScene fs;
     fs.face = build_face_surface(in);
     FacePatches p = fs.face.patches();
@@ -98,6 +99,14 @@ TEST(FaceOpenings, ClosedLidsShowAtMostTheFissure) {
     // the face width apart, the dark fissure line of a closed eye).
     const FaceScene fs = demo_face(0, 0);
     for (const Eyeball& e : fs.face.eyes) EXPECT_LT(eyeball_visible_height(fs, e), 0.1 * e.radius) << e.side;
+}
+
+TEST(FaceOpenings, LidsClosedPastEachOtherLeaveAtMostAHairline) {
+    // The library's blink on the demo face: its lids (30 and 4 degrees open) closed by 34 and 4.
+    // Today a hairline of the eyeball (about 1.5% of its radius) still shows between the lids:
+    // the blink should hide it entirely (issue 4).
+    const FaceScene fs = demo_face(0, 30 - 34, 0);
+    for (const Eyeball& e : fs.face.eyes) EXPECT_LT(eyeball_visible_height(fs, e), 0.02 * e.radius) << e.side;
 }
 
 TEST(FaceOpenings, APartedMouthShowsTheCavityOrTeethNeverTheHeadsInside) {

@@ -1,0 +1,136 @@
+// Expressions [S5.1-S5.2]: model independence (a scaled face gets exactly the scaled motion, a
+// warped face a strongly correlated one), the authoring round trip, weight 0 is the neutral face
+// bit for bit, blending is linear, and the jaw turns the chin on circles about its axis.
+#include "expression/derivative_frame.h"
+#include "expression/expression.h"
+#include "face/face_layout.h"
+#include "face/photo_reconstruction.h"
+#include "support/synthetic_face.h"
+#include <gtest/gtest.h>
+#include <cmath>
+
+namespace kao {
+namespace {
+
+// The synthetic head with every landmark moved by `warp` (photos of the moved points).
+template <class Warp>
+FaceBuildInput warped_input(const Warp& warp) {
+    std::map<std::string, Vec3d> world = test::synthetic_landmarks();
+    for (auto& [name, p] : world) p = warp(p);
+    return FaceBuildInput(reconstruct_points(test::photos_of(world), "face.json").points);
+}
+
+// A smile-like motion authored on `face`: the mouth corners out and up, the brows up.
+std::map<std::string, Vec3d> smile_targets(const FaceSurface& face) {
+    const double w = face.face_width;
+    return {{"ch_l", face.landmark_point("ch_l", true) + Vec3d(0.025, 0.03, -0.01) * w},
+            {"ch_r", face.landmark_point("ch_r", true) + Vec3d(-0.025, 0.03, -0.01) * w},
+            {"sci_l", face.landmark_point("sci_l", true) + Vec3d(0, 0.02, 0) * w},
+            {"li", face.landmark_point("li", true) + Vec3d(0, -0.005, 0.004) * w}};
+}
+
+// Each moved point's decoded displacement on `face`.
+std::map<std::string, Vec3d> decoded(const FaceSurface& face, const Expression& e) {
+    std::map<std::string, Vec3d> out;
+    for (const auto& [name, d] : e.points)
+        out.emplace(name, derivative_frame(face, name, d.forward_u, d.forward_w).decode(d.abc));
+    return out;
+}
+
+TEST(Expression, AScaledFaceGetsExactlyTheScaledMotion) {
+    const FaceSurface a = build_face_surface(test::synthetic_face_input());
+    const double s = 1.7;
+    const FaceSurface b = build_face_surface(warped_input([&](const Vec3d& p) { return p * s; }));
+    const Expression e = encode_expression("smile", a, smile_targets(a), {});
+    const auto da = decoded(a, e), db = decoded(b, e);
+    for (const auto& [name, d] : da) EXPECT_LE((db.at(name) - d * s).length(), 1e-9 * a.face_width) << name;
+}
+
+TEST(Expression, AWarpedFaceGetsAStronglyCorrelatedMotion) {
+    const FaceSurface a = build_face_surface(test::synthetic_face_input());
+    // A smooth non-uniform warp: wider below, deeper at the top, a little sheared.
+    const FaceSurface b = build_face_surface(warped_input([](const Vec3d& p) {
+        return Vec3d(p.x * (1.15 - 1.5 * p.y), p.y * 1.05 + 0.2 * p.x * p.x, p.z * (1.1 + 1.2 * p.y) + 0.1 * p.y);
+    }));
+    const Expression e = encode_expression("smile", a, smile_targets(a), {});
+    const auto da = decoded(a, e), db = decoded(b, e);
+    double sab = 0, saa = 0, sbb = 0;
+    for (const auto& [name, d] : da) {
+        const Vec3d x = d / a.face_width, y = db.at(name) / b.face_width;
+        sab += x.dot(y);
+        saa += x.dot(x);
+        sbb += y.dot(y);
+    }
+    EXPECT_GE(sab / std::sqrt(saa * sbb), 0.95);
+}
+
+TEST(Expression, EncodeThenApplyReproducesThePosedPoints) {
+    const FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface neutral = build_face_surface(in);
+    const auto targets = smile_targets(neutral);
+    const Expression e = encode_expression("smile", neutral, targets, {});
+    const FaceSurface posed = build_face_surface(posed_input(in, neutral, {{&e, 1.0}}));
+    for (const auto& [name, t] : targets) EXPECT_LE((posed.fit(name)->on_surface - t).length(), 1e-9 * neutral.face_width) << name;
+    // Points the expression does not move stay where the photos put them.
+    EXPECT_LE(posed.fit("prn")->residual, 1e-9 * neutral.face_width);
+}
+
+TEST(Expression, WeightZeroIsTheNeutralFaceBitForBit) {
+    const FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface neutral = build_face_surface(in);
+    Expression e = encode_expression("smile", neutral, smile_targets(neutral), {});
+    e.pose.jaw_deg = 10;
+    e.pose.upper_lid_deg[0] = 15;
+    const FacePatches a = neutral.patches(), b = build_face_surface(posed_input(in, neutral, {{&e, 0.0}})).patches();
+    ASSERT_EQ(a.patches.size(), b.patches.size());
+    for (size_t k = 0; k < a.patches.size(); ++k) ASSERT_EQ(a.patches[k].net(), b.patches[k].net()) << "patch " << k;
+}
+
+TEST(Expression, BlendsAreLinearInTheDataAndTheAngles) {
+    const FaceSurface neutral = build_face_surface(test::synthetic_face_input());
+    Expression e = encode_expression("smile", neutral, smile_targets(neutral), {});
+    e.pose.jaw_deg = 10;
+    e.pose.eye_yaw_deg[1] = -20;
+    const FacePose p = blended_pose({{&e, 0.25}, {&e, 0.5}});
+    EXPECT_DOUBLE_EQ(p.jaw_deg, 7.5);
+    EXPECT_DOUBLE_EQ(p.eye_yaw_deg[1], -15);
+    const std::vector<FeaturePoint> half = posed_points(neutral, {}, {{&e, 0.5}});
+    EXPECT_TRUE(half.empty());  // only the given points are posed
+    const FaceBuildInput in = test::synthetic_face_input();
+    const auto at = [&](double w) {
+        for (const FeaturePoint& q : posed_points(neutral, in.points, {{&e, w}}))
+            if (q.name == "ch_l") return q.position;
+        return Vec3d(0.0);
+    };
+    const Vec3d rest = neutral.landmark_point("ch_l", true);
+    EXPECT_LE(((at(0.5) - rest) * 2.0 - (at(1.0) - rest)).length(), 1e-12);
+}
+
+TEST(Expression, TheJawTurnsTheChinOnCirclesAboutItsAxis) {
+    FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface neutral = build_face_surface(in);
+    in.pose.jaw_deg = 15;
+    const FaceSurface open = build_face_surface(in);
+    const Vec3d axis = neutral.jaw.direction.normalized();
+    for (const std::string name : {"pg", "gn", "me"}) {
+        const Vec3d a = neutral.landmark_point(name) - neutral.jaw.point, b = open.landmark_point(name) - neutral.jaw.point;
+        const Vec3d pa = a - axis * a.dot(axis), pb = b - axis * b.dot(axis);
+        EXPECT_NEAR(pa.length(), pb.length(), 1e-9 * neutral.face_width) << name;
+        EXPECT_NEAR(std::acos(std::clamp(pa.normalized().dot(pb.normalized()), -1.0, 1.0)), 15 * kPi / 180, 1e-9) << name;
+        EXPECT_LT(b.y, a.y) << name;  // down
+    }
+    // The forehead does not move.
+    EXPECT_EQ(neutral.landmark_point("g"), open.landmark_point("g"));
+}
+
+TEST(Expression, GazeTurnsTheEyeballs) {
+    FaceBuildInput in = test::synthetic_face_input();
+    in.pose.eye_yaw_deg[0] = 20;
+    in.pose.eye_pitch_deg[1] = -10;
+    const FaceSurface f = build_face_surface(in);
+    EXPECT_NEAR(std::atan2(f.eyes[0].forward.x, f.eyes[0].forward.z), 20 * kPi / 180, 1e-12);
+    EXPECT_NEAR(std::asin(f.eyes[1].forward.y), -10 * kPi / 180, 1e-12);
+}
+
+}  // namespace
+}  // namespace kao
