@@ -193,7 +193,7 @@ int build_command(const BuildRequest& r) {
               << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
-        write_face_inspection(r.inspect_dir, FaceInstance{b.face.name, b.face, b.rec, Mat4d(), nullptr}, b.surface);
+        write_face_inspection(r.inspect_dir, face_instance(b), b.surface);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
     if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net, fp.part));

@@ -28,4 +28,12 @@ BuiltFace build_face(const std::string& face_path, bool snap_outline) {
     return b;
 }
 
+FaceInstance face_instance(const BuiltFace& b) {
+    FaceInstance f;
+    f.id = b.face.name;
+    f.description = b.face;
+    f.reconstruction = b.rec;
+    return f;
+}
+
 }  // namespace kao

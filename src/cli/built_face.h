@@ -6,6 +6,7 @@
 #include "face/face_surface.h"
 #include "face/outline.h"
 #include "face/photo_reconstruction.h"
+#include "scene/shot.h"
 #include <memory>
 #include <string>
 
@@ -22,5 +23,8 @@ struct BuiltFace {
 
 // Loads, reconstructs and builds; `snap_outline` pulls the outline onto the photos' silhouettes.
 BuiltFace build_face(const std::string& face_path, bool snap_outline = false);
+
+// The face placed at the origin of a shot, as the inspection renders need it.
+FaceInstance face_instance(const BuiltFace& b);
 
 }  // namespace kao

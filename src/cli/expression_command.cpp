@@ -80,7 +80,7 @@ int expression_apply_command(const ExpressionRequest& r) {
         });
     }
     if (!r.inspect_dir.empty()) {
-        write_face_renders(r.inspect_dir, FaceInstance{face.face.name, face.face, face.rec, Mat4d(), nullptr}, posed);
+        write_face_renders(r.inspect_dir, face_instance(face), posed);
         std::cout << "posed face renders in " << r.inspect_dir << std::endl;
     }
     return 0;

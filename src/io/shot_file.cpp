@@ -1,6 +1,7 @@
 // Shot file reading: the shot format's sections (format, fps, frames, output, render, surfaces,
 // camera, lights), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
+#include "io/face_animation_file.h"
 #include "io/face_file.h"
 #include <filesystem>
 #include "base/error.h"
@@ -317,7 +318,8 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
     std::vector<FaceInstance> faces;
     for (size_t i = 0; i < f.value().size(); ++i) {
         const JsonField e = f.at(i);
-        e.expect_object({"id", "face", "transform"}, "a face {id, face, transform}");
+        e.expect_object({"id", "face", "transform", "expressions", "keys", "speech", "gaze"},
+                        "a face {id, face, transform, expressions, keys, speech, gaze}");
         FaceInstance fi;
         fi.id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
         const std::string rel = e.required("face", "the face file (face.json)").string("a face file path");
@@ -327,6 +329,8 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
         fi.description = load_face_file(p.string());
         fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
         if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
+        fi.animation = read_face_animation(e, std::filesystem::path(shot_path).parent_path());
+        if (fi.animation) fi.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(fi)));
         faces.push_back(std::move(fi));
     }
     return faces;

@@ -12,12 +12,14 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders)
-    : shot_(shot), shaders_(std::move(shaders)), world_(build_world_surfaces(shot)) {}
+    : shot_(shot), shaders_(std::move(shaders)), animated_(has_animation(shot)),
+      world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)) {}
 
 FrameResult FrameRenderer::render(int frame) const {
     FrameResult r;
     auto t0 = std::chrono::steady_clock::now();
-    const FrameState state = evaluate(shot_, world_, frame);
+    // An animated face is rebuilt for every frame [S5.3]: part of evaluating the frame.
+    const FrameState state = evaluate(shot_, animated_ ? build_world_surfaces(shot_, frame) : world_, frame);
     const FilmCamera camera(state.camera, shot_.format);
     r.world_to_camera = camera.exr_world_to_camera();
     r.world_to_ndc = camera.world_to_ndc();

@@ -33,7 +33,8 @@ public:
 private:
     const Shot& shot_;
     std::vector<const SurfaceShader*> shaders_;
-    WorldSurfaces world_;
+    bool animated_;        // faces rebuilt every frame
+    WorldSurfaces world_;  // the static shot's world, built once
     RayDevice device_;
 };
 

@@ -12,7 +12,32 @@ uint32_t eye_slot(const Shot& shot, size_t face, int eye) {
     return uint32_t(shot.surfaces.size() + kFacePartCount * shot.faces.size() + 2 * face + size_t(eye));
 }
 
-WorldSurfaces build_world_surfaces(const Shot& shot) {
+FaceBuildInput neutral_input(const FaceInstance& face) {
+    FaceBuildInput in(face.reconstruction.points);
+    in.params = face.description.params;
+    return in;
+}
+
+FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame) {
+    if (!face.animation) return build_face_surface(neutral_input(face));
+    const FaceSurface neutral = face.neutral ? *face.neutral : build_face_surface(neutral_input(face));
+    const FaceAnimation& a = *face.animation;
+    std::vector<WeightedExpression> blend;
+    for (const auto& [name, w] : a.weights_at(frame)) blend.push_back({&a.expressions.at(name), w});
+    FaceBuildInput in = posed_input(neutral_input(face), neutral, blend);
+    const Vec3d eye_world = transform_point(camera.at(frame).camera_to_world, Vec3d(0.0));
+    if (const auto target = a.gaze_target(frame, eye_world))
+        look_at(in.pose, neutral.eyes, transform_point(face.transform.inverse(), *target));
+    return build_face_surface(in);
+}
+
+bool has_animation(const Shot& shot) {
+    for (const FaceInstance& f : shot.faces)
+        if (f.animation && !f.built) return true;
+    return false;
+}
+
+WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
     std::vector<BiquarticPatch> patches;
     auto reference = std::make_shared<std::vector<BiquarticPatch>>();
     std::vector<WorldSphere> spheres;
@@ -27,11 +52,7 @@ WorldSurfaces build_world_surfaces(const Shot& shot) {
     for (size_t f = 0; f < shot.faces.size(); ++f) {
         const FaceInstance& face = shot.faces[f];
         std::shared_ptr<const FaceSurface> own;
-        if (!face.built) {
-            FaceBuildInput input(face.reconstruction.points);
-            input.params = face.description.params;
-            own = std::make_shared<const FaceSurface>(build_face_surface(input));
-        }
+        if (!face.built) own = std::make_shared<const FaceSurface>(face_at(face, shot.camera, frame));
         const FaceSurface& built = face.built ? *face.built : *own;
         const FacePatches fp = built.patches();
         for (size_t k = 0; k < fp.patches.size(); ++k) {

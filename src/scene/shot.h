@@ -2,6 +2,7 @@
 // placed in the world, the camera path, lights and render settings. io/ fills it from JSON.
 #pragma once
 #include "scene/camera_path.h"
+#include "scene/face_animation.h"
 #include "face/face_description.h"
 #include "face/face_surface.h"
 #include "face/photo_reconstruction.h"
@@ -41,7 +42,16 @@ struct FaceInstance {
     // A surface already built (a posed face, or one built with options the shot cannot
     // express): rendered as it is instead of being built from the description.
     std::shared_ptr<const FaceSurface> built;
+    // Expressions, speech and gaze over the shot [S5.3]; with them, `neutral` is the neutral
+    // build every frame's rebuild starts from.
+    std::shared_ptr<const FaceAnimation> animation;
+    std::shared_ptr<const FaceSurface> neutral;
 };
+
+// The neutral build input of a face: its reconstructed points and its face file's parameters.
+FaceBuildInput neutral_input(const FaceInstance& face);
+// The face's surface at a frame: as built, as animated, or neutral.
+FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame);
 
 struct DistantLight {
     Vec3d direction{0.3, 1.0, 0.5};  // toward the light, world space
@@ -109,7 +119,10 @@ struct WorldSurfaces {
     std::shared_ptr<const std::vector<BiquarticPatch>> reference;
     std::vector<WorldSphere> spheres;
 };
-WorldSurfaces build_world_surfaces(const Shot& shot);
+WorldSurfaces build_world_surfaces(const Shot& shot, double frame = 0);
+// Whether the shot's surfaces change from frame to frame (an animated face): then the world is
+// built for every frame.
+bool has_animation(const Shot& shot);
 
 // The state of the shot at one frame (fractional for motion-blur sample times).
 FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame);

@@ -1,0 +1,121 @@
+// Reading a shot face's animation; the expressions it names are loaded from the folder.
+#include "io/face_animation_file.h"
+#include "base/error.h"
+#include "io/expression_file.h"
+#include <iostream>
+
+namespace kao {
+
+namespace {
+
+KeyInterpolation read_interpolation(const JsonField& f) {
+    const std::string expectation = "\"hold\", \"linear\", \"smooth\" or \"curve\"";
+    const std::string v = f.string(expectation);
+    if (v == "hold") return KeyInterpolation::Hold;
+    if (v == "linear") return KeyInterpolation::Linear;
+    if (v == "smooth") return KeyInterpolation::Smooth;
+    if (v == "curve") return KeyInterpolation::Curve;
+    f.expected(expectation);
+}
+
+// A list's frames must increase.
+double next_frame(const JsonField& item, double previous, bool first) {
+    const JsonField f = item.required("frame", "the key's frame");
+    const double frame = f.number("a frame number");
+    if (!first && frame <= previous)
+        f.fail("keys out of order: frame " + std::to_string(frame) + " after frame " + std::to_string(previous));
+    return frame;
+}
+
+// The expression `name` from the library folder, loaded once.
+void need_expression(FaceAnimation& a, const std::string& name, const std::filesystem::path& folder, const JsonField& at) {
+    if (a.expressions.count(name)) return;
+    if (folder.empty()) at.fail("expression \"" + name + "\" but the face has no \"expressions\" folder");
+    const std::filesystem::path p = folder / (name + ".json");
+    if (!std::filesystem::exists(p)) at.fail("unknown expression \"" + name + "\": no " + p.string());
+    std::vector<std::string> warnings;
+    a.expressions.emplace(name, load_expression_file(p.string(), &warnings));
+    for (const std::string& w : warnings) std::cerr << "kao: warning: " << p.string() << ": " << w << std::endl;
+}
+
+void read_keys(const JsonField& keys, FaceAnimation& a, const std::filesystem::path& folder) {
+    const size_t n = keys.expect_array("a list of keys {frame, weights, interpolation}");
+    std::map<std::string, WeightChannel> channels;
+    double previous = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField key = keys.at(k);
+        key.expect_object({"frame", "weights", "interpolation"}, "a key {frame, weights, interpolation}");
+        previous = next_frame(key, previous, k == 0);
+        const KeyInterpolation interp =
+            key.has("interpolation") ? read_interpolation(key.at("interpolation")) : KeyInterpolation::Smooth;
+        const JsonField weights = key.required("weights", "the expressions' weights {name: weight}");
+        if (!weights.value().is_object()) weights.expected("an object of expression names to weights");
+        for (const auto& item : weights.value().items()) {
+            const JsonField w = weights.at(item.key());
+            need_expression(a, item.key(), folder, w);
+            WeightChannel& c = channels[item.key()];
+            c.expression = item.key();
+            c.keys.push_back({previous, w.number("a weight"), interp});
+        }
+    }
+    for (auto& [name, c] : channels) a.channels.push_back(std::move(c));
+}
+
+void read_speech(const JsonField& speech, FaceAnimation& a, const std::filesystem::path& folder) {
+    const size_t n = speech.expect_array("a list of visemes {frame, viseme}");
+    double previous = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField v = speech.at(k);
+        v.expect_object({"frame", "viseme"}, "a viseme {frame, viseme}");
+        previous = next_frame(v, previous, k == 0);
+        const JsonField name = v.required("viseme", "the viseme");
+        const std::string s = name.string("a viseme");
+        const auto e = viseme_expression(s);
+        if (!e) {
+            std::string list;
+            for (const std::string& m : viseme_names()) list += (list.empty() ? "" : ", ") + ("\"" + m + "\"");
+            name.fail("unknown viseme \"" + s + "\" (the table: " + list + ")");
+        }
+        if (!e->empty()) need_expression(a, *e, folder, name);
+        a.speech.push_back({previous, s});
+    }
+}
+
+void read_gaze(const JsonField& gaze, FaceAnimation& a) {
+    const size_t n = gaze.expect_array("a list of gaze keys {frame, target}");
+    double previous = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField g = gaze.at(k);
+        g.expect_object({"frame", "target"}, "a gaze key {frame, target}");
+        previous = next_frame(g, previous, k == 0);
+        const JsonField t = g.required("target", "\"camera\" or a world point [x, y, z]");
+        GazeKey key;
+        key.frame = previous;
+        if (t.value().is_string()) {
+            if (t.string("\"camera\"") != "camera") t.expected("\"camera\" or a world point [x, y, z]");
+        } else {
+            key.at_camera = false;
+            key.point = t.vec3("\"camera\" or a world point [x, y, z]");
+        }
+        a.gaze.push_back(key);
+    }
+}
+
+}  // namespace
+
+std::shared_ptr<const FaceAnimation> read_face_animation(const JsonField& face, const std::filesystem::path& shot_dir) {
+    if (!face.has("keys") && !face.has("speech") && !face.has("gaze")) return nullptr;
+    auto a = std::make_shared<FaceAnimation>();
+    std::filesystem::path folder;
+    if (face.has("expressions")) {
+        const std::filesystem::path rel = face.at("expressions").string("the expression library folder");
+        folder = rel.is_absolute() ? rel : shot_dir / rel;
+        if (!std::filesystem::is_directory(folder)) face.at("expressions").fail("no folder " + folder.string());
+    }
+    if (face.has("keys")) read_keys(face.at("keys"), *a, folder);
+    if (face.has("speech")) read_speech(face.at("speech"), *a, folder);
+    if (face.has("gaze")) read_gaze(face.at("gaze"), *a);
+    return a;
+}
+
+}  // namespace kao
