@@ -3,6 +3,7 @@
 // and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
 #include "batch/atomic_output.h"
 #include "face/face_surface.h"
+#include "expression/expression.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
 #include "io/shader_binding.h"
@@ -15,6 +16,89 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// --face: kao build's stages and repeated rebuilds after moving one point.
+int bench_face(const std::string& face_path, int rebuilds) {
+
+    // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
+    using clock = Clock;
+    const auto t0 = clock::now();
+    const kao::FaceDescription face = kao::load_face_file(face_path);
+    const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
+    const auto t1 = clock::now();
+    kao::FaceBuildInput first(rec.points);
+    first.params = face.params;
+    kao::FaceSurface s = kao::build_face_surface(first);
+    const auto t2 = clock::now();
+    std::vector<double> times;
+    for (int k = 0; k < rebuilds; ++k) {
+        kao::FaceBuildInput in(rec.points);
+        in.params = face.params;
+        in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
+        const auto a = clock::now();
+        s = kao::build_face_surface(in);
+        times.push_back(std::chrono::duration<double>(clock::now() - a).count());
+    }
+    std::sort(times.begin(), times.end());
+    nlohmann::json j = {{"face", face_path},
+                {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                {"first_build_seconds", std::chrono::duration<double>(t2 - t1).count()},
+                {"rebuild_seconds_median", times[times.size() / 2]},
+                {"rebuild_seconds_max", times.back()},
+                {"patches", s.patches().patches.size()}};
+    std::cout << j.dump() << std::endl;
+        return 0;
+}
+
+// The median and the largest of a list of times.
+nlohmann::json spread(std::vector<double> t) {
+    std::sort(t.begin(), t.end());
+    return {{"median", t[t.size() / 2]}, {"max", t.back()}};
+}
+
+// --animated: every frame of a shot's animated faces, per stage: the expression decode (weights,
+// posed points), the S3 rebuild, and the patch assembly (what tessellation receives) [S5.3].
+int bench_animated(const std::string& shot_path) {
+    const kao::Shot shot = kao::load_shot(shot_path);
+    std::vector<double> decode, rebuild, assemble, total;
+    int slowest = 0;
+    double slowest_seconds = 0;
+    for (const kao::FaceInstance& face : shot.faces) {
+        if (!face.animation) continue;
+        const kao::FaceAnimation& a = *face.animation;
+        for (int frame = shot.frame_start; frame <= shot.frame_end; ++frame) {
+            const auto t0 = Clock::now();
+            std::vector<kao::WeightedExpression> blend;
+            for (const auto& [name, w] : a.weights_at(frame)) blend.push_back({&a.expressions.at(name), w});
+            const kao::FaceBuildInput in = kao::posed_input(kao::neutral_input(face), *face.neutral, blend);
+            decode.push_back(seconds_since(t0));
+            const auto t1 = Clock::now();
+            const kao::FaceSurface posed = kao::build_face_surface(in);
+            rebuild.push_back(seconds_since(t1));
+            const auto t2 = Clock::now();
+            const kao::FacePatches patches = posed.patches(false);  // the reference is the neutral's
+            assemble.push_back(seconds_since(t2));
+            total.push_back(seconds_since(t0));
+            if (total.back() > slowest_seconds) slowest_seconds = total.back(), slowest = frame;
+        }
+    }
+    if (total.empty()) {
+        std::cerr << "kao_bench: " << shot_path << " has no animated face" << std::endl;
+        return 2;
+    }
+    const nlohmann::json j = {{"shot", shot_path}, {"frames", total.size()}, {"decode_seconds", spread(decode)},
+                              {"rebuild_seconds", spread(rebuild)}, {"assemble_seconds", spread(assemble)},
+                              {"frame_seconds", spread(total)}, {"slowest_frame", slowest}, {"target_seconds", 0.020}};
+    std::cout << j.dump() << std::endl;
+    return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"kao_bench: one frame, timed per stage"};
@@ -30,37 +114,11 @@ int main(int argc, char** argv) {
     int rebuilds = 50;
     app.add_option("--face", face_path, "Instead: time kao build's stages on this face file and repeated rebuilds");
     app.add_option("--rebuilds", rebuilds, "Rebuilds to time with --face");
+    bool animated = false;
+    app.add_flag("--animated", animated, "Instead: time every frame's decode + rebuild of the shot's animated faces");
     CLI11_PARSE(app, argc, argv);
-    if (!face_path.empty()) {
-        // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
-        using clock = std::chrono::steady_clock;
-        const auto t0 = clock::now();
-        const kao::FaceDescription face = kao::load_face_file(face_path);
-        const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
-        const auto t1 = clock::now();
-        kao::FaceBuildInput first(rec.points);
-        first.params = face.params;
-        kao::FaceSurface s = kao::build_face_surface(first);
-        const auto t2 = clock::now();
-        std::vector<double> times;
-        for (int k = 0; k < rebuilds; ++k) {
-            kao::FaceBuildInput in(rec.points);
-            in.params = face.params;
-            in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
-            const auto a = clock::now();
-            s = kao::build_face_surface(in);
-            times.push_back(std::chrono::duration<double>(clock::now() - a).count());
-        }
-        std::sort(times.begin(), times.end());
-        nlohmann::json j = {{"face", face_path},
-                            {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                            {"first_build_seconds", std::chrono::duration<double>(t2 - t1).count()},
-                            {"rebuild_seconds_median", times[times.size() / 2]},
-                            {"rebuild_seconds_max", times.back()},
-                            {"patches", s.patches().patches.size()}};
-        std::cout << j.dump() << std::endl;
-        return 0;
-    }
+    if (!face_path.empty()) return bench_face(face_path, rebuilds);
+    if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {
         auto t0 = std::chrono::steady_clock::now();
         kao::Shot shot = kao::load_shot(shot_path);

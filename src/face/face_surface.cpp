@@ -322,15 +322,15 @@ Vec3d FaceSurface::landmark_point(const std::string& name, bool as_photographed)
     return as_photographed ? evaluate_photographed(uw.x, uw.y, lower) : evaluate(uw.x, uw.y, lower);
 }
 
-FacePatches FaceSurface::patches() const {
+FacePatches FaceSurface::patches(bool with_reference) const {
     FacePatches out;
     out.patches = assemble_skin(fine, openings);
-    out.reference = assemble_skin(fine_photographed, photographed);
+    if (with_reference) out.reference = assemble_skin(fine_photographed, photographed);
     out.part.assign(out.patches.size(), FacePart::Skin);
     auto add = [&](const SplineSurface& s, FacePart part) {
         for (const BiquarticPatch& p : s.patches()) {
             out.patches.push_back(p);
-            out.reference.push_back(p);
+            if (with_reference) out.reference.push_back(p);
             out.part.push_back(part);
         }
     };

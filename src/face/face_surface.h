@@ -74,7 +74,9 @@ struct FaceSurface {
     Vec3d evaluate_photographed(double u, double w, bool lower = false) const;
     // A landmark's point on the skin (a seam landmark on its own side's margin).
     Vec3d landmark_point(const std::string& name, bool photographed = false) const;
-    FacePatches patches() const;
+    // The patches; with `reference`, also each patch as photographed (else `reference` is empty:
+    // an animated face takes its reference from its neutral build).
+    FacePatches patches(bool reference = true) const;
 };
 
 FaceSurface build_face_surface(const FaceBuildInput& input);

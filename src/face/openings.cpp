@@ -152,17 +152,21 @@ bool is_seam_border(const std::vector<OpeningSides>& openings, const SplineSurfa
 
 std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings) {
     const int su = fine.u().spans(), sw = fine.w().spans();
-    std::vector<BiquarticPatch> out(size_t(su) * size_t(sw));
+    // Each span's source and each border's seam flag, once (the grid is large).
+    std::vector<int> owner(size_t(su) * size_t(sw));
+    std::vector<char> seam(owner.size(), 0);
     for (int kw = 0; kw < sw; ++kw)
         for (int ku = 0; ku < su; ++ku) {
-            const int owner = span_owner(openings, fine, ku, kw);
-            const SplineSurface& s = owner < 0 ? fine
-                                     : owner % 2 == 0 ? openings[size_t(owner / 2)].upper
-                                                      : openings[size_t(owner / 2)].lower;
-            out[size_t(ku) + size_t(su) * size_t(kw)] = s.patch(ku, kw);
+            owner[size_t(ku + su * kw)] = span_owner(openings, fine, ku, kw);
+            seam[size_t(ku + su * kw)] = owner[size_t(ku + su * kw)] >= 0 && is_seam_border(openings, fine, ku, kw);
         }
-    share_grid_borders(out, su, sw, fine.u().periodic(),
-                       [&](int ku, int kw) { return is_seam_border(openings, fine, ku, kw); });
+    std::vector<BiquarticPatch> out(owner.size());
+    for (size_t k = 0; k < out.size(); ++k) {
+        const int o = owner[k];
+        const SplineSurface& s = o < 0 ? fine : o % 2 == 0 ? openings[size_t(o / 2)].upper : openings[size_t(o / 2)].lower;
+        out[k] = s.patch(int(k) % su, int(k) / su);
+    }
+    share_grid_borders(out, su, sw, fine.u().periodic(), [&](int ku, int kw) { return seam[size_t(ku + su * kw)] != 0; });
     return out;
 }
 

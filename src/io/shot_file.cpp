@@ -330,7 +330,10 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
         fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
         if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
         fi.animation = read_face_animation(e, std::filesystem::path(shot_path).parent_path());
-        if (fi.animation) fi.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(fi)));
+        if (fi.animation) {
+            fi.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(fi)));
+            fi.neutral_reference = std::make_shared<const std::vector<BiquarticPatch>>(fi.neutral->patches().reference);
+        }
         faces.push_back(std::move(fi));
     }
     return faces;

@@ -54,7 +54,9 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
         std::shared_ptr<const FaceSurface> own;
         if (!face.built) own = std::make_shared<const FaceSurface>(face_at(face, shot.camera, frame));
         const FaceSurface& built = face.built ? *face.built : *own;
-        const FacePatches fp = built.patches();
+        const bool animated = face.animation && face.neutral_reference && !face.built;
+        FacePatches fp = built.patches(!animated);
+        if (animated) fp.reference = *face.neutral_reference;
         for (size_t k = 0; k < fp.patches.size(); ++k) {
             patches.push_back(fp.patches[k].transformed(face.transform));
             reference->push_back(fp.reference[k].transformed(face.transform));

@@ -46,6 +46,9 @@ struct FaceInstance {
     // build every frame's rebuild starts from.
     std::shared_ptr<const FaceAnimation> animation;
     std::shared_ptr<const FaceSurface> neutral;
+    // The neutral build's patches as photographed: every frame's texture reference (Pref), so
+    // the photos stay on the skin however the expressions move it.
+    std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
 };
 
 // The neutral build input of a face: its reconstructed points and its face file's parameters.
