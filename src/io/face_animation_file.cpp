@@ -18,13 +18,23 @@ KeyInterpolation read_interpolation(const JsonField& f) {
     f.expected(expectation);
 }
 
-// A list's frames must increase.
-double next_frame(const JsonField& item, double previous, bool first) {
-    const JsonField f = item.required("frame", "the key's frame");
-    const double frame = f.number("a frame number");
-    if (!first && frame <= previous)
-        f.fail("keys out of order: frame " + std::to_string(frame) + " after frame " + std::to_string(previous));
-    return frame;
+// Each item of a list of keys: an object with `known` keys and a "frame" that increases along
+// the list; `read(item, frame)` reads the rest.
+template <class Read>
+void for_each_key(const JsonField& list, const std::string& what, std::initializer_list<const char*> known,
+                  const Read& read) {
+    const size_t n = list.expect_array("a list of " + what);
+    double previous = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField item = list.at(k);
+        item.expect_object(known, what);
+        const JsonField f = item.required("frame", "the key's frame");
+        const double frame = f.number("a frame number");
+        if (k > 0 && frame <= previous)
+            f.fail("keys out of order: frame " + std::to_string(frame) + " after frame " + std::to_string(previous));
+        previous = frame;
+        read(item, frame);
+    }
 }
 
 // The expression `name` from the library folder, loaded once.
@@ -39,35 +49,26 @@ void need_expression(FaceAnimation& a, const std::string& name, const std::files
 }
 
 void read_keys(const JsonField& keys, FaceAnimation& a, const std::filesystem::path& folder) {
-    const size_t n = keys.expect_array("a list of keys {frame, weights, interpolation}");
     std::map<std::string, WeightChannel> channels;
-    double previous = 0;
-    for (size_t k = 0; k < n; ++k) {
-        const JsonField key = keys.at(k);
-        key.expect_object({"frame", "weights", "interpolation"}, "a key {frame, weights, interpolation}");
-        previous = next_frame(key, previous, k == 0);
-        const KeyInterpolation interp =
-            key.has("interpolation") ? read_interpolation(key.at("interpolation")) : KeyInterpolation::Smooth;
-        const JsonField weights = key.required("weights", "the expressions' weights {name: weight}");
-        if (!weights.value().is_object()) weights.expected("an object of expression names to weights");
-        for (const auto& item : weights.value().items()) {
-            const JsonField w = weights.at(item.key());
-            need_expression(a, item.key(), folder, w);
-            WeightChannel& c = channels[item.key()];
-            c.expression = item.key();
-            c.keys.push_back({previous, w.number("a weight"), interp});
-        }
-    }
+    for_each_key(keys, "keys {frame, weights, interpolation}", {"frame", "weights", "interpolation"},
+                 [&](const JsonField& key, double frame) {
+                     const KeyInterpolation interp = key.has("interpolation") ? read_interpolation(key.at("interpolation"))
+                                                                              : KeyInterpolation::Smooth;
+                     const JsonField weights = key.required("weights", "the expressions' weights {name: weight}");
+                     if (!weights.value().is_object()) weights.expected("an object of expression names to weights");
+                     for (const auto& item : weights.value().items()) {
+                         const JsonField w = weights.at(item.key());
+                         need_expression(a, item.key(), folder, w);
+                         WeightChannel& c = channels[item.key()];
+                         c.expression = item.key();
+                         c.keys.push_back({frame, w.number("a weight"), interp});
+                     }
+                 });
     for (auto& [name, c] : channels) a.channels.push_back(std::move(c));
 }
 
 void read_speech(const JsonField& speech, FaceAnimation& a, const std::filesystem::path& folder) {
-    const size_t n = speech.expect_array("a list of visemes {frame, viseme}");
-    double previous = 0;
-    for (size_t k = 0; k < n; ++k) {
-        const JsonField v = speech.at(k);
-        v.expect_object({"frame", "viseme"}, "a viseme {frame, viseme}");
-        previous = next_frame(v, previous, k == 0);
+    for_each_key(speech, "visemes {frame, viseme}", {"frame", "viseme"}, [&](const JsonField& v, double frame) {
         const JsonField name = v.required("viseme", "the viseme");
         const std::string s = name.string("a viseme");
         const auto e = viseme_expression(s);
@@ -77,28 +78,24 @@ void read_speech(const JsonField& speech, FaceAnimation& a, const std::filesyste
             name.fail("unknown viseme \"" + s + "\" (the table: " + list + ")");
         }
         if (!e->empty()) need_expression(a, *e, folder, name);
-        a.speech.push_back({previous, s});
-    }
+        a.speech.push_back({frame, s});
+    });
 }
 
 void read_gaze(const JsonField& gaze, FaceAnimation& a) {
-    const size_t n = gaze.expect_array("a list of gaze keys {frame, target}");
-    double previous = 0;
-    for (size_t k = 0; k < n; ++k) {
-        const JsonField g = gaze.at(k);
-        g.expect_object({"frame", "target"}, "a gaze key {frame, target}");
-        previous = next_frame(g, previous, k == 0);
-        const JsonField t = g.required("target", "\"camera\" or a world point [x, y, z]");
+    for_each_key(gaze, "gaze keys {frame, target}", {"frame", "target"}, [&](const JsonField& g, double frame) {
+        const std::string expectation = "\"camera\" or a world point [x, y, z]";
+        const JsonField t = g.required("target", expectation);
         GazeKey key;
-        key.frame = previous;
+        key.frame = frame;
         if (t.value().is_string()) {
-            if (t.string("\"camera\"") != "camera") t.expected("\"camera\" or a world point [x, y, z]");
+            if (t.string("\"camera\"") != "camera") t.expected(expectation);
         } else {
             key.at_camera = false;
-            key.point = t.vec3("\"camera\" or a world point [x, y, z]");
+            key.point = t.vec3(expectation);
         }
         a.gaze.push_back(key);
-    }
+    });
 }
 
 }  // namespace
