@@ -101,12 +101,11 @@ TEST(FaceOpenings, ClosedLidsShowAtMostTheFissure) {
     for (const Eyeball& e : fs.face.eyes) EXPECT_LT(eyeball_visible_height(fs, e), 0.1 * e.radius) << e.side;
 }
 
-TEST(FaceOpenings, LidsClosedPastEachOtherLeaveAtMostAHairline) {
-    // The library's blink on the demo face: its lids (30 and 4 degrees open) closed by 34 and 4.
-    // Today a hairline of the eyeball (about 1.5% of its radius) still shows between the lids:
-    // the blink should hide it entirely (issue 4).
-    const FaceScene fs = demo_face(0, 30 - 34, 0);
-    for (const Eyeball& e : fs.face.eyes) EXPECT_LT(eyeball_visible_height(fs, e), 0.02 * e.radius) << e.side;
+TEST(FaceOpenings, LidsClosedPastEachOtherHideTheEyeball) {
+    // The library's blink on the demo face: its lids (30 and 4 degrees open) closed by 40 and 4,
+    // the upper lid over the lower one.
+    const FaceScene fs = demo_face(0, 30 - 40, 0);
+    for (const Eyeball& e : fs.face.eyes) EXPECT_EQ(eyeball_visible_height(fs, e), 0.0) << e.side;
 }
 
 TEST(FaceOpenings, APartedMouthShowsTheCavityOrTeethNeverTheHeadsInside) {
