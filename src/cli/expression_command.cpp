@@ -48,10 +48,11 @@ int expression_encode_command(const ExpressionRequest& r) {
     print_warnings(r.input_path, warnings);
     const BuiltFace face = build_face(r.face_path);
     const std::string name = posed.name.empty() ? std::filesystem::path(r.output_path).stem().string() : posed.name;
-    const Expression e = encode_expression(name, face.surface, posed.points, posed.pose);
+    const Expression e = encode_expression(name, face.surface, posed.points, posed.pose, posed.controls);
     make_parent_folder(r.output_path);
     write_expression_file(r.output_path, e);
-    std::cout << r.output_path << ": expression \"" << e.name << "\", " << e.points.size() << " moving points" << std::endl;
+    std::cout << r.output_path << ": expression \"" << e.name << "\", " << e.points.size() << " moving points, "
+              << e.controls.size() << " control points" << std::endl;
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #include "face/face_layout.h"
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 
 namespace kao {
 
@@ -52,6 +53,24 @@ DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& lan
     const double hu = bu[size_t(ku + 1)] - bu[size_t(ku)], hw = bw[size_t(kw + 1)] - bw[size_t(kw)];
     // The node is the start of the span after it and the end of the one before.
     const PatchSample ps = patch.sample(forward_u ? 0.0 : 1.0, fw ? 0.0 : 1.0);
+    DerivativeFrame f;
+    f.su = ps.pu / hu;
+    f.sw = ps.pw / hw;
+    f.n = f.su.cross(f.sw).normalized();
+    f.length = face.face_width > 0 ? face.face_width : 1.0;
+    return f;
+}
+
+DerivativeFrame control_frame(const FaceSurface& face, int i, int j) {
+    const SplineSurface& s = face.fine_photographed;
+    const double u = s.u().greville(i), w = std::clamp(s.w().greville(j), 1e-6, 1 - 1e-6);
+    const int ku = s.u().span_of(u), kw = s.w().span_of(w);
+    const auto& bu = s.u().breaks();
+    const auto& bw = s.w().breaks();
+    const double hu = bu[size_t(ku + 1)] - bu[size_t(ku)], hw = bw[size_t(kw + 1)] - bw[size_t(kw)];
+    double lu = (u - bu[size_t(ku)]) / hu;
+    lu -= std::floor(lu);  // periodic u
+    const PatchSample ps = s.patch(ku, kw).sample(lu, (w - bw[size_t(kw)]) / hw);
     DerivativeFrame f;
     f.su = ps.pu / hu;
     f.sw = ps.pw / hw;

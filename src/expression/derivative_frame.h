@@ -24,4 +24,8 @@ struct DerivativeFrame {
 // open seam; a seam landmark (ps, pi, sto) uses its own side's surface.
 DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& landmark, bool forward_u, bool forward_w);
 
+// The frame at a control point of the face's fine grid: the shared spline's derivatives at the
+// control point's Greville abscissae (where it acts most), as photographed.
+DerivativeFrame control_frame(const FaceSurface& face, int i, int j);
+
 }  // namespace kao

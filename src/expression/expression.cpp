@@ -1,6 +1,7 @@
 // Expression: encoding against the derivative frames, decoding and blending, the jaw's turn.
 #include "expression/expression.h"
 #include "expression/derivative_frame.h"
+#include "base/error.h"
 #include "face/face_layout.h"
 #include "face/landmarks.h"
 #include <cmath>
@@ -40,7 +41,7 @@ bool displacement(const FaceSurface& neutral, const std::string& name, const std
 }  // namespace
 
 Expression encode_expression(const std::string& name, const FaceSurface& neutral, const std::map<std::string, Vec3d>& posed,
-                             const FacePose& pose) {
+                             const FacePose& pose, const std::map<std::pair<int, int>, Vec3d>& posed_controls) {
     Expression e;
     e.name = name;
     e.pose = pose;
@@ -56,6 +57,14 @@ Expression encode_expression(const std::string& name, const FaceSurface& neutral
         enc.forward_w = d.dot(f0.sw) >= 0;
         enc.abc = derivative_frame(neutral, landmark, enc.forward_u, enc.forward_w).encode(d);
         e.points[landmark] = enc;
+    }
+    const SplineSurface& s = neutral.fine_photographed;
+    for (const auto& [ij, target] : posed_controls) {
+        if (ij.first < 0 || ij.second <= 0 || ij.first >= s.nu() || ij.second >= s.nw())
+            throw InputError("", "controls", "control point [" + std::to_string(ij.first) + ", " + std::to_string(ij.second) +
+                                                 "] is outside the fine grid (" + std::to_string(s.nu()) + " x " +
+                                                 std::to_string(s.nw()) + ", row 0 is the crown's pole)");
+        e.controls[ij] = control_frame(neutral, ij.first, ij.second).encode(target - s.control(ij.first, ij.second));
     }
     return e;
 }
@@ -93,6 +102,12 @@ FaceBuildInput posed_input(const FaceBuildInput& neutral_input, const FaceSurfac
     FaceBuildInput in = neutral_input;
     in.points = posed_points(neutral, neutral_input.points, blend);
     in.pose = blended_pose(blend);
+    for (const WeightedExpression& we : blend) {
+        if (we.weight == 0) continue;
+        for (const auto& [ij, abc] : we.expression->controls)
+            in.params.local_corrections.emplace(ij, Vec3d(0.0)).first->second +=
+                control_frame(neutral, ij.first, ij.second).decode(abc) * we.weight;
+    }
     return in;
 }
 

@@ -21,6 +21,10 @@ struct Expression {
     std::string name;
     FacePose pose;  // angles [S5.1]
     std::map<std::string, EncodedDisplacement> points;
+    // Control points of the fine grid moved too [S5.1] (i around the head, j down from the
+    // crown), against the frame at each one's Greville abscissae; applied as local corrections
+    // on top of the S3 solve.
+    std::map<std::pair<int, int>, Vec3d> controls;
 };
 
 // S5.2 encoding on the authoring face's neutral build: `posed` gives target positions of moving
@@ -28,7 +32,7 @@ struct Expression {
 // (jaw_weight), so each target is turned back by its node's share first: the stored
 // displacement is what the jaw alone does not do (exact where the share is 0 or 1).
 Expression encode_expression(const std::string& name, const FaceSurface& neutral, const std::map<std::string, Vec3d>& posed,
-                             const FacePose& pose);
+                             const FacePose& pose, const std::map<std::pair<int, int>, Vec3d>& posed_controls = {});
 
 // An expression and its weight in a frame's blend.
 struct WeightedExpression {

@@ -69,6 +69,23 @@ nlohmann::json angles_json(const FacePose& p) {
             {"eye_pitch_deg", {p.eye_pitch_deg[0], p.eye_pitch_deg[1]}}};
 }
 
+// A list of {control: [i, j], ...}: `read(ij, item)` for each.
+template <class Read>
+void read_controls(const JsonField& root, const std::string& what, std::initializer_list<const char*> known, const Read& read) {
+    if (!root.has("controls")) return;
+    const JsonField list = root.at("controls");
+    const size_t n = list.expect_array("a list of " + what);
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField item = list.at(k);
+        item.expect_object(known, what);
+        const JsonField c = item.required("control", "the fine control point [i, j]");
+        c.expect_array("a control point index [i, j]", 2);
+        read(std::make_pair(c.at(size_t(0)).integer_in(0, 100000, "an index i >= 0"),
+                            c.at(size_t(1)).integer_in(1, 100000, "a row j >= 1 (row 0 is the crown's pole)")),
+             item);
+    }
+}
+
 bool read_direction(const JsonField& f) {
     const std::string v = f.string("\"forward\" or \"backward\"");
     if (v != "forward" && v != "backward") f.expected("\"forward\" or \"backward\"");
@@ -80,7 +97,7 @@ bool read_direction(const JsonField& f) {
 Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings) {
     const JsonDocument doc = load_json_file(path, "expression file");
     const JsonField root = doc.root();
-    root.expect_object({"kao_expression", "name", "length_scale", "angles", "points"}, "an expression file object");
+    root.expect_object({"kao_expression", "name", "length_scale", "angles", "points", "controls"}, "an expression file object");
     if (root.required("kao_expression", "the expression file version").integer("version 1") != 1)
         root.at("kao_expression").expected("version 1");
     if (root.has("length_scale") && root.at("length_scale").string("\"face_width\"") != "face_width")
@@ -88,6 +105,12 @@ Expression load_expression_file(const std::string& path, std::vector<std::string
     Expression e;
     e.name = root.required("name", "the expression's name").string("a name");
     e.pose = read_angles(root, warnings);
+    read_controls(root, "encoded control points {control, alpha, beta, gamma}", {"control", "alpha", "beta", "gamma"},
+                  [&](std::pair<int, int> ij, const JsonField& item) {
+                      e.controls[ij] = Vec3d(item.required("alpha", "alpha").number("a number"),
+                                             item.required("beta", "beta").number("a number"),
+                                             item.required("gamma", "gamma").number("a number"));
+                  });
     if (!root.has("points")) return e;
     const JsonField points = root.at("points");
     if (!points.value().is_object()) points.expected("an object of feature point names");
@@ -112,11 +135,15 @@ Expression load_expression_file(const std::string& path, std::vector<std::string
 PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* warnings) {
     const JsonDocument doc = load_json_file(path, "posed file");
     const JsonField root = doc.root();
-    root.expect_object({"kao_posed", "name", "angles", "points"}, "a posed file object");
+    root.expect_object({"kao_posed", "name", "angles", "points", "controls"}, "a posed file object");
     if (root.required("kao_posed", "the posed file version").integer("version 1") != 1) root.at("kao_posed").expected("version 1");
     PosedTargets t;
     if (root.has("name")) t.name = root.at("name").string("a name");
     t.pose = read_angles(root, warnings);
+    read_controls(root, "control point targets {control, position}", {"control", "position"},
+                  [&](std::pair<int, int> ij, const JsonField& item) {
+                      t.controls[ij] = item.required("position", "the target [x, y, z]").vec3("a position [x, y, z]");
+                  });
     if (!root.has("points")) return t;
     const JsonField points = root.at("points");
     if (!points.value().is_object()) points.expected("an object of feature point names to [x, y, z]");
@@ -132,8 +159,14 @@ void write_expression_file(const std::string& path, const Expression& e) {
     for (const auto& [name, d] : e.points)
         points[name] = {{"alpha", d.abc.x}, {"beta", d.abc.y}, {"gamma", d.abc.z},
                         {"derivatives", {d.forward_u ? "forward" : "backward", d.forward_w ? "forward" : "backward"}}};
-    const nlohmann::json j = {{"kao_expression", 1}, {"name", e.name}, {"length_scale", "face_width"},
-                              {"angles", angles_json(e.pose)}, {"points", points}};
+    nlohmann::json j = {{"kao_expression", 1}, {"name", e.name}, {"length_scale", "face_width"},
+                        {"angles", angles_json(e.pose)}, {"points", points}};
+    if (!e.controls.empty()) {
+        nlohmann::json controls = nlohmann::json::array();
+        for (const auto& [ij, abc] : e.controls)
+            controls.push_back({{"control", {ij.first, ij.second}}, {"alpha", abc.x}, {"beta", abc.y}, {"gamma", abc.z}});
+        j["controls"] = controls;
+    }
     const std::string temp = path + ".tmp";
     {
         std::ofstream out(temp);

@@ -6,8 +6,10 @@
 //   {"kao_expression": 1, "name": "smile", "length_scale": "face_width",
 //    "angles": {"jaw_deg": 0, "upper_lid_deg": [l, r], "lower_lid_deg": [l, r],
 //               "eye_yaw_deg": [l, r], "eye_pitch_deg": [l, r]},          all optional
-//    "points": {"ch_l": {"alpha": a, "beta": b, "gamma": c, "derivatives": ["forward", "backward"]}}}
-// Posed file: {"kao_posed": 1, "name"?: "smile", "angles"?: {...}, "points": {"ch_l": [x, y, z]}}
+//    "points": {"ch_l": {"alpha": a, "beta": b, "gamma": c, "derivatives": ["forward", "backward"]}},
+//    "controls": [{"control": [i, j], "alpha": a, "beta": b, "gamma": c}]}           optional
+// Posed file: {"kao_posed": 1, "name"?: "smile", "angles"?: {...}, "points": {"ch_l": [x, y, z]},
+//              "controls"?: [{"control": [i, j], "position": [x, y, z]}]}
 #pragma once
 #include "expression/expression.h"
 #include <string>
@@ -19,6 +21,7 @@ struct PosedTargets {
     std::string name;
     FacePose pose;
     std::map<std::string, Vec3d> points;
+    std::map<std::pair<int, int>, Vec3d> controls;  // fine-grid control points' target positions
 };
 
 // `warnings` collects angles beyond their physiological limits (the file still loads).

@@ -123,6 +123,22 @@ TEST(Expression, TheJawTurnsTheChinOnCirclesAboutItsAxis) {
     EXPECT_EQ(neutral.landmark_point("g"), open.landmark_point("g"));
 }
 
+TEST(Expression, ControlPointsMoveAndScaleWithTheFace) {
+    const FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface a = build_face_surface(in);
+    const std::pair<int, int> cp{a.fine.nu() / 2 + 3, a.fine.nw() / 2};
+    const Vec3d d = Vec3d(0.004, -0.002, 0.003) * a.face_width;
+    const Expression e = encode_expression("nudge", a, {}, {}, {{cp, a.fine_photographed.control(cp.first, cp.second) + d}});
+    ASSERT_EQ(e.controls.size(), 1u);
+    // On the authoring face: the control point lands where the posed file put it.
+    const FaceSurface posed = build_face_surface(posed_input(in, a, {{&e, 1.0}}));
+    EXPECT_LE((posed.fine.control(cp.first, cp.second) - (a.fine.control(cp.first, cp.second) + d)).length(), 1e-12 * a.face_width);
+    // On a face twice the size: twice the motion.
+    const FaceSurface b = build_face_surface(warped_input([](const Vec3d& p) { return p * 2.0; }));
+    const Vec3d db = control_frame(b, cp.first, cp.second).decode(e.controls.at(cp));
+    EXPECT_LE((db - d * 2.0).length(), 1e-9 * a.face_width);
+}
+
 TEST(Expression, GazeTurnsTheEyeballs) {
     FaceBuildInput in = test::synthetic_face_input();
     in.pose.eye_yaw_deg[0] = 20;
