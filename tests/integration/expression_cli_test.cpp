@@ -4,6 +4,7 @@
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <fstream>
 
 namespace kao {
@@ -50,6 +51,31 @@ TEST(ExpressionCli, EncodingTheLibrarysPosedTargetsGivesTheLibraryFile) {
     for (const auto& [name, p] : posed["points"].items())
         for (int k = 0; k < 3; ++k)
             EXPECT_NEAR(rep["points"][name]["posed"][k].get<double>(), p[k].get<double>(), 1e-9 * width) << name;
+}
+
+TEST(ExpressionCli, TheLibraryActsAlikeOnAnotherFace) {
+    // scenes/faces/lee-wide: the same photographs read 18% wider on the front: a broader face.
+    const test::ScratchDir dir("kao_expr_other");
+    const std::string wide = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee-wide/face.json";
+    for (const std::string name : {"smile", "pucker", "brow_lower"}) {
+        nlohmann::json rep[2];
+        for (int k = 0; k < 2; ++k) {
+            const std::string report = (dir / (name + std::to_string(k) + ".json")).string();
+            const std::string args = "expression apply " + (k == 0 ? kFace : wide) + " " + kLibrary + name + ".json --report " + report;
+            ASSERT_EQ(test::run_tool(KAO_BINARY, args, dir).code, 0);
+            rep[k] = read_json(report);
+        }
+        double sab = 0, saa = 0, sbb = 0, moved = 0;
+        for (const auto& [point, p] : rep[0]["points"].items())
+            for (int i = 0; i < 3; ++i) {
+                const double a = (p["posed"][i].get<double>() - p["neutral"][i].get<double>()) / rep[0]["face_width"].get<double>();
+                const auto& q = rep[1]["points"][point];
+                const double b = (q["posed"][i].get<double>() - q["neutral"][i].get<double>()) / rep[1]["face_width"].get<double>();
+                sab += a * b, saa += a * a, sbb += b * b, moved += std::abs(a);
+            }
+        EXPECT_GT(moved, 0.01) << name;
+        EXPECT_GE(sab / std::sqrt(saa * sbb), 0.95) << name;
+    }
 }
 
 TEST(ExpressionCli, BadInputIsExitTwoNamingThePlace) {
