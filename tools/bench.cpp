@@ -93,7 +93,10 @@ int bench_animated(const std::string& shot_path) {
     }
     const nlohmann::json j = {{"shot", shot_path}, {"frames", total.size()}, {"decode_seconds", spread(decode)},
                               {"rebuild_seconds", spread(rebuild)}, {"assemble_seconds", spread(assemble)},
-                              {"frame_seconds", spread(total)}, {"slowest_frame", slowest}, {"target_seconds", 0.020}};
+                              {"frame_seconds", spread(total)}, {"slowest_frame", slowest},
+                              // Without the first frame (allocations and page faults of a cold start).
+                              {"frame_seconds_after_first", spread(std::vector<double>(total.begin() + 1, total.end()))},
+                              {"target_seconds", 0.020}};
     std::cout << j.dump() << std::endl;
     return 0;
 }
