@@ -64,6 +64,7 @@ kao_layer(io         USES kao_shaders kao_render kao_expression kao_face OpenEXR
 kao_layer(batch      USES kao_io)
 kao_layer(cli        USES kao_batch CLI11::CLI11)
 target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_definitions(kao_io PRIVATE KAO_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/scenes/ocio/config.ocio")
 
 add_executable(kao src/main.cpp)
 target_compile_options(kao PRIVATE ${KAO_WARNINGS})

@@ -44,6 +44,10 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             meta.strings["kao/frame"] = std::to_string(frame);
             make_parent_folder(path);
             write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
+            if (!options.preview.format.empty())
+                write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
+                    write_preview(temp, r.film, options.preview, ColorConfig::default_config());
+                });
             ++summary.done;
             const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             log << "FRAME " << frame << " DONE " << seconds_text(s) << " " << path << std::endl;

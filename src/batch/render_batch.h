@@ -2,6 +2,7 @@
 // each written atomically, with one progress line per finished frame. A failed frame is
 // reported and the batch goes on; the summary says which failed.
 #pragma once
+#include "io/preview_output.h"
 #include "scene/shot.h"
 #include <iosfwd>
 #include <string>
@@ -13,6 +14,7 @@ struct BatchOptions {
     std::vector<int> frames;
     std::string output_pattern;
     std::string compression = "zip";
+    PreviewSettings preview;  // dailies beside the EXRs (none by default)
 };
 
 struct BatchSummary {

@@ -30,6 +30,7 @@ struct RenderRequest {
     std::string compression;
     double dicing_rate = 0;
     int threads = 0;
+    PreviewSettings preview;
 };
 
 void add_request_options(CLI::App& cmd, RenderRequest& r) {
@@ -41,6 +42,9 @@ void add_request_options(CLI::App& cmd, RenderRequest& r) {
     cmd.add_option("--compression", r.compression, "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab");
     cmd.add_option("--dicing-rate", r.dicing_rate, "Tessellation edge length in pixels")->check(CLI::PositiveNumber);
     cmd.add_option("--threads", r.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+    cmd.add_option("--preview", r.preview.format, "Also write png or jpg previews beside the EXRs (dailies)");
+    cmd.add_option("--display", r.preview.display, "The previews' OCIO display (default sRGB)");
+    cmd.add_option("--view", r.preview.view, "The previews' OCIO view (default Standard)");
 }
 
 // Loads the shot and applies the command line; every problem is an InputError, found before
@@ -76,6 +80,8 @@ Prepared prepare(const RenderRequest& r) {
                          "expected a frame pattern (#### or %04d) to write " +
                              std::to_string(p.batch.frames.size()) + " frames, got \"" + p.batch.output_pattern + "\"");
     p.batch.compression = shot.settings.compression;
+    check_preview(r.preview, ColorConfig::default_config(), "--preview");
+    p.batch.preview = r.preview;
     return p;
 }
 

@@ -82,6 +82,9 @@ Imf::Header make_header(const std::string& path, const Film& film, const ExrMeta
     Imf::addFramesPerSecond(header, Imf::Rational(meta.rate.numerator, unsigned(meta.rate.denominator)));
     Imf::addWorldToCamera(header, to_m44f(meta.world_to_camera));
     Imf::addWorldToNDC(header, to_m44f(meta.world_to_ndc));
+    // The working space's primaries and white: kao's scene-linear Rec.709, D65 (OpenEXR's default
+    // chromaticities), written out so a compositor need not assume them.
+    Imf::addChromaticities(header, Imf::Chromaticities());
     if (!meta.software.empty()) header.insert("software", Imf::StringAttribute(meta.software));
     for (const auto& [name, value] : meta.strings) {
         if (header.find(name) != header.end())

@@ -1,19 +1,18 @@
-// Image input: OIIO reads RGB(A) as float; sRGB decoded to linear.
+// Image input: OIIO reads RGB(A) as float; OpenColorIO converts it to the working space.
 #include "io/image_input.h"
 #include "base/error.h"
+#include "io/color_config.h"
 #include <OpenImageIO/imageio.h>
-#include <cmath>
+#include <algorithm>
 
 namespace kao {
 
-namespace {
-float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-}  // namespace
-
 Image load_image(const std::string& path, const std::string& color_space) {
-    const bool srgb = color_space == "sRGB" || color_space == "srgb";
-    if (!srgb && color_space != "linear" && color_space != "raw")
-        throw InputError(path, "", "unknown colour space \"" + color_space + "\" (expected sRGB, linear or raw)");
+    const ColorConfig& color = ColorConfig::default_config();
+    if (!color.has_color_space(color_space)) {
+        std::vector<float> none;
+        color.to_working(none, color_space, path);  // throws, naming the spaces the config has
+    }
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw InputError(path, "", "cannot read the image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
@@ -27,8 +26,9 @@ Image load_image(const std::string& path, const std::string& color_space) {
     for (size_t i = 0; i < size_t(img.width) * size_t(img.height); ++i)
         for (int c = 0; c < 3; ++c) {
             const float v = all[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
-            img.rgb[3 * i + size_t(c)] = srgb ? srgb_to_linear(v) : v;
+            img.rgb[3 * i + size_t(c)] = v;
         }
+    color.to_working(img.rgb, color_space, path);
     return img;
 }
 

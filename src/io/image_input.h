@@ -1,6 +1,6 @@
-// Image input through OpenImageIO: a photo or texture read into a scene-linear Image (an sRGB
-// file decoded with the sRGB curve; "linear"/"raw" taken as they are). Colour management through
-// OpenColorIO replaces the curve with the shot's config (issue 5).
+// Image input through OpenImageIO: a photo or texture read into a scene-linear Image, converted
+// from its declared colour space by OpenColorIO (ColorConfig: "sRGB", "linear", "raw", or any
+// space of the config).
 #pragma once
 #include "render/image.h"
 #include <string>

@@ -4,6 +4,7 @@
 #include "base/error.h"
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <cmath>
@@ -136,6 +137,21 @@ TEST(ExrWriter, HeaderAttributes) {
     EXPECT_EQ(spec.get_string_attribute("kao/shot"), "shots/demo.json");
     EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
     EXPECT_EQ(spec.tile_width, 0);  // scanlines
+}
+
+// OpenEXR's own reader: the chromaticities are Rec.709's with a D65 white.
+TEST(ExrWriter, ChromaticitiesAreRec709D65) {
+    const fs::path path = temp_folder("chroma") / "f.exr";
+    write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
+    Imf::InputFile file(path.string().c_str());
+    ASSERT_TRUE(Imf::hasChromaticities(file.header()));
+    const Imf::Chromaticities c = Imf::chromaticities(file.header());
+    EXPECT_NEAR(c.red.x, 0.64, 1e-6);
+    EXPECT_NEAR(c.red.y, 0.33, 1e-6);
+    EXPECT_NEAR(c.green.x, 0.30, 1e-6);
+    EXPECT_NEAR(c.blue.y, 0.06, 1e-6);
+    EXPECT_NEAR(c.white.x, 0.3127, 1e-6);
+    EXPECT_NEAR(c.white.y, 0.3290, 1e-6);
 }
 
 // OpenImageIO does not report the line order; OpenEXR's own reader does.

@@ -1,0 +1,95 @@
+// ColorConfig: OpenColorIO processors, applied with the CPU path over packed RGB.
+#include "io/color_config.h"
+#include "base/error.h"
+#include <OpenColorIO/OpenColorIO.h>
+#include <algorithm>
+#include <cstdlib>
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace kao {
+
+namespace {
+
+OCIO::ConstConfigRcPtr config_of(const std::shared_ptr<const void>& p) {
+    return *static_cast<const OCIO::ConstConfigRcPtr*>(p.get());
+}
+
+void apply_processor(const OCIO::ConstProcessorRcPtr& proc, std::vector<float>& rgb) {
+    if (rgb.empty()) return;
+    OCIO::PackedImageDesc desc(rgb.data(), long(rgb.size() / 3), 1, 3);
+    proc->getDefaultCPUProcessor()->apply(desc);
+}
+
+}  // namespace
+
+ColorConfig::ColorConfig(const std::string& path) : path_(path) {
+    try {
+        auto cfg = std::make_shared<OCIO::ConstConfigRcPtr>(OCIO::Config::CreateFromFile(path.c_str()));
+        (*cfg)->validate();
+        config_ = cfg;
+    } catch (const OCIO::Exception& e) {
+        throw InputError(path, "", std::string("cannot use the colour config: ") + e.what());
+    }
+}
+
+std::string ColorConfig::default_path() {
+    for (const char* var : {"KAO_OCIO", "OCIO"})
+        if (const char* v = std::getenv(var); v && *v) return v;
+    return KAO_DEFAULT_OCIO_CONFIG;
+}
+
+const ColorConfig& ColorConfig::default_config() {
+    static const ColorConfig config(default_path());
+    return config;
+}
+
+std::vector<std::string> ColorConfig::color_spaces() const {
+    const OCIO::ConstConfigRcPtr c = config_of(config_);
+    std::vector<std::string> out;
+    for (int i = 0; i < c->getNumColorSpaces(); ++i) out.push_back(c->getColorSpaceNameByIndex(i));
+    return out;
+}
+
+bool ColorConfig::has_color_space(const std::string& name) const {
+    return config_of(config_)->getColorSpace(name.c_str()) != nullptr;
+}
+
+void ColorConfig::to_working(std::vector<float>& rgb, const std::string& space, const std::string& where) const {
+    if (!has_color_space(space)) {
+        std::string list;
+        for (const std::string& s : color_spaces()) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
+        throw InputError(where, "", "unknown colour space \"" + space + "\" in " + path_ + " (it has " + list + ")");
+    }
+    const OCIO::ConstConfigRcPtr c = config_of(config_);
+    apply_processor(c->getProcessor(space.c_str(), OCIO::ROLE_SCENE_LINEAR), rgb);
+}
+
+namespace {
+
+std::string quoted_list(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& s : names) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
+    return list;
+}
+
+}  // namespace
+
+void ColorConfig::to_display(std::vector<float>& rgb, const std::string& display, const std::string& view,
+                             const std::string& where) const {
+    const OCIO::ConstConfigRcPtr c = config_of(config_);
+    std::vector<std::string> displays, views;
+    for (int i = 0; i < c->getNumDisplays(); ++i) displays.push_back(c->getDisplay(i));
+    if (std::find(displays.begin(), displays.end(), display) == displays.end())
+        throw InputError(where, "", "unknown display \"" + display + "\" in " + path_ + " (it has " + quoted_list(displays) + ")");
+    for (int i = 0; i < c->getNumViews(display.c_str()); ++i) views.push_back(c->getView(display.c_str(), i));
+    if (std::find(views.begin(), views.end(), view) == views.end())
+        throw InputError(where, "", "display \"" + display + "\" has no view \"" + view + "\" (it has " + quoted_list(views) + ")");
+    try {
+        apply_processor(c->getProcessor(OCIO::ROLE_SCENE_LINEAR, display.c_str(), view.c_str(), OCIO::TRANSFORM_DIR_FORWARD), rgb);
+    } catch (const OCIO::Exception& e) {
+        throw InputError(where, "", "display \"" + display + "\", view \"" + view + "\": " + e.what());
+    }
+}
+
+}  // namespace kao

@@ -1,0 +1,38 @@
+// ColorConfig: kao's colour management through OpenColorIO [issue 5]. The config is kao's own
+// (scenes/ocio/config.ocio: scene-linear Rec.709 working space, an sRGB texture space, raw data,
+// sRGB and Rec.1886 displays with Standard and Filmic views) unless $KAO_OCIO or $OCIO names
+// another, or a shot does. Photos are converted to the working space (the `scene_linear` role) by
+// their declared colour space; frames are shown through a display and view for previews.
+#pragma once
+#include "render/image.h"
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kao {
+
+class ColorConfig {
+public:
+    // Throws InputError naming the file when the config cannot be read.
+    explicit ColorConfig(const std::string& path);
+    // kao's default: $KAO_OCIO, else $OCIO, else scenes/ocio/config.ocio of this build.
+    static const ColorConfig& default_config();
+    static std::string default_path();
+
+    const std::string& path() const { return path_; }
+    std::vector<std::string> color_spaces() const;
+    bool has_color_space(const std::string& name) const;
+
+    // `rgb` (interleaved RGB) from `space` into the working space, in place. Throws InputError
+    // (naming `where`) for an unknown space.
+    void to_working(std::vector<float>& rgb, const std::string& space, const std::string& where) const;
+    // Working-space RGB to a display's encoding through one of its views.
+    void to_display(std::vector<float>& rgb, const std::string& display, const std::string& view,
+                    const std::string& where) const;
+
+private:
+    std::string path_;
+    std::shared_ptr<const void> config_;  // OCIO::ConstConfigRcPtr, kept out of the header
+};
+
+}  // namespace kao
