@@ -25,6 +25,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
     const auto start = std::chrono::steady_clock::now();
     const ExrCompression compression = parse_exr_compression(options.compression, "--compression");
     const BoundShaders shaders = bind_shaders(shot);
+    const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
     const FrameRenderer renderer(shot, shaders.per_surface());
     const std::string shot_hash = file_hash(shot.path);
     BatchSummary summary;
@@ -38,6 +39,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             meta.world_to_camera = r.world_to_camera;
             meta.world_to_ndc = r.world_to_ndc;
             meta.pixel_aspect = shot.format.pixel_aspect;
+            meta.working_space = color->working_space();
             meta.software = std::string("kao ") + KAO_VERSION_STRING;
             meta.strings["kao/shotFile"] = shot.path;
             meta.strings["kao/shotHash"] = shot_hash;
@@ -46,7 +48,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
             if (!options.preview.format.empty())
                 write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
-                    write_preview(temp, r.film, options.preview, ColorConfig::default_config());
+                    write_preview(temp, r.film, options.preview, *color);
                 });
             ++summary.done;
             const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -80,7 +80,7 @@ Prepared prepare(const RenderRequest& r) {
                          "expected a frame pattern (#### or %04d) to write " +
                              std::to_string(p.batch.frames.size()) + " frames, got \"" + p.batch.output_pattern + "\"");
     p.batch.compression = shot.settings.compression;
-    check_preview(r.preview, ColorConfig::default_config(), "--preview");
+    check_preview(r.preview, *color_config_of(shot), "--preview");
     p.batch.preview = r.preview;
     return p;
 }

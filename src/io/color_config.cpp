@@ -1,6 +1,7 @@
 // ColorConfig: OpenColorIO processors, applied with the CPU path over packed RGB.
 #include "io/color_config.h"
 #include "base/error.h"
+#include "scene/shot.h"
 #include <OpenColorIO/OpenColorIO.h>
 #include <algorithm>
 #include <cstdlib>
@@ -23,7 +24,7 @@ void apply_processor(const OCIO::ConstProcessorRcPtr& proc, std::vector<float>& 
 
 }  // namespace
 
-ColorConfig::ColorConfig(const std::string& path) : path_(path) {
+ColorConfig::ColorConfig(const std::string& path, const std::string& working_space) : path_(path) {
     try {
         auto cfg = std::make_shared<OCIO::ConstConfigRcPtr>(OCIO::Config::CreateFromFile(path.c_str()));
         (*cfg)->validate();
@@ -31,6 +32,11 @@ ColorConfig::ColorConfig(const std::string& path) : path_(path) {
     } catch (const OCIO::Exception& e) {
         throw InputError(path, "", std::string("cannot use the colour config: ") + e.what());
     }
+    const OCIO::ConstConfigRcPtr c = config_of(config_);
+    const std::string name = working_space.empty() ? OCIO::ROLE_SCENE_LINEAR : working_space;
+    const OCIO::ConstColorSpaceRcPtr space = c->getColorSpace(name.c_str());
+    if (!space) throw InputError(path, "", "no working space \"" + name + "\" in this config");
+    working_ = space->getName();
 }
 
 std::string ColorConfig::default_path() {
@@ -62,7 +68,7 @@ void ColorConfig::to_working(std::vector<float>& rgb, const std::string& space, 
         throw InputError(where, "", "unknown colour space \"" + space + "\" in " + path_ + " (it has " + list + ")");
     }
     const OCIO::ConstConfigRcPtr c = config_of(config_);
-    apply_processor(c->getProcessor(space.c_str(), OCIO::ROLE_SCENE_LINEAR), rgb);
+    apply_processor(c->getProcessor(space.c_str(), working_.c_str()), rgb);
 }
 
 namespace {
@@ -86,10 +92,17 @@ void ColorConfig::to_display(std::vector<float>& rgb, const std::string& display
     if (std::find(views.begin(), views.end(), view) == views.end())
         throw InputError(where, "", "display \"" + display + "\" has no view \"" + view + "\" (it has " + quoted_list(views) + ")");
     try {
-        apply_processor(c->getProcessor(OCIO::ROLE_SCENE_LINEAR, display.c_str(), view.c_str(), OCIO::TRANSFORM_DIR_FORWARD), rgb);
+        apply_processor(c->getProcessor(working_.c_str(), display.c_str(), view.c_str(), OCIO::TRANSFORM_DIR_FORWARD), rgb);
     } catch (const OCIO::Exception& e) {
         throw InputError(where, "", "display \"" + display + "\", view \"" + view + "\": " + e.what());
     }
+}
+
+std::shared_ptr<const ColorConfig> color_config_of(const Shot& shot) {
+    if (shot.color.config.empty() && shot.color.working_space.empty())
+        return std::shared_ptr<const ColorConfig>(&ColorConfig::default_config(), [](const ColorConfig*) {});
+    return std::make_shared<const ColorConfig>(shot.color.config.empty() ? ColorConfig::default_path() : shot.color.config,
+                                               shot.color.working_space);
 }
 
 }  // namespace kao

@@ -13,13 +13,15 @@ namespace kao {
 
 class ColorConfig {
 public:
-    // Throws InputError naming the file when the config cannot be read.
-    explicit ColorConfig(const std::string& path);
+    // Throws InputError naming the file when the config cannot be read, or `working_space` (the
+    // config's scene_linear role when empty) is not one of its spaces.
+    explicit ColorConfig(const std::string& path, const std::string& working_space = "");
     // kao's default: $KAO_OCIO, else $OCIO, else scenes/ocio/config.ocio of this build.
     static const ColorConfig& default_config();
     static std::string default_path();
 
     const std::string& path() const { return path_; }
+    const std::string& working_space() const { return working_; }
     std::vector<std::string> color_spaces() const;
     bool has_color_space(const std::string& name) const;
 
@@ -31,8 +33,12 @@ public:
                     const std::string& where) const;
 
 private:
-    std::string path_;
+    std::string path_, working_;
     std::shared_ptr<const void> config_;  // OCIO::ConstConfigRcPtr, kept out of the header
 };
+
+struct Shot;
+// The shot's colour config: its own (`color.config`, `color.working_space`) or kao's default.
+std::shared_ptr<const ColorConfig> color_config_of(const Shot& shot);
 
 }  // namespace kao

@@ -82,9 +82,14 @@ Imf::Header make_header(const std::string& path, const Film& film, const ExrMeta
     Imf::addFramesPerSecond(header, Imf::Rational(meta.rate.numerator, unsigned(meta.rate.denominator)));
     Imf::addWorldToCamera(header, to_m44f(meta.world_to_camera));
     Imf::addWorldToNDC(header, to_m44f(meta.world_to_ndc));
-    // The working space's primaries and white: kao's scene-linear Rec.709, D65 (OpenEXR's default
-    // chromaticities), written out so a compositor need not assume them.
-    Imf::addChromaticities(header, Imf::Chromaticities());
+    // The working space's primaries and white, so a compositor need not assume them.
+    if (meta.working_space == "Linear Rec.709") Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709, D65
+    if (meta.working_space == "ACES2065-1")
+        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(0.7347f, 0.2653f), Imath::V2f(0.0f, 1.0f),
+                                                            Imath::V2f(0.0001f, -0.077f), Imath::V2f(0.32168f, 0.33767f)));
+    if (meta.working_space == "CIE-XYZ-D65")
+        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(1, 0), Imath::V2f(0, 1), Imath::V2f(0, 0),
+                                                            Imath::V2f(0.3127f, 0.3290f)));
     if (!meta.software.empty()) header.insert("software", Imf::StringAttribute(meta.software));
     for (const auto& [name, value] : meta.strings) {
         if (header.find(name) != header.end())

@@ -33,6 +33,9 @@ struct ExrMetadata {
     double pixel_aspect = 1;                     // pixelAspectRatio: pixel width / pixel height
     std::string software;                        // "software" string attribute (not an OpenEXR standard one)
     std::map<std::string, std::string> strings;  // more string attributes, e.g. "kao/shot"
+    // The working space whose primaries and white go into `chromaticities` ("Linear Rec.709",
+    // "ACES2065-1" or "CIE-XYZ-D65"); another space's are not known, and are not written.
+    std::string working_space = "Linear Rec.709";
 };
 
 enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };

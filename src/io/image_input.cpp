@@ -7,8 +7,7 @@
 
 namespace kao {
 
-Image load_image(const std::string& path, const std::string& color_space) {
-    const ColorConfig& color = ColorConfig::default_config();
+Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
     if (!color.has_color_space(color_space)) {
         std::vector<float> none;
         color.to_working(none, color_space, path);  // throws, naming the spaces the config has

@@ -2,12 +2,14 @@
 // from its declared colour space by OpenColorIO (ColorConfig: "sRGB", "linear", "raw", or any
 // space of the config).
 #pragma once
+#include "io/color_config.h"
 #include "render/image.h"
 #include <string>
 
 namespace kao {
 
 // Throws InputError naming the file when it cannot be read or the colour space is unknown.
-Image load_image(const std::string& path, const std::string& color_space);
+Image load_image(const std::string& path, const std::string& color_space,
+                 const ColorConfig& color = ColorConfig::default_config());
 
 }  // namespace kao

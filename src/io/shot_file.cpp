@@ -1,6 +1,7 @@
 // Shot file reading: the shot format's sections (format, fps, frames, output, render, surfaces,
 // camera, lights), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
+#include "io/color_config.h"
 #include "io/face_animation_file.h"
 #include "io/face_file.h"
 #include <filesystem>
@@ -310,6 +311,32 @@ Sky read_sky(const JsonField& f) {
     return sky;
 }
 
+// The shot's colour config and working space, checked now: the config must load and have the
+// working space.
+ColorSettings read_color(const JsonField& f, const std::string& shot_path) {
+    f.expect_object({"config", "working_space"}, "the colour settings {config, working_space}");
+    ColorSettings c;
+    if (f.has("config")) {
+        const std::filesystem::path rel = f.at("config").string("an OCIO config path");
+        c.config = (rel.is_absolute() ? rel : std::filesystem::path(shot_path).parent_path() / rel).string();
+        try {
+            ColorConfig probe(c.config);
+        } catch (const InputError& e) {
+            f.at("config").fail(e.what());
+        }
+    }
+    if (f.has("working_space")) {
+        c.working_space = f.at("working_space").string("a colour space of the config");
+        const ColorConfig probe(c.config.empty() ? ColorConfig::default_path() : c.config);
+        if (!probe.has_color_space(c.working_space)) {
+            std::string list;
+            for (const std::string& s : probe.color_spaces()) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
+            f.at("working_space").fail("no colour space \"" + c.working_space + "\" in " + probe.path() + " (it has " + list + ")");
+        }
+    }
+    return c;
+}
+
 // Faces placed in the shot: a face file (relative to the shot file), read and reconstructed
 // [S4.3] here so that every problem is found before rendering starts.
 std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot_path) {
@@ -344,7 +371,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
-        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky"},
+        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky", "color"},
         top_level);
     Shot shot;
     shot.path = path;
@@ -360,6 +387,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
     if (root.has("light")) shot.light = read_light(root.at("light"));
     if (root.has("sky")) shot.sky = read_sky(root.at("sky"));
+    if (root.has("color")) shot.color = read_color(root.at("color"), path);
     return shot;
 }
 

@@ -76,8 +76,16 @@ struct RenderSettings {
     double filter_width_px = 2.0;  // pixel filter support (tent/Blackman-Harris width)
 };
 
+// The shot's colour management: an OCIO config and working space (empty: kao's default config
+// and its scene_linear role).
+struct ColorSettings {
+    std::string config;
+    std::string working_space;
+};
+
 struct Shot {
     std::string path;  // the file it came from, for messages
+    ColorSettings color;
     Format format;
     FrameRate rate;
     int frame_start = 1, frame_end = 1;

@@ -4,6 +4,9 @@
 // the config's spaces.
 #include "base/error.h"
 #include "io/color_config.h"
+#include "io/shot_file.h"
+#include <nlohmann/json.hpp>
+#include <fstream>
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 
@@ -63,6 +66,41 @@ TEST(ColorConfig, UnknownColourSpaceNamesTheFileAndTheChoices) {
         EXPECT_NE(m.find("\"sRGB - Texture\""), std::string::npos) << m;
     }
     EXPECT_THROW(ColorConfig("/nonexistent/config.ocio"), InputError);
+}
+
+TEST(ColorConfig, AnotherWorkingSpace) {
+    const ColorConfig c(kConfig, "ACES2065-1");
+    EXPECT_EQ(c.working_space(), "ACES2065-1");
+    std::vector<float> red = {1.0f, 0.0f, 0.0f};
+    c.to_working(red, "linear", "plate.exr");  // Rec.709 red in AP0
+    EXPECT_NEAR(red[0], 0.4397, 1e-3);
+    EXPECT_NEAR(red[1], 0.0898, 1e-3);
+    EXPECT_NEAR(red[2], 0.0175, 1e-3);
+    EXPECT_EQ(ColorConfig(kConfig).working_space(), "Linear Rec.709");  // the scene_linear role
+    EXPECT_THROW(ColorConfig(kConfig, "Nope"), InputError);
+}
+
+// A shot naming its colour settings: checked when the shot loads.
+TEST(ColorConfig, AShotNamesItsConfigAndWorkingSpace) {
+    const test::ScratchDir dir("kao_shot_color");
+    nlohmann::json shot;
+    std::ifstream(std::string(KAO_SOURCE_DIR) + "/scenes/demo/shot.json") >> shot;
+    shot["color"] = {{"config", kConfig}, {"working_space", "ACES2065-1"}};
+    std::ofstream(dir / "a.json") << shot.dump();
+    const Shot s = load_shot((dir / "a.json").string());
+    EXPECT_EQ(s.color.working_space, "ACES2065-1");
+    EXPECT_EQ(color_config_of(s)->working_space(), "ACES2065-1");
+    shot["color"] = {{"working_space", "Adobe RGB"}};
+    std::ofstream(dir / "b.json") << shot.dump();
+    try {
+        load_shot((dir / "b.json").string());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/color/working_space"), std::string::npos) << e.what();
+    }
+    shot["color"] = {{"config", "missing.ocio"}};
+    std::ofstream(dir / "c.json") << shot.dump();
+    EXPECT_THROW(load_shot((dir / "c.json").string()), InputError);
 }
 
 }  // namespace

@@ -152,6 +152,15 @@ TEST(ExrWriter, ChromaticitiesAreRec709D65) {
     EXPECT_NEAR(c.blue.y, 0.06, 1e-6);
     EXPECT_NEAR(c.white.x, 0.3127, 1e-6);
     EXPECT_NEAR(c.white.y, 0.3290, 1e-6);
+    // An ACES working space writes AP0's; an unknown one writes none.
+    ExrMetadata aces = test_metadata();
+    aces.working_space = "ACES2065-1";
+    write_exr(path.string(), test_film(), aces, ExrCompression::Zip);
+    EXPECT_NEAR(Imf::chromaticities(Imf::InputFile(path.string().c_str()).header()).red.x, 0.7347, 1e-6);
+    ExrMetadata other = test_metadata();
+    other.working_space = "Some Log";
+    write_exr(path.string(), test_film(), other, ExrCompression::Zip);
+    EXPECT_FALSE(Imf::hasChromaticities(Imf::InputFile(path.string().c_str()).header()));
 }
 
 // OpenImageIO does not report the line order; OpenEXR's own reader does.
