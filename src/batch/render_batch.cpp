@@ -40,6 +40,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             meta.world_to_ndc = r.world_to_ndc;
             meta.pixel_aspect = shot.format.pixel_aspect;
             meta.working_space = color->working_space();
+            meta.timecode = timecode_of(shot, frame);
             meta.software = std::string("kao ") + KAO_VERSION_STRING;
             meta.strings["kao/shotFile"] = shot.path;
             meta.strings["kao/shotHash"] = shot_hash;

@@ -82,6 +82,10 @@ Imf::Header make_header(const std::string& path, const Film& film, const ExrMeta
     Imf::addFramesPerSecond(header, Imf::Rational(meta.rate.numerator, unsigned(meta.rate.denominator)));
     Imf::addWorldToCamera(header, to_m44f(meta.world_to_camera));
     Imf::addWorldToNDC(header, to_m44f(meta.world_to_ndc));
+    if (meta.timecode) {
+        const Timecode& t = *meta.timecode;
+        Imf::addTimeCode(header, Imf::TimeCode(t.hours, t.minutes, t.seconds, t.frames, t.drop_frame));
+    }
     // The working space's primaries and white, so a compositor need not assume them.
     if (meta.working_space == "Linear Rec.709") Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709, D65
     if (meta.working_space == "ACES2065-1")

@@ -4,7 +4,9 @@
 #include "base/math.h"
 #include "render/film.h"
 #include "scene/frame_rate.h"
+#include "scene/timecode.h"
 #include <map>
+#include <optional>
 #include <string>
 
 namespace kao {
@@ -36,6 +38,7 @@ struct ExrMetadata {
     // The working space whose primaries and white go into `chromaticities` ("Linear Rec.709",
     // "ACES2065-1" or "CIE-XYZ-D65"); another space's are not known, and are not written.
     std::string working_space = "Linear Rec.709";
+    std::optional<Timecode> timecode;  // timeCode (SMPTE), when the shot gives one
 };
 
 enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };

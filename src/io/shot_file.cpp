@@ -371,7 +371,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
-        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky", "color"},
+        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky", "color", "timecode"},
         top_level);
     Shot shot;
     shot.path = path;
@@ -388,6 +388,15 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (root.has("light")) shot.light = read_light(root.at("light"));
     if (root.has("sky")) shot.sky = read_sky(root.at("sky"));
     if (root.has("color")) shot.color = read_color(root.at("color"), path);
+    if (root.has("timecode")) {
+        const JsonField t = root.at("timecode");
+        Timecode tc;
+        const std::string text = t.string("a timecode \"HH:MM:SS:FF\" (\";\" before the frames for drop-frame)");
+        if (!parse_timecode(text, shot.rate, tc))
+            t.expected(std::string("a timecode \"HH:MM:SS:FF\" at ") + std::to_string(shot.rate.fps()) +
+                       " fps (\";\" before the frames for drop-frame, at 29.97 and 59.94 only)");
+        shot.timecode = tc;
+    }
     return shot;
 }
 

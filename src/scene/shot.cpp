@@ -72,6 +72,15 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
     return {std::make_shared<PatchNetwork>(std::move(patches)), owner, reference, spheres};
 }
 
+std::optional<Timecode> timecode_of(const Shot& shot, int frame) {
+    if (!shot.timecode) return std::nullopt;
+    // Frames before the start count back through the previous day.
+    const long per_day = long(nominal_fps(shot.rate)) * 86400;
+    long offset = long(frame) - shot.frame_start;
+    while (offset < 0) offset += per_day;
+    return timecode_after(*shot.timecode, offset, shot.rate);
+}
+
 FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame) {
     FrameState fs;
     fs.frame = frame;

@@ -7,6 +7,8 @@
 #include "face/face_surface.h"
 #include "face/photo_reconstruction.h"
 #include "scene/frame_rate.h"
+#include "scene/timecode.h"
+#include <optional>
 #include "surface/patch_network.h"
 #include <memory>
 #include <string>
@@ -89,6 +91,7 @@ struct Shot {
     Format format;
     FrameRate rate;
     int frame_start = 1, frame_end = 1;
+    std::optional<Timecode> timecode;  // the SMPTE timecode of frame_start, if the shot gives one
     std::vector<Surface> surfaces;
     std::vector<FaceInstance> faces;  // shading slots after the surfaces: see face_slot
     CameraPath camera;
@@ -134,6 +137,9 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame = 0);
 // Whether the shot's surfaces change from frame to frame (an animated face): then the world is
 // built for every frame.
 bool has_animation(const Shot& shot);
+
+// The timecode of a frame (none if the shot gives no start).
+std::optional<Timecode> timecode_of(const Shot& shot, int frame);
 
 // The state of the shot at one frame (fractional for motion-blur sample times).
 FrameState evaluate(const Shot& shot, const WorldSurfaces& world, double frame);

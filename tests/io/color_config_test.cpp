@@ -103,5 +103,27 @@ TEST(ColorConfig, AShotNamesItsConfigAndWorkingSpace) {
     EXPECT_THROW(load_shot((dir / "c.json").string()), InputError);
 }
 
+// The shot's timecode: its first frame's; a frame 17982 later at 29.97 drop-frame is ten minutes on.
+TEST(ShotTimecode, TheFirstFrameCarriesTheStart) {
+    const test::ScratchDir dir("kao_shot_timecode");
+    nlohmann::json shot;
+    std::ifstream(std::string(KAO_SOURCE_DIR) + "/scenes/demo/shot.json") >> shot;
+    shot["fps"] = {30000, 1001};
+    shot["frames"] = {1001, 20000};
+    shot["timecode"] = "00:00:00;00";
+    std::ofstream(dir / "a.json") << shot.dump();
+    const Shot s = load_shot((dir / "a.json").string());
+    EXPECT_EQ(timecode_of(s, 1001)->text(), "00:00:00;00");
+    EXPECT_EQ(timecode_of(s, 1001 + 17982)->text(), "00:10:00;00");
+    shot["fps"] = 25;
+    std::ofstream(dir / "b.json") << shot.dump();
+    try {
+        load_shot((dir / "b.json").string());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/timecode"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace kao

@@ -139,6 +139,24 @@ TEST(ExrWriter, HeaderAttributes) {
     EXPECT_EQ(spec.tile_width, 0);  // scanlines
 }
 
+// The SMPTE timeCode, drop-frame flag included, as OpenEXR reads it back.
+TEST(ExrWriter, TimeCodeWhenTheShotGivesOne) {
+    const fs::path path = temp_folder("timecode") / "f.exr";
+    ExrMetadata meta = test_metadata();
+    meta.timecode = Timecode{0, 10, 0, 0, true};
+    write_exr(path.string(), test_film(), meta, ExrCompression::Zip);
+    Imf::InputFile file(path.string().c_str());
+    ASSERT_TRUE(Imf::hasTimeCode(file.header()));
+    const Imf::TimeCode tc = Imf::timeCode(file.header());
+    EXPECT_EQ(tc.hours(), 0);
+    EXPECT_EQ(tc.minutes(), 10);
+    EXPECT_EQ(tc.seconds(), 0);
+    EXPECT_EQ(tc.frame(), 0);
+    EXPECT_TRUE(tc.dropFrame());
+    write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
+    EXPECT_FALSE(Imf::hasTimeCode(Imf::InputFile(path.string().c_str()).header()));
+}
+
 // OpenEXR's own reader: the chromaticities are Rec.709's with a D65 white.
 TEST(ExrWriter, ChromaticitiesAreRec709D65) {
     const fs::path path = temp_folder("chroma") / "f.exr";
