@@ -31,4 +31,10 @@ inline Vec3d transform_direction(const Mat4d& m, const Vec3d& d) {
     return r;
 }
 
+// The vector v turned about the unit axis a by `angle` radians, right-handed (Rodrigues).
+inline Vec3d rotate_about(const Vec3d& v, const Vec3d& a, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    return v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+}
+
 }  // namespace kao

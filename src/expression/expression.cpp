@@ -13,10 +13,7 @@ namespace {
 // A point turned about the jaw axis by its node's share of the jaw's angle [S5.1].
 Vec3d turned_by_jaw(const FaceSurface& f, const std::string& landmark, const Vec3d& p, double jaw) {
     const Vec2d uw = face_layout().node.at(landmark);
-    const double angle = jaw * jaw_weight(uw.x, uw.y);
-    const Vec3d a = f.jaw.direction.normalized(), v = p - f.jaw.point;
-    const double c = std::cos(angle), s = std::sin(angle);
-    return f.jaw.point + v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
+    return f.jaw.turn(p, jaw * jaw_weight(uw.x, uw.y));
 }
 
 // The neutral position of a landmark: on the skin as photographed, where the S3 solve puts it

@@ -19,11 +19,6 @@ std::vector<double> uniform_breaks(int spans) {
 // A signed power that squares a circle toward a rounded box (e < 1).
 double squared(double c, double e) { return std::copysign(std::pow(std::abs(c), e), c); }
 
-Vec3d rotate_about(const Vec3d& p, const JawAxis& jaw, double angle) {
-    const Vec3d a = jaw.direction.normalized(), v = p - jaw.point;
-    const double c = std::cos(angle), s = std::sin(angle);
-    return jaw.point + v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
-}
 
 struct Ellipsoid {
     Vec3d center, radii;
@@ -127,7 +122,7 @@ void turn_jaw(SplineSurface& s, const JawAxis& jaw, double angle) {
         if (down == 0) continue;
         for (int i = 0; i < s.nu(); ++i) {
             const double k = down * JawBand::around(s.u().greville(i));
-            if (k > 0) s.control(i, j) = rotate_about(s.control(i, j), jaw, angle * k);
+            if (k > 0) s.control(i, j) = jaw.turn(s.control(i, j), angle * k);
         }
     }
 }
@@ -154,7 +149,7 @@ MouthInterior build_mouth_interior(const Vec3d& ch_l, const Vec3d& ch_r, const V
     m.teeth[0] = tooth_row(front, half, depth, sto.y - 0.03 * width + h, h, thick);
     SplineSurface lower = tooth_row(front - Vec3d(0, 0, 0.6 * thick), 0.92 * half, 0.92 * depth, sto.y - 0.01 * width, h, thick);
     for (int j = 0; j < lower.nw(); ++j)
-        for (int i = 0; i < lower.nu(); ++i) lower.control(i, j) = rotate_about(lower.control(i, j), jaw, jaw_angle);
+        for (int i = 0; i < lower.nu(); ++i) lower.control(i, j) = jaw.turn(lower.control(i, j), jaw_angle);
     m.teeth[1] = std::move(lower);
     return m;
 }

@@ -15,6 +15,10 @@ namespace kao {
 struct JawAxis {
     Vec3d point;               // on the axis, in the mid-sagittal plane
     Vec3d direction{1, 0, 0};  // from the subject's right to left
+    // A point turned about the axis: a positive angle carries the chin down.
+    Vec3d turn(const Vec3d& p, double angle) const {
+        return point + rotate_about(p - point, direction.normalized(), angle);
+    }
 };
 JawAxis jaw_axis(const Vec3d& t_l, const Vec3d& t_r, double face_width);
 

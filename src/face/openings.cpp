@@ -57,12 +57,6 @@ bool span_inside(const std::vector<double>& b, int k, double lo, double hi) {
     return b[size_t(k)] >= lo - kEps && b[size_t(k + 1)] <= hi + kEps;
 }
 
-// Rotation of v about the unit axis a by angle t (Rodrigues).
-Vec3d rotate(const Vec3d& v, const Vec3d& a, double t) {
-    const double c = std::cos(t), s = std::sin(t);
-    return v * c + a.cross(v) * s + a * (a.dot(v) * (1 - c));
-}
-
 }  // namespace
 
 std::vector<OpeningRegion> opening_regions(const SplineSurface& fine) {
@@ -109,10 +103,10 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose) {
             if (seam.count(i)) {  // only these may part the two sides
                 const double t = (sides.upper.u().greville(i) - r.seam_u0) / (r.seam_u1 - r.seam_u0);
                 const double taper = std::sin(kPi * std::clamp(t, 0.0, 1.0));
-                up = pose.center + rotate(up - pose.center, axis, -pose.upper_angle * fade_up * taper);
+                up = pose.center + rotate_about(up - pose.center, axis, -pose.upper_angle * fade_up * taper);
                 if (g > r.seam_w) up += (pose.center - up) * (pose.tuck * taper);
                 const double rigid = pose.lower_rigid ? pose.lower_rigid(g) : 0.0;
-                lo = pose.center + rotate(lo - pose.center, axis, (pose.lower_angle * fade_down + rigid) * taper);
+                lo = pose.center + rotate_about(lo - pose.center, axis, (pose.lower_angle * fade_down + rigid) * taper);
                 if (g < r.seam_w) lo += (pose.center - lo) * (pose.tuck * taper);
             }
             rest(up, g, pose.rest_radius * (seam.count(i) ? 1.03 : 1.0));
