@@ -27,6 +27,20 @@ int span_at_knot(const std::vector<double>& breaks, double t, bool forward, bool
     return k == 0 ? (periodic ? n - 1 : 0) : k - 1;
 }
 
+// The frame at local (lu, lw) of span (ku, kw) of `s`: the patch's derivatives over the span's
+// lengths are the derivatives in the layout's parameters.
+DerivativeFrame frame_on_span(const SplineSurface& s, int ku, int kw, double lu, double lw, double face_width) {
+    const auto& bu = s.u().breaks();
+    const auto& bw = s.w().breaks();
+    const PatchSample ps = s.patch(ku, kw).sample(lu, lw);
+    DerivativeFrame f;
+    f.su = ps.pu / (bu[size_t(ku + 1)] - bu[size_t(ku)]);
+    f.sw = ps.pw / (bw[size_t(kw + 1)] - bw[size_t(kw)]);
+    f.n = f.su.cross(f.sw).normalized();
+    f.length = face_width > 0 ? face_width : 1.0;
+    return f;
+}
+
 }  // namespace
 
 DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& landmark, bool forward_u, bool forward_w) {
@@ -40,25 +54,10 @@ DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& lan
     // On a seam the upper side is the span before the knot line, the lower side the one after.
     const bool fw = on_seam && seam.side != SeamSide::Both ? seam.side == SeamSide::Lower : forward_w;
     const int kw = span_at_knot(bw, uw.y, fw, false);
-    // The posed skin's patch over that span (an opening's side copy where it has one).
-    const SplineSurface* src = &s;
-    for (const OpeningSides& o : face.openings) {
-        const OpeningRegion& r = *o.region;
-        if (bu[size_t(ku)] >= r.u0 - 1e-9 && bu[size_t(ku + 1)] <= r.u1 + 1e-9) {
-            if (bw[size_t(kw)] >= r.top_w - 1e-9 && bw[size_t(kw + 1)] <= r.seam_w + 1e-9) src = &o.upper;
-            if (bw[size_t(kw)] >= r.seam_w - 1e-9 && bw[size_t(kw + 1)] <= r.bottom_w + 1e-9) src = &o.lower;
-        }
-    }
-    const BiquarticPatch patch = src->patch(ku, kw);
-    const double hu = bu[size_t(ku + 1)] - bu[size_t(ku)], hw = bw[size_t(kw + 1)] - bw[size_t(kw)];
-    // The node is the start of the span after it and the end of the one before.
-    const PatchSample ps = patch.sample(forward_u ? 0.0 : 1.0, fw ? 0.0 : 1.0);
-    DerivativeFrame f;
-    f.su = ps.pu / hu;
-    f.sw = ps.pw / hw;
-    f.n = f.su.cross(f.sw).normalized();
-    f.length = face.face_width > 0 ? face.face_width : 1.0;
-    return f;
+    // The posed skin's patch over that span; the node is the start of the span after it and the
+    // end of the one before.
+    return frame_on_span(span_surface(face.openings, s, ku, kw), ku, kw, forward_u ? 0.0 : 1.0, fw ? 0.0 : 1.0,
+                         face.face_width);
 }
 
 DerivativeFrame control_frame(const FaceSurface& face, int i, int j) {
@@ -67,16 +66,9 @@ DerivativeFrame control_frame(const FaceSurface& face, int i, int j) {
     const int ku = s.u().span_of(u), kw = s.w().span_of(w);
     const auto& bu = s.u().breaks();
     const auto& bw = s.w().breaks();
-    const double hu = bu[size_t(ku + 1)] - bu[size_t(ku)], hw = bw[size_t(kw + 1)] - bw[size_t(kw)];
-    double lu = (u - bu[size_t(ku)]) / hu;
+    double lu = (u - bu[size_t(ku)]) / (bu[size_t(ku + 1)] - bu[size_t(ku)]);
     lu -= std::floor(lu);  // periodic u
-    const PatchSample ps = s.patch(ku, kw).sample(lu, (w - bw[size_t(kw)]) / hw);
-    DerivativeFrame f;
-    f.su = ps.pu / hu;
-    f.sw = ps.pw / hw;
-    f.n = f.su.cross(f.sw).normalized();
-    f.length = face.face_width > 0 ? face.face_width : 1.0;
-    return f;
+    return frame_on_span(s, ku, kw, lu, (w - bw[size_t(kw)]) / (bw[size_t(kw + 1)] - bw[size_t(kw)]), face.face_width);
 }
 
 }  // namespace kao

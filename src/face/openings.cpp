@@ -130,7 +130,16 @@ int span_owner(const std::vector<OpeningSides>& openings, const SplineSurface& f
     return -1;
 }
 
+// The spline of an owner index (span_owner).
+const SplineSurface& owner_surface(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int o) {
+    return o < 0 ? fine : o % 2 == 0 ? openings[size_t(o / 2)].upper : openings[size_t(o / 2)].lower;
+}
+
 }  // namespace
+
+const SplineSurface& span_surface(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw) {
+    return owner_surface(openings, fine, span_owner(openings, fine, ku, kw));
+}
 
 bool is_seam_border(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw) {
     const std::vector<double>& bw = fine.w().breaks();
@@ -155,11 +164,7 @@ std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::
             seam[size_t(ku + su * kw)] = owner[size_t(ku + su * kw)] >= 0 && is_seam_border(openings, fine, ku, kw);
         }
     std::vector<BiquarticPatch> out(owner.size());
-    for (size_t k = 0; k < out.size(); ++k) {
-        const int o = owner[k];
-        const SplineSurface& s = o < 0 ? fine : o % 2 == 0 ? openings[size_t(o / 2)].upper : openings[size_t(o / 2)].lower;
-        out[k] = s.patch(int(k) % su, int(k) / su);
-    }
+    for (size_t k = 0; k < out.size(); ++k) out[k] = owner_surface(openings, fine, owner[k]).patch(int(k) % su, int(k) / su);
     share_grid_borders(out, su, sw, fine.u().periodic(), [&](int ku, int kw) { return seam[size_t(ku + su * kw)] != 0; });
     return out;
 }

@@ -75,6 +75,8 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose);
 // above span (ku, kw) is a seam.
 std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings);
 bool is_seam_border(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw);
+// The spline whose patch is the skin over span (ku, kw): an opening's side, or `fine`.
+const SplineSurface& span_surface(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw);
 
 // The skin at (u, w): the side's copy inside an opening's region; on a seam itself, the upper
 // side's margin unless `lower` asks for the lower one.
