@@ -1,6 +1,7 @@
 // ColorConfig: OpenColorIO processors, applied with the CPU path over packed RGB.
 #include "io/color_config.h"
 #include "base/error.h"
+#include "io/json_document.h"
 #include "scene/shot.h"
 #include <OpenColorIO/OpenColorIO.h>
 #include <algorithm>
@@ -63,23 +64,12 @@ bool ColorConfig::has_color_space(const std::string& name) const {
 
 void ColorConfig::to_working(std::vector<float>& rgb, const std::string& space, const std::string& where) const {
     if (!has_color_space(space)) {
-        std::string list;
-        for (const std::string& s : color_spaces()) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
-        throw InputError(where, "", "unknown colour space \"" + space + "\" in " + path_ + " (it has " + list + ")");
+        throw InputError(where, "", "unknown colour space \"" + space + "\" in " + path_ + " (it has " +
+                                        quoted_list(color_spaces()) + ")");
     }
     const OCIO::ConstConfigRcPtr c = config_of(config_);
     apply_processor(c->getProcessor(space.c_str(), working_.c_str()), rgb);
 }
-
-namespace {
-
-std::string quoted_list(const std::vector<std::string>& names) {
-    std::string list;
-    for (const std::string& s : names) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
-    return list;
-}
-
-}  // namespace
 
 void ColorConfig::to_display(std::vector<float>& rgb, const std::string& display, const std::string& view,
                              const std::string& where) const {

@@ -72,11 +72,7 @@ void read_speech(const JsonField& speech, FaceAnimation& a, const std::filesyste
         const JsonField name = v.required("viseme", "the viseme");
         const std::string s = name.string("a viseme");
         const auto e = viseme_expression(s);
-        if (!e) {
-            std::string list;
-            for (const std::string& m : viseme_names()) list += (list.empty() ? "" : ", ") + ("\"" + m + "\"");
-            name.fail("unknown viseme \"" + s + "\" (the table: " + list + ")");
-        }
+        if (!e) name.fail("unknown viseme \"" + s + "\" (the table: " + quoted_list(viseme_names()) + ")");
         if (!e->empty()) need_expression(a, *e, folder, name);
         a.speech.push_back({frame, s});
     });

@@ -312,4 +312,10 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
     return closest;
 }
 
+std::string quoted_list(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    return list;
+}
+
 }  // namespace kao

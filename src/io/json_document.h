@@ -83,6 +83,8 @@ private:
 // The candidate within two edits (a swap of neighbours counts as one) of `name`, or "" if none:
 // the "did you mean" of every unknown-name message.
 std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
+// The names quoted and joined for a message: "a", "b", "c".
+std::string quoted_list(const std::vector<std::string>& names);
 
 // Reads and parses the file at `path`. `kind` names it if it cannot be read: "cannot read the
 // <kind>: <reason>", e.g. kind "shot file".

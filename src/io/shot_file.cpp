@@ -328,11 +328,9 @@ ColorSettings read_color(const JsonField& f, const std::string& shot_path) {
     if (f.has("working_space")) {
         c.working_space = f.at("working_space").string("a colour space of the config");
         const ColorConfig probe(c.config.empty() ? ColorConfig::default_path() : c.config);
-        if (!probe.has_color_space(c.working_space)) {
-            std::string list;
-            for (const std::string& s : probe.color_spaces()) list += (list.empty() ? "" : ", ") + ("\"" + s + "\"");
-            f.at("working_space").fail("no colour space \"" + c.working_space + "\" in " + probe.path() + " (it has " + list + ")");
-        }
+        if (!probe.has_color_space(c.working_space))
+            f.at("working_space").fail("no colour space \"" + c.working_space + "\" in " + probe.path() + " (it has " +
+                                       quoted_list(probe.color_spaces()) + ")");
     }
     return c;
 }
