@@ -1,8 +1,8 @@
 // `kao build`: face file -> S4.3 reconstruction -> S3 build -> measurements -> report.
 #include "cli/build_command.h"
 #include "cli/built_face.h"
+#include "cli/json_output.h"
 #include "base/error.h"
-#include "batch/atomic_output.h"
 #include "face/landmarks.h"
 #include "face/photo_reconstruction.h"
 #include "face/face_surface.h"
@@ -19,7 +19,6 @@
 #include "surface/continuity.h"
 #include <nlohmann/json.hpp>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 
 namespace kao {
@@ -27,15 +26,6 @@ namespace kao {
 namespace {
 
 nlohmann::json vec(const Vec3d& v) { return {v.x, v.y, v.z}; }
-
-void write_json(const std::string& path, const nlohmann::json& j) {
-    make_parent_folder(path);
-    write_atomically(path, [&](const std::string& temp) {
-        std::ofstream out(temp);
-        out << j.dump(1) << "\n";
-        if (!out) throw RenderError(path + ": cannot write");
-    });
-}
 
 // The patch network as other tools read it: nets, neighbours, joins.
 nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>& parts) {

@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "batch/atomic_output.h"
 #include "cli/built_face.h"
+#include "cli/json_output.h"
 #include "expression/expression.h"
 #include "io/expression_file.h"
 #include "io/face_inspection.h"
@@ -10,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace kao {
@@ -73,12 +73,7 @@ int expression_apply_command(const ExpressionRequest& r) {
         const nlohmann::json report = {{"face", face.face.path}, {"expression", e.name}, {"weight", r.weight},
                                        {"face_width", face.surface.face_width}, {"rebuild_seconds", seconds},
                                        {"points", points}};
-        make_parent_folder(r.report_path);
-        write_atomically(r.report_path, [&](const std::string& temp) {
-            std::ofstream out(temp);
-            out << report.dump(1) << "\n";
-            if (!out) throw RenderError(r.report_path + ": cannot write");
-        });
+        write_json(r.report_path, report);
     }
     if (!r.inspect_dir.empty()) {
         write_face_renders(r.inspect_dir, face_instance(face), posed);

@@ -14,7 +14,7 @@ struct ExpressionRequest {
     std::string report_path, inspect_dir;
 };
 
-// Adds `expression` with its `encode` and `apply` subcommands; `run` is set to the one parsed.
+// Adds `expression` with its `encode` and `apply` subcommands (ask each whether it parsed).
 struct ExpressionCommands {
     CLI::App* encode = nullptr;
     CLI::App* apply = nullptr;
