@@ -1,7 +1,6 @@
 // `kao expression`: encode against the authoring face's neutral build; apply on any face's.
 #include "cli/expression_command.h"
 #include "base/error.h"
-#include "batch/atomic_output.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
 #include "expression/expression.h"
@@ -49,8 +48,7 @@ int expression_encode_command(const ExpressionRequest& r) {
     const BuiltFace face = build_face(r.face_path);
     const std::string name = posed.name.empty() ? std::filesystem::path(r.output_path).stem().string() : posed.name;
     const Expression e = encode_expression(name, face.surface, posed.points, posed.pose, posed.controls);
-    make_parent_folder(r.output_path);
-    write_expression_file(r.output_path, e);
+    write_json(r.output_path, expression_json(e));
     std::cout << r.output_path << ": expression \"" << e.name << "\", " << e.points.size() << " moving points, "
               << e.controls.size() << " control points" << std::endl;
     return 0;

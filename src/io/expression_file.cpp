@@ -4,7 +4,6 @@
 #include "face/landmarks.h"
 #include "io/json_document.h"
 #include <cmath>
-#include <fstream>
 
 namespace kao {
 
@@ -154,7 +153,7 @@ PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* 
     return t;
 }
 
-void write_expression_file(const std::string& path, const Expression& e) {
+nlohmann::json expression_json(const Expression& e) {
     nlohmann::json points = nlohmann::json::object();
     for (const auto& [name, d] : e.points)
         points[name] = {{"alpha", d.abc.x}, {"beta", d.abc.y}, {"gamma", d.abc.z},
@@ -167,13 +166,7 @@ void write_expression_file(const std::string& path, const Expression& e) {
             controls.push_back({{"control", {ij.first, ij.second}}, {"alpha", abc.x}, {"beta", abc.y}, {"gamma", abc.z}});
         j["controls"] = controls;
     }
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp);
-        out << j.dump(1) << "\n";
-        if (!out) throw RenderError(path + ": cannot write");
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) throw RenderError(path + ": cannot write");
+    return j;
 }
 
 }  // namespace kao

@@ -12,6 +12,7 @@
 //              "controls"?: [{"control": [i, j], "position": [x, y, z]}]}
 #pragma once
 #include "expression/expression.h"
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct PosedTargets {
 // `warnings` collects angles beyond their physiological limits (the file still loads).
 Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
 PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
-void write_expression_file(const std::string& path, const Expression& e);
+// The expression file's JSON (written by the caller, atomically: batch/ is above io/).
+nlohmann::json expression_json(const Expression& e);
 
 }  // namespace kao

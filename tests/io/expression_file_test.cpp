@@ -1,4 +1,4 @@
-// Expression files: what is written reads back the same (points, controls, angles); posed files
+// Expression files: what expression_json writes reads back the same (points, controls, angles); posed files
 // give their control targets; a bad control index names its place.
 #include "base/error.h"
 #include "io/expression_file.h"
@@ -19,7 +19,7 @@ TEST(ExpressionFile, WrittenReadsBackTheSame) {
     e.points["ch_l"] = {Vec3d(0.1, -0.2, 0.003), false, true};
     e.controls[{12, 34}] = Vec3d(-0.5, 0.25, 0.125);
     const std::string path = (dir / "e.json").string();
-    write_expression_file(path, e);
+    std::ofstream(path) << expression_json(e).dump();
     const Expression r = load_expression_file(path);
     EXPECT_EQ(r.name, "test");
     EXPECT_EQ(r.pose.jaw_deg, 7.5);
