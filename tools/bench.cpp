@@ -73,9 +73,7 @@ int bench_animated(const std::string& shot_path) {
         const kao::FaceAnimation& a = *face.animation;
         for (int frame = shot.frame_start; frame <= shot.frame_end; ++frame) {
             const auto t0 = Clock::now();
-            std::vector<kao::WeightedExpression> blend;
-            for (const auto& [name, w] : a.weights_at(frame)) blend.push_back({&a.expressions.at(name), w});
-            const kao::FaceBuildInput in = kao::posed_input(kao::neutral_input(face), *face.neutral, blend);
+            const kao::FaceBuildInput in = kao::posed_input(kao::neutral_input(face), *face.neutral, a.blend_at(frame));
             decode.push_back(seconds_since(t0));
             const auto t1 = Clock::now();
             const kao::FaceSurface posed = kao::build_face_surface(in);

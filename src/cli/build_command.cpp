@@ -168,7 +168,7 @@ int build_command(const BuildRequest& r) {
     const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;
     nlohmann::json report = build_report(b, net, width);
     if (!r.reference_mesh.empty()) {
-        const size_t skin = size_t(b.surface.fine.u().spans()) * size_t(b.surface.fine.w().spans());
+        const size_t skin = b.surface.skin_patch_count();
         const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.patches.begin(), fp.patches.begin() + long(skin)));
         const ReferenceFigures rf = reference_distances(r.reference_mesh, b.surface.fine, skin_net, width);
         report["reference_mean_distance"] = rf.mean;

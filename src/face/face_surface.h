@@ -77,6 +77,8 @@ struct FaceSurface {
     // The patches; with `reference`, also each patch as photographed (else `reference` is empty:
     // an animated face takes its reference from its neutral build).
     FacePatches patches(bool reference = true) const;
+    // How many of those patches are skin (they come first, span (ku, kw) at ku + spans_u * kw).
+    size_t skin_patch_count() const { return size_t(fine.u().spans()) * size_t(fine.w().spans()); }
 };
 
 FaceSurface build_face_surface(const FaceBuildInput& input);

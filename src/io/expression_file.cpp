@@ -1,6 +1,5 @@
 // Expression and posed-target files through JsonDocument; written atomically.
 #include "io/expression_file.h"
-#include "base/error.h"
 #include "face/landmarks.h"
 #include "io/json_document.h"
 #include <cmath>

@@ -20,7 +20,7 @@ namespace {
 std::vector<BiquarticPatch> skin_patches(const FaceSurface& s, bool photographed) {
     FacePatches p = s.patches();
     std::vector<BiquarticPatch> skin = photographed ? std::move(p.reference) : std::move(p.patches);
-    skin.resize(size_t(s.fine.u().spans()) * size_t(s.fine.w().spans()));
+    skin.resize(s.skin_patch_count());
     return skin;
 }
 

@@ -67,6 +67,12 @@ std::map<std::string, double> FaceAnimation::weights_at(double frame) const {
     return w;
 }
 
+std::vector<WeightedExpression> FaceAnimation::blend_at(double frame) const {
+    std::vector<WeightedExpression> blend;
+    for (const auto& [name, w] : weights_at(frame)) blend.push_back({&expressions.at(name), w});
+    return blend;
+}
+
 std::optional<Vec3d> FaceAnimation::gaze_target(double frame, const Vec3d& camera_position) const {
     if (gaze.empty()) return std::nullopt;
     auto point = [&](const GazeKey& k) { return k.at_camera ? camera_position : k.point; };

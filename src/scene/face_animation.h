@@ -54,6 +54,8 @@ struct FaceAnimation {
     std::vector<GazeKey> gaze;      // empty: the expressions' own eye angles
     // Expression weights at a frame (keyed channels plus speech).
     std::map<std::string, double> weights_at(double frame) const;
+    // The same as a blend of the loaded expressions (what posed_input takes).
+    std::vector<WeightedExpression> blend_at(double frame) const;
     // The gaze target at a frame (world), given the camera's position then; none without gaze.
     std::optional<Vec3d> gaze_target(double frame, const Vec3d& camera_position) const;
 };

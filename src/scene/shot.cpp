@@ -22,9 +22,7 @@ FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double f
     if (!face.animation) return build_face_surface(neutral_input(face));
     const FaceSurface neutral = face.neutral ? *face.neutral : build_face_surface(neutral_input(face));
     const FaceAnimation& a = *face.animation;
-    std::vector<WeightedExpression> blend;
-    for (const auto& [name, w] : a.weights_at(frame)) blend.push_back({&a.expressions.at(name), w});
-    FaceBuildInput in = posed_input(neutral_input(face), neutral, blend);
+    FaceBuildInput in = posed_input(neutral_input(face), neutral, a.blend_at(frame));
     const Vec3d eye_world = transform_point(camera.at(frame).camera_to_world, Vec3d(0.0));
     if (const auto target = a.gaze_target(frame, eye_world))
         look_at(in.pose, neutral.eyes, transform_point(face.transform.inverse(), *target));
