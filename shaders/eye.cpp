@@ -1,4 +1,5 @@
-// Eye: sclera, iris and pupil by the angle from the gaze axis, with a soft limbus.
+// Eye: sclera, iris and pupil by the angle from the gaze axis, with a soft limbus; diffuse under
+// the cornea's specular lobe (what the cornea reflects does not reach the iris).
 #include "shaders/eye.h"
 #include <algorithm>
 
@@ -11,8 +12,11 @@ Vec3f EyeShader::albedo(const ShadingPoint& sp) const {
     return look_.iris * (1 - limbus) + look_.sclera * limbus;
 }
 
-Vec3f EyeShader::evaluate(const ShadingPoint& sp, const Vec3f&, const Vec3f&) const {
-    return albedo(sp) * float(1.0 / kPi);
+Vec3f EyeShader::scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const {
+    const float c = sp.n.dot(wi);
+    if (c <= 0.0f) return Vec3f(0.0f);
+    const float transmitted = 1.0f - look_.cornea.fresnel(c);
+    return albedo(sp) * (c * transmitted / float(kPi)) + Vec3f(look_.cornea.scatter(sp.n, wi, wo));
 }
 
 }  // namespace kao

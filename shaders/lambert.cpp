@@ -1,10 +1,11 @@
 // Lambert: f = albedo / pi.
 #include "shaders/lambert.h"
+#include <algorithm>
 
 namespace kao {
 
-Vec3f LambertShader::evaluate(const ShadingPoint&, const Vec3f&, const Vec3f&) const {
-    return albedo_ * float(1.0 / kPi);
+Vec3f LambertShader::scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f&) const {
+    return albedo_ * float(std::max(0.0f, sp.n.dot(wi)) / kPi);
 }
 
 }  // namespace kao

@@ -8,7 +8,7 @@ namespace kao {
 class LambertShader : public SurfaceShader {
 public:
     explicit LambertShader(const Vec3f& albedo) : albedo_(albedo) {}
-    Vec3f evaluate(const ShadingPoint&, const Vec3f&, const Vec3f&) const override;
+    Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint&) const override { return albedo_; }
 
 private:

@@ -4,11 +4,11 @@
 
 namespace kao {
 
-PhotoProjectionShader::PhotoProjectionShader(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side,
-                                             PhotoMapping mapping, const Mat4d& world_to_face, PhotoBlend blend)
+PhotoProjection::PhotoProjection(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side,
+                                 PhotoMapping mapping, const Mat4d& world_to_face, PhotoBlend blend)
     : front_(std::move(front)), side_(std::move(side)), mapping_(mapping), world_to_face_(world_to_face), blend_(blend) {}
 
-Vec3f PhotoProjectionShader::albedo(const ShadingPoint& sp) const {
+Vec3f PhotoProjection::color(const ShadingPoint& sp) const {
     const Vec3d p = transform_point(world_to_face_, Vec3d(sp.pref));
     Vec3d n = transform_direction(world_to_face_, Vec3d(sp.nref));
     n = n.length() > 0 ? n.normalized() : Vec3d(0, 0, 1);
@@ -27,10 +27,6 @@ Vec3f PhotoProjectionShader::albedo(const ShadingPoint& sp) const {
         c += side_->bilinear(s.x, s.y) * float(ws / sum);
     }
     return c;
-}
-
-Vec3f PhotoProjectionShader::evaluate(const ShadingPoint& sp, const Vec3f&, const Vec3f&) const {
-    return albedo(sp) * float(1.0 / kPi);
 }
 
 }  // namespace kao

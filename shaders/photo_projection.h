@@ -3,8 +3,9 @@
 // surface faces forward, the side photo toward the sides and the back; the side photo serves both
 // sides, as the paper's one side photo does), or from one photo only, as the face file chooses.
 // The point is the hit's reference position (Pref: the skin as photographed), so the texture stays
-// on the skin when lids, lips or expressions move it. The colour is the albedo of a diffuse
-// surface; the photos' own baked lighting stays in it (the "photo" look the paper shows).
+// on the skin when lids, lips or expressions move it. It is a texture, not a shader: the skin
+// shader (shaders/skin) shows it as it is or uses it as its albedo. The photos' own baked
+// lighting stays in the colour either way.
 #pragma once
 #include "face/face_parameters.h"
 #include "face/photo_reconstruction.h"
@@ -14,12 +15,12 @@
 
 namespace kao {
 
-class PhotoProjectionShader : public SurfaceShader {
+class PhotoProjection {
 public:
-    PhotoProjectionShader(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side, PhotoMapping mapping,
-                          const Mat4d& world_to_face, PhotoBlend blend = PhotoBlend::Normal);
-    Vec3f evaluate(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
-    Vec3f albedo(const ShadingPoint& sp) const override;
+    PhotoProjection(std::shared_ptr<const Image> front, std::shared_ptr<const Image> side, PhotoMapping mapping,
+                    const Mat4d& world_to_face, PhotoBlend blend = PhotoBlend::Normal);
+    // The photos' colour at the hit's reference point (scene-linear).
+    Vec3f color(const ShadingPoint& sp) const;
 
 private:
     std::shared_ptr<const Image> front_, side_;

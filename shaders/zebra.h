@@ -12,7 +12,7 @@ class ZebraShader : public SurfaceShader {
 public:
     // `stripes`: light-dark pairs over the half turn from along the axis to against it.
     explicit ZebraShader(const Vec3f& axis = Vec3f(0, 1, 0), int stripes = 12) : axis_(axis.normalized()), stripes_(stripes) {}
-    Vec3f evaluate(const ShadingPoint&, const Vec3f&, const Vec3f&) const override { return Vec3f(0.0f); }
+    Vec3f scatter(const ShadingPoint&, const Vec3f&, const Vec3f&) const override { return Vec3f(0.0f); }
     Vec3f albedo(const ShadingPoint&) const override { return Vec3f(0.0f); }
     Vec3f emission(const ShadingPoint& sp, const Vec3f& wo) const override;
 

@@ -6,6 +6,7 @@
 #include "expression/expression.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
+#include "io/light_binding.h"
 #include "io/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
@@ -128,7 +129,8 @@ int main(int argc, char** argv) {
         shot.settings.samples = samples;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
         const kao::BoundShaders shaders = kao::bind_shaders(shot);
-        const kao::FrameRenderer renderer(shot, shaders.per_surface());
+        const kao::BoundLights lights = kao::bind_lights(shot);
+        const kao::FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
         const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
         const kao::FrameResult r = renderer.render(frame);

@@ -5,6 +5,7 @@
 #include "io/exr_writer.h"
 #include "io/file_hash.h"
 #include "io/frame_pattern.h"
+#include "io/light_binding.h"
 #include "io/shader_binding.h"
 #include "render/frame_renderer.h"
 #include <chrono>
@@ -25,8 +26,9 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
     const auto start = std::chrono::steady_clock::now();
     const ExrCompression compression = parse_exr_compression(options.compression, "--compression");
     const BoundShaders shaders = bind_shaders(shot);
+    const BoundLights lights = bind_lights(shot);
     const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
-    const FrameRenderer renderer(shot, shaders.per_surface());
+    const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
     const std::string shot_hash = file_hash(shot.path);
     BatchSummary summary;
     for (int frame : options.frames) {

@@ -3,6 +3,7 @@
 #include "io/image_drawing.h"
 #include "io/image_input.h"
 #include "io/png_output.h"
+#include "io/light_binding.h"
 #include "io/shader_binding.h"
 #include "render/frame_renderer.h"
 #include "shaders/zebra.h"
@@ -96,7 +97,8 @@ Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& cent
     key.look_at = centre;
     key.focal_mm = 36.0 * 4.0;  // at 4 frame sizes away, `size` fills the frame
     shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 36);
-    shot.light.direction = dir.normalized() + Vec3d(0.2, 0.5, 0.0);
+    shot.lights.distant = {DistantLight{}};
+    shot.lights.distant[0].direction = dir.normalized() + Vec3d(0.2, 0.5, 0.0);
     return shot;
 }
 
@@ -107,8 +109,10 @@ void render_view(const std::string& path, const FaceInstance& face, const FaceSu
     Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
     shot.faces = {face};
     shot.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
+    shot.faces[0].skin = SkinShading::Photo;                       // the photos as they are, to compare
     const BoundShaders shaders = bind_shaders(shot);
-    const FrameRenderer renderer(shot, shaders.per_surface());
+    const BoundLights lights = bind_lights(shot);
+    const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
     write_png(path, renderer.render(1).film, kBackground);
 }
 
@@ -121,7 +125,7 @@ void render_zebra(const std::string& path, const FaceInstance& face, const FaceS
     shot.settings.samples = 16;
     shot.surfaces = {Surface{"face", std::move(patches), face.transform, {}}};
     const ZebraShader zebra;
-    const FrameRenderer renderer(shot, {&zebra});
+    const FrameRenderer renderer(shot, {&zebra}, {});
     write_png(path, renderer.render(1).film, kBackground);
 }
 

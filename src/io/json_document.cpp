@@ -270,6 +270,12 @@ int JsonField::integer_in(long long lo, long long hi, const std::string& expecta
     return int(n);
 }
 
+double JsonField::number_in(double lo, double hi, const std::string& expectation) const {
+    const double x = number(expectation);
+    if (x < lo || x > hi) expected(expectation);
+    return x;
+}
+
 Vec3d JsonField::vec3(const std::string& expectation) const {
     return triple(expectation, [](const JsonField& e) { return e.number("a number"); });
 }

@@ -47,6 +47,7 @@ public:
     double positive_number() const;
     double non_negative_number() const;
     int integer_in(long long lo, long long hi, const std::string& expectation) const;
+    double number_in(double lo, double hi, const std::string& expectation) const;
     // Three numbers, each read by `element(const JsonField&)`, which fails at the element's pointer.
     template <class Check>
     Vec3d triple(const std::string& expectation, Check element) const {

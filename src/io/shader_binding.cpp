@@ -1,27 +1,41 @@
-// Shader binding: surfaces are Lambert with their albedo; faces are their photos projected back
-// [S4.8], the oral cavity dark and the teeth ivory Lambert (skin, eye and teeth shaders: issue 5).
+// Shader binding: props get the basic prop material (or the shadow catcher); a face's skin is
+// its photos projected back [S4.8], lit or as photographed, its oral cavity dark Lambert, its
+// teeth the teeth shader; eyeballs the eye shader.
 #include "io/shader_binding.h"
 #include "io/color_config.h"
 #include "io/image_input.h"
 #include "shaders/eye.h"
 #include "shaders/lambert.h"
 #include "shaders/photo_projection.h"
+#include "shaders/prop.h"
+#include "shaders/shadow_catcher.h"
+#include "shaders/skin.h"
+#include "shaders/teeth.h"
 
 namespace kao {
+
+namespace {
+std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m) {
+    if (m.shadow_catcher) return std::make_unique<ShadowCatcherShader>();
+    return std::make_unique<PropShader>(to_float(m.albedo), SpecularLobe{float(m.specular), float(m.roughness)});
+}
+}  // namespace
 
 BoundShaders bind_shaders(const Shot& shot) {
     BoundShaders b;
     const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
-    for (const Surface& s : shot.surfaces) b.owned.push_back(std::make_unique<LambertShader>(to_float(s.material.albedo)));
+    for (const Surface& s : shot.surfaces) b.owned.push_back(prop_shader(s.material));
     for (const FaceInstance& f : shot.faces) {
         const FacePhotos& ph = f.description.photos;
         auto front = std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space, *color));
         auto side = std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space, *color));
+        auto photo = std::make_shared<PhotoProjection>(front, side, f.reconstruction.mapping, f.transform.inverse(),
+                                                       f.description.params.photo_blend);
         // In slot order (face_slot): skin, cavity, teeth.
-        b.owned.push_back(std::make_unique<PhotoProjectionShader>(front, side, f.reconstruction.mapping,
-                                                                  f.transform.inverse(), f.description.params.photo_blend));
+        b.owned.push_back(std::make_unique<SkinShader>(
+            photo, f.skin == SkinShading::Photo ? SkinShader::Mode::Photo : SkinShader::Mode::Lit));
         b.owned.push_back(std::make_unique<LambertShader>(Vec3f(0.05f, 0.012f, 0.012f)));
-        b.owned.push_back(std::make_unique<LambertShader>(Vec3f(0.78f, 0.74f, 0.66f)));
+        b.owned.push_back(std::make_unique<TeethShader>());
     }
     for (size_t k = 0; k < 2 * shot.faces.size(); ++k) b.owned.push_back(std::make_unique<EyeShader>());
     return b;

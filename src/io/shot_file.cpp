@@ -191,7 +191,8 @@ Mat4d read_transform(const JsonField& f) {
 }
 
 Surface read_surface(const JsonField& f) {
-    f.expect_object({"name", "degree", "patches", "transform", "albedo"}, "a surface object");
+    f.expect_object({"name", "degree", "patches", "transform", "albedo", "specular", "roughness", "shadow_catcher"},
+                    "a surface object");
     Surface s;
     if (f.has("name")) s.name = f.at("name").string("a name string");
     const std::string degree_expectation = "3 (bicubic, 16 points a patch) or 4 (biquartic, 25 points)";
@@ -203,6 +204,9 @@ Surface read_surface(const JsonField& f) {
         s.patches.push_back(read_patch(patches.at(i), degree));
     if (f.has("transform")) s.transform = read_transform(f.at("transform"));
     if (f.has("albedo")) s.material.albedo = f.at("albedo").unit_color();
+    if (f.has("specular")) s.material.specular = f.at("specular").number_in(0.0, 1.0, "a reflectance from 0 to 1 (0.04 for most props)");
+    if (f.has("roughness")) s.material.roughness = f.at("roughness").number_in(0.0, 1.0, "a roughness from 0 (mirror) to 1");
+    if (f.has("shadow_catcher")) s.material.shadow_catcher = f.at("shadow_catcher").boolean("true or false");
     return s;
 }
 
@@ -287,8 +291,13 @@ CameraPath read_camera(const JsonField& f) {
 // ---------------------------------------------------------------------------------------------
 // Lights
 
+int read_light_samples(const JsonField& f) {
+    return int(f.integer_in(1, 1024, "a shadow-ray count from 1 to 1024"));
+}
+
 DistantLight read_light(const JsonField& f) {
-    f.expect_object({"direction", "color", "intensity"}, "a light object {direction, color, intensity}");
+    f.expect_object({"direction", "color", "intensity", "angle_deg", "samples"},
+                    "a light object {direction, color, intensity, angle_deg, samples}");
     DistantLight light;
     if (f.has("direction")) {
         const JsonField d = f.at("direction");
@@ -299,15 +308,18 @@ DistantLight read_light(const JsonField& f) {
     }
     if (f.has("color")) light.color = f.at("color").color();
     if (f.has("intensity")) light.intensity = f.at("intensity").non_negative_number();
+    if (f.has("angle_deg")) light.angle_deg = f.at("angle_deg").number_in(0.0, 90.0, "an angular diameter from 0 to 90 degrees");
+    if (f.has("samples")) light.samples = read_light_samples(f.at("samples"));
     return light;
 }
 
 Sky read_sky(const JsonField& f) {
-    f.expect_object({"color", "intensity", "visible"}, "a sky object {color, intensity, visible}");
+    f.expect_object({"color", "intensity", "visible", "samples"}, "a sky object {color, intensity, visible, samples}");
     Sky sky;
     if (f.has("color")) sky.color = f.at("color").color();
     if (f.has("intensity")) sky.intensity = f.at("intensity").non_negative_number();
     if (f.has("visible")) sky.visible = f.at("visible").boolean("true or false");
+    if (f.has("samples")) sky.samples = read_light_samples(f.at("samples"));
     return sky;
 }
 
@@ -343,8 +355,8 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
     std::vector<FaceInstance> faces;
     for (size_t i = 0; i < f.value().size(); ++i) {
         const JsonField e = f.at(i);
-        e.expect_object({"id", "face", "transform", "expressions", "keys", "speech", "gaze"},
-                        "a face {id, face, transform, expressions, keys, speech, gaze}");
+        e.expect_object({"id", "face", "transform", "skin", "expressions", "keys", "speech", "gaze"},
+                        "a face {id, face, transform, skin, expressions, keys, speech, gaze}");
         FaceInstance fi;
         fi.id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
         const std::string rel = e.required("face", "the face file (face.json)").string("a face file path");
@@ -354,6 +366,12 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
         fi.description = load_face_file(p.string());
         fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
         if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
+        if (e.has("skin")) {
+            const JsonField k = e.at("skin");
+            const std::string mode = k.string("\"lit\" or \"photo\"");
+            if (mode != "lit" && mode != "photo") k.expected("\"lit\" (the photo as albedo under the lights) or \"photo\" (as photographed, unlit)");
+            fi.skin = mode == "photo" ? SkinShading::Photo : SkinShading::Lit;
+        }
         fi.animation = read_face_animation(e, std::filesystem::path(shot_path).parent_path());
         if (fi.animation) {
             fi.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(fi)));
@@ -383,8 +401,9 @@ Shot read_shot(const JsonField& root, const std::string& path) {
         root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces)");
     if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
     shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
-    if (root.has("light")) shot.light = read_light(root.at("light"));
-    if (root.has("sky")) shot.sky = read_sky(root.at("sky"));
+    // One key light unless the shot says otherwise.
+    shot.lights.distant = {root.has("light") ? read_light(root.at("light")) : DistantLight{}};
+    if (root.has("sky")) shot.lights.sky = read_sky(root.at("sky"));
     if (root.has("color")) shot.color = read_color(root.at("color"), path);
     if (root.has("timecode")) {
         const JsonField t = root.at("timecode");

@@ -11,8 +11,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders)
-    : shot_(shot), shaders_(std::move(shaders)), animated_(has_animation(shot)),
+FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders,
+                             std::vector<const Emitter*> emitters)
+    : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
       world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)) {}
 
 FrameResult FrameRenderer::render(int frame) const {
@@ -46,7 +47,9 @@ FrameResult FrameRenderer::render(int frame) const {
     is.samples = shot_.settings.samples;
     is.filter_width_px = shot_.settings.filter_width_px;
     is.frame_key = frame;
-    r.film = render_image(scene, camera, shot_.format, shaders_, shot_.light, shot_.sky, is, &r.stats);
+    for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));
+    r.film = make_film(shot_.format, shot_.settings.overscan_percent, shot_.settings.aovs);
+    render_image(scene, camera, shaders_, emitters_, is, r.film, &r.stats);
     r.seconds.trace = since(t0);
     return r;
 }

@@ -4,6 +4,7 @@
 // be rendered alone and comes out the same.
 #pragma once
 #include "render/film.h"
+#include "render/emitter.h"
 #include "render/film_camera.h"
 #include "render/integrator.h"
 #include "render/ray_scene.h"
@@ -25,14 +26,15 @@ struct FrameResult {
 
 class FrameRenderer {
 public:
-    // `shaders`: one per shot surface, owned by the caller.
-    FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders);
+    // `shaders`: one per shading slot; `emitters`: the shot's lights; both owned by the caller.
+    FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders, std::vector<const Emitter*> emitters);
     FrameResult render(int frame) const;
     const Shot& shot() const { return shot_; }
 
 private:
     const Shot& shot_;
     std::vector<const SurfaceShader*> shaders_;
+    std::vector<const Emitter*> emitters_;
     bool animated_;        // faces rebuilt every frame
     WorldSurfaces world_;  // the static shot's world, built once
     RayDevice device_;

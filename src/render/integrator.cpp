@@ -1,6 +1,8 @@
-// Integrator: emission + direct light + occluded sky, per pixel, per sample.
+// Integrator: emission + direct light from every emitter, per pixel, per sample; shadow catchers;
+// the pixel-centre data AOVs.
 #include "render/integrator.h"
 #include "render/sampler.h"
+#include "render/sampling.h"
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
@@ -16,14 +18,6 @@ constexpr int kTile = 16;
 // A tent filter's inverse CDF on [-1, 1]: samples distributed as the filter (weights all 1).
 float sample_tent(float u) {
     return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(2.0f - 2.0f * u);
-}
-
-Vec3f cosine_hemisphere(const Vec2f& u, const Vec3f& n) {
-    const float r = std::sqrt(u.x), phi = 2.0f * float(kPi) * u.y;
-    const float x = r * std::cos(phi), y = r * std::sin(phi), z = std::sqrt(std::max(0.0f, 1.0f - u.x));
-    const Vec3f t = std::abs(n.x) > 0.5f ? Vec3f(0, 1, 0).cross(n).normalized() : Vec3f(1, 0, 0).cross(n).normalized();
-    const Vec3f b = n.cross(t);
-    return t * x + b * y + n * z;
 }
 
 RTCRayHit make_ray(const Vec3f& o, const Vec3f& d, float tnear, float tfar) {
@@ -94,29 +88,64 @@ ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     return sp;
 }
 
-struct Radiance {
+
+// What one camera sample brings back.
+struct SampleValue {
     Vec3f rgb{0, 0, 0};
     float alpha = 0;
+    Vec3f albedo{0, 0, 0};
+    float shadow = 0;
 };
 
 struct Lighting {
     const RayScene& scene;
     const std::vector<const SurfaceShader*>& shaders;
-    Vec3f light_dir, light_rgb, sky_rgb;
-    bool sky_visible;
+    const std::vector<const Emitter*>& emitters;
+    bool background_visible;
 };
 
-Radiance shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, const PixelSampler& ps,
-                      uint32_t s, uint64_t& rays) {
+float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+// Direct light at a hit: each emitter's own number of shadow rays, averaged. With `unshadowed`,
+// also the same sum without occlusion (what a shadow catcher compares against).
+Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
+                   const Vec3f& origin, const PixelSampler& ps, uint32_t s, uint64_t& rays, Vec3f* unshadowed) {
+    Vec3f total(0.0f);
+    for (size_t k = 0; k < L.emitters.size(); ++k) {
+        const Emitter& e = *L.emitters[k];
+        const uint32_t n = uint32_t(std::max(1, e.samples));
+        Vec3f lit(0.0f), all(0.0f);
+        for (uint32_t j = 0; j < n; ++j) {
+            const LightSample ls = e.sample(sp.p, sp.ng, ps.get_2d(s * n + j, PixelSampler::kFirstEmitterPair + uint32_t(k)));
+            if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) continue;
+            const Vec3f f = shader.scatter(sp, ls.wi, wo);
+            if (f == Vec3f(0.0f)) continue;
+            const Vec3f c(f.x * ls.weight.x, f.y * ls.weight.y, f.z * ls.weight.z);
+            all += c;
+            ++rays;
+            const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
+            if (!occluded(L.scene.get(), origin, ls.wi, tfar)) lit += c;
+        }
+        total += lit / float(n);
+        if (unshadowed) *unshadowed += all / float(n);
+    }
+    return total;
+}
+
+SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, const PixelSampler& ps, uint32_t s,
+                         uint64_t& rays) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY);
     rtcIntersect1(L.scene.get(), &ctx, &rh);
     ++rays;
-    Radiance r;
+    SampleValue v;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-        if (L.sky_visible) r = {L.sky_rgb, 1.0f};
-        return r;
+        if (!L.background_visible) return v;
+        for (const Emitter* e : L.emitters)
+            if (e->visible_in_background()) v.rgb += e->escaped(d);
+        v.alpha = 1.0f;
+        return v;
     }
     const ShadingPoint sp = shading_point(L.scene, rh);
     const SurfaceShader& shader = *L.shaders[sp.surface];
@@ -124,73 +153,102 @@ Radiance shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, const P
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
     const float eps = 1e-4f * std::max(1.0f, std::max({std::abs(sp.p.x), std::abs(sp.p.y), std::abs(sp.p.z)}));
     const Vec3f origin = sp.p + sp.ng * eps;
-    r.rgb += shader.emission(sp, wo);
-    const float cos_l = sp.n.dot(L.light_dir);
-    if (cos_l > 0 && sp.ng.dot(L.light_dir) > 0) {
-        ++rays;
-        if (!occluded(L.scene.get(), origin, L.light_dir, INFINITY))
-            r.rgb += shader.evaluate(sp, L.light_dir, wo) * L.light_rgb * cos_l;
+    if (shader.shadow_catcher()) {
+        // Invisible in RGB; alpha and the matte are the fraction of its light that is blocked.
+        Vec3f unshadowed(0.0f);
+        const float lit = luminance(direct_light(L, sp, shader, wo, origin, ps, s, rays, &unshadowed));
+        const float all = luminance(unshadowed);
+        v.shadow = all > 0.0f ? std::clamp(1.0f - lit / all, 0.0f, 1.0f) : 0.0f;
+        v.alpha = v.shadow;
+        return v;
     }
-    const Vec3f wi = cosine_hemisphere(ps.get_2d(s, 2), sp.n);
-    if (wi.dot(sp.ng) > 0) {
-        ++rays;
-        // Cosine-distributed: f * cos / pdf = f * pi.
-        if (!occluded(L.scene.get(), origin, wi, INFINITY))
-            r.rgb += shader.evaluate(sp, wi, wo) * L.sky_rgb * float(kPi);
-    }
-    r.alpha = 1.0f;
-    return r;
+    v.rgb = shader.emission(sp, wo) + direct_light(L, sp, shader, wo, origin, ps, s, rays, nullptr);
+    v.albedo = shader.albedo(sp);
+    v.alpha = 1.0f;
+    return v;
+}
+
+// The data AOVs of one pixel from the ray through its centre: Z, N, P and partId.
+void centre_aovs(const RayScene& scene, const FilmCamera& camera, const IntegratorSettings& settings, int x, int y,
+                 Film& film, uint64_t& rays) {
+    Vec3f o, d;
+    camera.generate_ray(x + film.x0 + 0.5, y + film.y0 + 0.5, o, d);
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY);
+    rtcIntersect1(scene.get(), &ctx, &rh);
+    ++rays;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+    const size_t i = film.index(x, y);
+    const ShadingPoint sp = shading_point(scene, rh);
+    film.depth[i] = float(camera.view_depth(Vec3d(sp.p)));
+    if (!film.normal.empty()) std::copy(&sp.n.x, &sp.n.x + 3, &film.normal[3 * i]);
+    if (!film.position.empty()) std::copy(&sp.p.x, &sp.p.x + 3, &film.position[3 * i]);
+    if (!film.part.empty() && sp.surface < settings.slot_part.size()) film.part[i] = float(settings.slot_part[sp.surface]);
 }
 
 }  // namespace
 
-Film render_image(const RayScene& scene, const FilmCamera& camera, const Format& format,
-                  const std::vector<const SurfaceShader*>& shaders, const DistantLight& light,
-                  const Sky& sky, const IntegratorSettings& settings, RenderStats* stats) {
-    Film film(format.width, format.height);
-    const Lighting L{scene, shaders, to_float(light.direction.normalized()),
-                     to_float(light.color * light.intensity), to_float(sky.color * sky.intensity), sky.visible};
+Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs) {
+    const int ox = int(std::lround(format.width * overscan_percent / 100.0));
+    const int oy = int(std::lround(format.height * overscan_percent / 100.0));
+    Film film(format.width + 2 * ox, format.height + 2 * oy, -ox, -oy, format.width, format.height);
+    const size_t n = film.pixels();
+    if (aovs.normal) film.normal.assign(3 * n, 0.0f);
+    if (aovs.position) film.position.assign(3 * n, 0.0f);
+    if (aovs.motion) film.motion.assign(2 * n, 0.0f);
+    if (aovs.albedo) film.albedo.assign(3 * n, 0.0f);
+    if (aovs.part) film.part.assign(n, 0.0f);
+    if (aovs.shadow) film.shadow.assign(n, 0.0f);
+    return film;
+}
+
+void render_image(const RayScene& scene, const FilmCamera& camera, const std::vector<const SurfaceShader*>& shaders,
+                  const std::vector<const Emitter*>& emitters, const IntegratorSettings& settings, Film& film,
+                  RenderStats* stats) {
+    bool background = false;
+    for (const Emitter* e : emitters) background = background || e->visible_in_background();
+    const Lighting L{scene, shaders, emitters, background};
     std::atomic<uint64_t> total_rays{0};
     const float radius = float(0.5 * settings.filter_width_px);
     const int n = std::max(1, settings.samples);
     tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, format.height, kTile, 0, format.width, kTile),
+        tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
         [&](const tbb::blocked_range2d<int>& tile) {
             uint64_t rays = 0;
             for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
                 for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-                    const PixelSampler ps(settings.frame_key, x, y);
-                    Vec3f sum(0.0f);
-                    float alpha = 0.0f;
+                    // The sampler is keyed by display raster position, so overscan never changes
+                    // the pixels inside the display window.
+                    const int rx = x + film.x0, ry = y + film.y0;
+                    const PixelSampler ps(settings.frame_key, rx, ry);
+                    SampleValue sum;
                     for (int s = 0; s < n; ++s) {
-                        const Vec2f u = ps.get_2d(uint32_t(s), 0);
+                        const Vec2f u = ps.get_2d(uint32_t(s), PixelSampler::kPixelPair);
                         Vec3f o, d;
-                        camera.generate_ray(x + 0.5 + radius * sample_tent(u.x), y + 0.5 + radius * sample_tent(u.y), o, d);
-                        const Radiance r = shade_sample(L, o, d, ps, uint32_t(s), rays);
-                        sum += r.rgb;
-                        alpha += r.alpha;
+                        camera.generate_ray(rx + 0.5 + radius * sample_tent(u.x), ry + 0.5 + radius * sample_tent(u.y), o, d);
+                        const SampleValue v = shade_sample(L, o, d, ps, uint32_t(s), rays);
+                        sum.rgb += v.rgb;
+                        sum.alpha += v.alpha;
+                        sum.albedo += v.albedo;
+                        sum.shadow += v.shadow;
                     }
-                    float* px = &film.rgba[4 * film.index(x, y)];
-                    px[0] = sum.x / n;
-                    px[1] = sum.y / n;
-                    px[2] = sum.z / n;
-                    px[3] = alpha / n;
-                    // Z: the depth through the pixel centre, unfiltered.
-                    Vec3f o, d;
-                    camera.generate_ray(x + 0.5, y + 0.5, o, d);
-                    RTCIntersectContext ctx;
-                    rtcInitIntersectContext(&ctx);
-                    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY);
-                    rtcIntersect1(scene.get(), &ctx, &rh);
-                    ++rays;
-                    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-                        film.depth[film.index(x, y)] = float(camera.view_depth(Vec3d(o + d * rh.ray.tfar)));
+                    const size_t i = film.index(x, y);
+                    const float inv = 1.0f / float(n);
+                    float* px = &film.rgba[4 * i];
+                    px[0] = sum.rgb.x * inv;
+                    px[1] = sum.rgb.y * inv;
+                    px[2] = sum.rgb.z * inv;
+                    px[3] = sum.alpha * inv;
+                    if (!film.albedo.empty())
+                        for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
+                    if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
+                    centre_aovs(scene, camera, settings, x, y, film, rays);
                 }
             }
             total_rays += rays;
         });
     if (stats) stats->rays = total_rays;
-    return film;
 }
 
 }  // namespace kao

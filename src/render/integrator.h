@@ -1,9 +1,11 @@
 // The integrator: renders one frame of a RayScene through a FilmCamera into a Film. Direct
-// lighting from one distant light with ray-traced shadows, plus a sky term with occlusion (one
-// cosine-distributed sky ray per sample), plus the shader's emission (zero but for diagnostic
-// shaders such as zebra); tent-filtered pixels by filter importance sampling;
+// lighting from every emitter (each with its own shadow-ray count per camera sample) with
+// ray-traced shadows, plus the shader's emission (the photo look, diagnostic shaders); shadow
+// catchers turn the shadow they receive into alpha and the `shadow` AOV; tent-filtered pixels by
+// filter importance sampling; data AOVs (Z, N, P, partId) from the ray through the pixel centre;
 // TBB over 16x16 tiles; every sample from the counter-based PixelSampler.
 #pragma once
+#include "render/emitter.h"
 #include "render/film.h"
 #include "render/film_camera.h"
 #include "render/ray_scene.h"
@@ -16,16 +18,22 @@ namespace kao {
 struct IntegratorSettings {
     int samples = 16;
     double filter_width_px = 2.0;
-    int64_t frame_key = 0;  // the frame number: seeds the sampler
+    int64_t frame_key = 0;                // the frame number: seeds the sampler
+    std::vector<FramePart> slot_part;     // per shading slot, for the partId AOV
 };
 
 struct RenderStats {
-    uint64_t rays = 0;  // camera, shadow and sky rays traced
+    uint64_t rays = 0;  // camera, shadow and pixel-centre rays traced
 };
 
-// Shaders, one per shot surface (index = surface index).
-Film render_image(const RayScene& scene, const FilmCamera& camera, const Format& format,
-                  const std::vector<const SurfaceShader*>& shaders, const DistantLight& light,
-                  const Sky& sky, const IntegratorSettings& settings, RenderStats* stats = nullptr);
+// A blank film for the format: the display window grown by `overscan_percent` of its width and
+// height on every side, with the buffers of the chosen AOVs.
+Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs);
+
+// Fills `film` (from make_film). Shaders: one per shading slot (index = slot); emitters: the
+// frame's lights, owned by the caller.
+void render_image(const RayScene& scene, const FilmCamera& camera, const std::vector<const SurfaceShader*>& shaders,
+                  const std::vector<const Emitter*>& emitters, const IntegratorSettings& settings, Film& film,
+                  RenderStats* stats = nullptr);
 
 }  // namespace kao

@@ -70,23 +70,23 @@ inline float to_unit_float(uint32_t v) {
 // The sample stream of one pixel in one frame.
 class PixelSampler {
 public:
-    static constexpr uint32_t kPairs = 4;  // dimension pairs: 0 pixel, 1 light, 2 sky, 3 spare
+    // Dimension pairs: the pixel position, the shutter time (and a spare), then one per emitter.
+    static constexpr uint32_t kPixelPair = 0, kTimePair = 1, kFirstEmitterPair = 2;
 
-    PixelSampler(int64_t frame_key, int x, int y) {
-        const uint64_t seed = hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y));
-        for (uint32_t p = 0; p < kPairs; ++p) pair_seed_[p] = hash_counter(seed, p);
-    }
+    PixelSampler(int64_t frame_key, int x, int y)
+        : seed_(hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y))) {}
 
-    // The 2D point for sample `index` of the dimension pair `pair` (< kPairs).
+    // The 2D point for sample `index` of the dimension pair `pair`: each pair is its own
+    // scrambled (0,2)-sequence, so any number of pairs stays stratified.
     Vec2f get_2d(uint32_t index, uint32_t pair) const {
-        const uint64_t h = pair_seed_[pair];
+        const uint64_t h = hash_counter(seed_, pair);
         const uint32_t shuffled = owen_scramble(index, uint32_t(h));
         return Vec2f(to_unit_float(owen_scramble(sobol_dim0(shuffled), uint32_t(h >> 32))),
                      to_unit_float(owen_scramble(sobol_dim1(shuffled), uint32_t(h >> 32) ^ 0x5bd1e995u)));
     }
 
 private:
-    uint64_t pair_seed_[kPairs];
+    uint64_t seed_;
 };
 
 }  // namespace kao

@@ -20,13 +20,19 @@ struct ShadingPoint {
 class SurfaceShader {
 public:
     virtual ~SurfaceShader() = default;
-    // BSDF value f(wi, wo) (without the cosine); wi toward the light, wo toward the viewer.
-    virtual Vec3f evaluate(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const = 0;
+    // Radiance reflected toward wo per unit radiance arriving from wi: f(wi, wo) times the cosine
+    // on the shading normal (wi toward the light, wo toward the viewer, both unit). Wrap-lit
+    // shaders may reach a little past the terminator; the integrator has already culled wi below
+    // the geometric tangent plane.
+    virtual Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const = 0;
     // Directional-hemispherical reflectance: the sky term's weight and the albedo AOV.
     virtual Vec3f albedo(const ShadingPoint& sp) const = 0;
     // Radiance the surface gives off toward wo by itself, unlit and unshadowed; zero for every
     // physical material. Diagnostic shaders (shaders/zebra) draw with it so lights do not mix in.
     virtual Vec3f emission(const ShadingPoint& sp, const Vec3f& wo) const { return Vec3f(0.0f); }
+    // A shadow catcher (shaders/shadow_catcher) is invisible in RGB; the integrator turns the
+    // shadow it receives into alpha and the `shadow` AOV.
+    virtual bool shadow_catcher() const { return false; }
 };
 
 }  // namespace kao

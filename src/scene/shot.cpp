@@ -12,6 +12,20 @@ uint32_t eye_slot(const Shot& shot, size_t face, int eye) {
     return uint32_t(shot.surfaces.size() + kFacePartCount * shot.faces.size() + 2 * face + size_t(eye));
 }
 
+FramePart part_of_slot(const Shot& shot, uint32_t slot) {
+    const size_t surfaces = shot.surfaces.size(), face_parts = kFacePartCount * shot.faces.size();
+    if (slot < surfaces) return FramePart::Prop;
+    if (slot < surfaces + face_parts) {
+        switch (FacePart((slot - surfaces) % kFacePartCount)) {
+        case FacePart::Skin: return FramePart::Skin;
+        case FacePart::Cavity: return FramePart::Cavity;
+        case FacePart::Teeth: return FramePart::Teeth;
+        }
+    }
+    if (slot < surfaces + face_parts + 2 * shot.faces.size()) return FramePart::Eye;
+    return FramePart::None;
+}
+
 FaceBuildInput neutral_input(const FaceInstance& face) {
     FaceBuildInput in(face.reconstruction.points);
     in.params = face.description.params;

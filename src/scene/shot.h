@@ -3,6 +3,7 @@
 #pragma once
 #include "scene/camera_path.h"
 #include "scene/face_animation.h"
+#include "scene/lights.h"
 #include "face/face_description.h"
 #include "face/face_surface.h"
 #include "face/photo_reconstruction.h"
@@ -22,8 +23,14 @@ struct Format {
     double pixel_aspect = 1.0;  // pixel width / pixel height
 };
 
+// A prop's basic material: diffuse albedo plus a rough dielectric specular lobe (specular 0: pure
+// Lambert). A shadow catcher is invisible in RGB and gives only the shadow it receives (the
+// `shadow` AOV and alpha), so a face's shadow lands on the live plate.
 struct SurfaceMaterial {
     Vec3d albedo{0.6, 0.6, 0.6};
+    double specular = 0.0;   // Fresnel reflectance at normal incidence (0.04 for most dielectrics)
+    double roughness = 0.5;  // GGX alpha = roughness^2
+    bool shadow_catcher = false;
 };
 
 // A surface as the shot file gives it: control nets in its own frame, and where it stands.
@@ -33,6 +40,11 @@ struct Surface {
     Mat4d transform;  // object to world
     SurfaceMaterial material;
 };
+
+// How a face's skin is shaded: `photo` shows the projected photo as it is (the paper's look,
+// unlit); `lit` uses it as the albedo under the shot's lights. The photo's own baked shading
+// stays in the albedo either way.
+enum class SkinShading { Lit, Photo };
 
 // A face placed in the shot: its face file's photos and points, reconstructed [S4.3]; the surface
 // is built from them for every frame [S3].
@@ -48,6 +60,7 @@ struct FaceInstance {
     // build every frame's rebuild starts from.
     std::shared_ptr<const FaceAnimation> animation;
     std::shared_ptr<const FaceSurface> neutral;
+    SkinShading skin = SkinShading::Lit;
     // The neutral build's patches as photographed: every frame's texture reference (Pref), so
     // the photos stay on the skin however the expressions move it.
     std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
@@ -58,17 +71,26 @@ FaceBuildInput neutral_input(const FaceInstance& face);
 // The face's surface at a frame: as built, as animated, or neutral.
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame);
 
-struct DistantLight {
-    Vec3d direction{0.3, 1.0, 0.5};  // toward the light, world space
-    Vec3d color{1, 1, 1};
-    double intensity = 3.0;          // irradiance on a surface facing the light
+// The AOVs written beside R, G, B, A (docs/ARCHITECTURE.md has the channel names): Z is on by
+// default, the rest when the shot asks for them.
+struct AovSelection {
+    bool z = true;
+    bool normal = false;    // N.X/Y/Z: world shading normal at the pixel centre
+    bool position = false;  // P.X/Y/Z: world position at the pixel centre
+    bool motion = false;    // motion.X/Y: screen-space pixels per frame
+    bool albedo = false;    // albedo.R/G/B: filtered, premultiplied like the beauty
+    bool part = false;      // partId: the FramePart at the pixel centre
+    bool shadow = false;    // shadow: the shadow catchers' matte, filtered
 };
 
-struct Sky {
-    Vec3d color{0.6, 0.7, 0.9};
-    double intensity = 0.3;  // radiance of the uniform sky, also the background's
-    bool visible = false;    // background shows the sky (else transparent, alpha 0)
+// Motion blur: the shutter as a fraction of a frame (0.5 = 180 degrees), centred on the frame or
+// opening on it; `steps` Embree time steps of deformation and camera motion over the shutter.
+struct MotionBlur {
+    double shutter = 0.0;  // 0: no blur
+    bool centered = true;  // else the shutter opens at the frame
+    int steps = 2;
 };
+
 
 struct RenderSettings {
     int samples = 16;             // samples per pixel
@@ -76,6 +98,9 @@ struct RenderSettings {
     double offscreen_dicing_scale = 4.0;
     std::string compression = "zip";
     double filter_width_px = 2.0;  // pixel filter support (tent/Blackman-Harris width)
+    AovSelection aovs;
+    double overscan_percent = 0.0;  // data window larger than the display window, per side
+    MotionBlur motion_blur;
 };
 
 // The shot's colour management: an OCIO config and working space (empty: kao's default config
@@ -95,8 +120,7 @@ struct Shot {
     std::vector<Surface> surfaces;
     std::vector<FaceInstance> faces;  // shading slots after the surfaces: see face_slot
     CameraPath camera;
-    DistantLight light;
-    Sky sky;
+    ShotLights lights;
     RenderSettings settings;
     std::string output;  // frame pattern, relative paths already resolved against the shot file
 };
@@ -105,6 +129,10 @@ struct Shot {
 // the eyeballs (two per face).
 uint32_t face_slot(const Shot& shot, size_t face, FacePart part);
 uint32_t eye_slot(const Shot& shot, size_t face, int eye);
+
+// What a shading slot is, as the partId AOV numbers it (0 where nothing was hit).
+enum class FramePart : uint8_t { None = 0, Skin = 1, Eye = 2, Teeth = 3, Cavity = 4, Prop = 5 };
+FramePart part_of_slot(const Shot& shot, uint32_t slot);
 
 // An eyeball in the world: a sphere with its gaze axis and shading slot.
 struct WorldSphere {

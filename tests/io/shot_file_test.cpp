@@ -137,12 +137,12 @@ TEST(ShotFile, FullShotLoadsEveryValue) {
     EXPECT_EQ(s.camera.keys()[1].roll_deg, 10);
     EXPECT_EQ(s.camera.keys()[1].focal_mm, 50);
     EXPECT_EQ(s.camera.keys()[1].look_at, Vec3d(0, 1, 0));
-    EXPECT_EQ(s.light.direction, Vec3d(0, 1, 0));  // normalised
-    EXPECT_EQ(s.light.color, Vec3d(1, 0.5, 0.25));
-    EXPECT_EQ(s.light.intensity, 2);
-    EXPECT_EQ(s.sky.color, Vec3d(0.1, 0.1, 0.2));
-    EXPECT_EQ(s.sky.intensity, 0.5);
-    EXPECT_TRUE(s.sky.visible);
+    EXPECT_EQ(s.lights.distant.at(0).direction, Vec3d(0, 1, 0));  // normalised
+    EXPECT_EQ(s.lights.distant.at(0).color, Vec3d(1, 0.5, 0.25));
+    EXPECT_EQ(s.lights.distant.at(0).intensity, 2);
+    EXPECT_EQ(s.lights.sky.color, Vec3d(0.1, 0.1, 0.2));
+    EXPECT_EQ(s.lights.sky.intensity, 0.5);
+    EXPECT_TRUE(s.lights.sky.visible);
 }
 
 TEST(ShotFile, FpsAsArray) {

@@ -34,7 +34,7 @@ TEST(Zebra, StripesFollowTheReflectedDirection) {
 TEST(Zebra, UnlitSoLightsDoNotMixIn) {
     const ZebraShader z;
     const ShadingPoint sp = facing(Vec3f(0, 0, 1));
-    EXPECT_EQ(z.evaluate(sp, Vec3f(0, 1, 0), Vec3f(0, 0, 1)), Vec3f(0.0f));
+    EXPECT_EQ(z.scatter(sp, Vec3f(0, 1, 0), Vec3f(0, 0, 1)), Vec3f(0.0f));
     EXPECT_EQ(z.albedo(sp), Vec3f(0.0f));
 }
 

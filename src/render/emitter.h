@@ -1,0 +1,35 @@
+// The emitter interface: what the integrator asks of a light at a shading point. Implementations
+// live beside it, one per file (distant_emitter, sky_emitter, sphere_emitter, rect_emitter,
+// environment_emitter); the shot's light descriptions (scene/lights.h) become emitters in
+// io/light_binding.
+#pragma once
+#include "base/math.h"
+
+namespace kao {
+
+// One sampled direction toward a light.
+struct LightSample {
+    Vec3f wi{0, 0, 1};        // unit direction from the shading point toward the light
+    float distance = 0;       // to the sampled point on the light (infinity for distant and environment)
+    Vec3f weight{0, 0, 0};    // incident radiance along -wi divided by the pdf (solid angle): the
+                              // estimate is f(wi, wo) * cos * weight, when unshadowed; zero: no light
+    float pdf = 0;            // solid-angle density of wi (0 for a delta light)
+    bool delta = false;       // a single direction (a distant light of zero angle)
+};
+
+class Emitter {
+public:
+    virtual ~Emitter() = default;
+    // A direction toward the light from `p` (whose geometric normal is `ng`, for lights that can
+    // cull the hemisphere) for the 2D sample `u` in [0, 1)^2.
+    virtual LightSample sample(const Vec3f& p, const Vec3f& ng, const Vec2f& u) const = 0;
+    // Radiance seen along a ray that escapes the scene in direction `d` (environment and sky;
+    // zero for lights with a position).
+    virtual Vec3f escaped(const Vec3f& d) const { return Vec3f(0.0f); }
+    // Whether escaped rays show it as the background (else alpha 0 there).
+    virtual bool visible_in_background() const { return false; }
+    // Shadow rays per camera sample.
+    int samples = 1;
+};
+
+}  // namespace kao
