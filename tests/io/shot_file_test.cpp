@@ -251,7 +251,7 @@ TEST(ShotFileErrors, UnknownKeyWithoutCloseMatchListsTheKeys) {
     json shot = minimal_shot();
     shot["sky"] = {{"brightness", 1}};
     EXPECT_EQ(load_error("unknown_key", shot, "/sky/brightness"),
-              "unknown key \"brightness\" (expected one of color, intensity, visible)");
+              "unknown key \"brightness\" (expected one of color, intensity, visible, samples)");
 }
 
 TEST(ShotFileErrors, WrongType) {
