@@ -71,7 +71,7 @@ target_compile_options(kao PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao PRIVATE kao_cli)
 
 # --- Tools --------------------------------------------------------------------------------------
-add_executable(kao_bench tools/bench.cpp)
+add_executable(kao_bench tools/bench.cpp tools/cycles_scene.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_bench PRIVATE kao_batch)
 add_executable(kao_photograph tools/photograph.cpp)

@@ -2,6 +2,7 @@
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
 // and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
 #include "batch/atomic_output.h"
+#include "cycles_scene.h"
 #include "face/face_surface.h"
 #include "expression/expression.h"
 #include "io/exr_writer.h"
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
     app.add_option("--rebuilds", rebuilds, "Rebuilds to time with --face");
     bool animated = false;
     app.add_flag("--animated", animated, "Instead: time every frame's decode + rebuild of the shot's animated faces");
+    std::string cycles_dir;
+    app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
     CLI11_PARSE(app, argc, argv);
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
@@ -154,6 +157,10 @@ int main(int argc, char** argv) {
             {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
             {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
             {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
+        if (!cycles_dir.empty()) {
+            const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, shaders.per_surface(), cycles_dir);
+            j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
+        }
         std::cout << j.dump() << std::endl;
     } catch (const std::exception& e) {
         std::cerr << "kao_bench: " << e.what() << std::endl;

@@ -9,7 +9,7 @@ class DistantEmitter : public Emitter {
 public:
     // `toward`: direction toward the light; `irradiance`: on a surface facing it (RGB).
     DistantEmitter(const Vec3f& toward, const Vec3f& irradiance, float angle_rad, int samples);
-    LightSample sample(const Vec3f& p, const Vec3f& ng, const Vec2f& u) const override;
+    LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
 
 private:
     Vec3f axis_, t_, b_;    // the cone's axis and a frame around it

@@ -20,9 +20,11 @@ struct LightSample {
 class Emitter {
 public:
     virtual ~Emitter() = default;
-    // A direction toward the light from `p` (whose geometric normal is `ng`, for lights that can
-    // cull the hemisphere) for the 2D sample `u` in [0, 1)^2.
-    virtual LightSample sample(const Vec3f& p, const Vec3f& ng, const Vec2f& u) const = 0;
+    // A direction toward the light from `p` for the 2D sample `u` in [0, 1)^2. `n` is the
+    // shading normal, turned toward the viewer: lights that sample a hemisphere (the uniform sky)
+    // sample it about n, so the cosine the shader applies cancels their pdf; the integrator
+    // culls directions below the geometric tangent plane itself.
+    virtual LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const = 0;
     // Radiance seen along a ray that escapes the scene in direction `d` (environment and sky;
     // zero for lights with a position).
     virtual Vec3f escaped(const Vec3f& d) const { return Vec3f(0.0f); }

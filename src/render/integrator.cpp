@@ -3,6 +3,7 @@
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
+#include "render/shadow_terminator.h"
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
@@ -53,7 +54,7 @@ ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
     sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
     sp.patch = UINT32_MAX;
     sp.surface = s.slot;
-    sp.pref = sp.p;
+    sp.pref = sp.shadow_origin = sp.p;
     sp.nref = sp.n;
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
     return sp;
@@ -78,6 +79,11 @@ ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
     const bool flipped = sp.n.dot(sp.ng) < 0;
     if (flipped) sp.n = -sp.n;
+    const Vec3f* corner[3] = {&m.positions[idx[0]], &m.positions[idx[1]], &m.positions[idx[2]]};
+    const float sign = flipped ? -1.0f : 1.0f;
+    const Vec3f vn[3] = {m.normals[idx[0]] * sign, m.normals[idx[1]] * sign, m.normals[idx[2]] * sign};
+    const float bary[3] = {b0, b1, b2};
+    sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
     sp.pref = sp.p;
     sp.nref = sp.n;
     if (const BiquarticPatch* ref = scene.reference_patch(sp.patch)) {
@@ -116,7 +122,7 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
         const uint32_t n = uint32_t(std::max(1, e.samples));
         Vec3f lit(0.0f), all(0.0f);
         for (uint32_t j = 0; j < n; ++j) {
-            const LightSample ls = e.sample(sp.p, sp.ng, ps.get_2d(s * n + j, PixelSampler::kFirstEmitterPair + uint32_t(k)));
+            const LightSample ls = e.sample(sp.p, sp.n, ps.get_2d(s * n + j, PixelSampler::kFirstEmitterPair + uint32_t(k)));
             if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) continue;
             const Vec3f f = shader.scatter(sp, ls.wi, wo);
             if (f == Vec3f(0.0f)) continue;
@@ -152,7 +158,7 @@ SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, cons
     const Vec3f wo = -d;
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
     const float eps = 1e-4f * std::max(1.0f, std::max({std::abs(sp.p.x), std::abs(sp.p.y), std::abs(sp.p.z)}));
-    const Vec3f origin = sp.p + sp.ng * eps;
+    const Vec3f origin = sp.shadow_origin + sp.ng * eps;
     if (shader.shadow_catcher()) {
         // Invisible in RGB; alpha and the matte are the fraction of its light that is blocked.
         Vec3f unshadowed(0.0f);

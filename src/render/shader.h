@@ -13,6 +13,7 @@ struct ShadingPoint {
     Vec3f n;   // shading normal (evaluated on the patch, interpolated)
     Vec2f uw;  // (u, w) on the patch
     Vec3f pref, nref;  // the point and its normal on the reference patch (Pref; else p and n)
+    Vec3f shadow_origin;  // where shadow rays start: p lifted onto the smooth surface (shadow_terminator.h)
     uint32_t patch = 0;
     uint32_t surface = 0;
 };

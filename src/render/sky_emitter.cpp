@@ -1,20 +1,34 @@
-// SkyEmitter: cosine-weighted directions about the geometric normal; weight = L / pdf = L pi / cos.
+// SkyEmitter: directions about the shading normal from a defensive mixture: a quarter uniform
+// over the hemisphere, the rest cosine-weighted. The cosine part cancels a Lambert shader's cosine;
+// the uniform part bounds the weight L / pdf (by 8 L), so shaders whose lighting does not fall to
+// zero at the horizon (the skin's wrap) do not make fireflies from grazing samples.
 #include "render/sky_emitter.h"
 #include "render/sampling.h"
 
 namespace kao {
 
+namespace {
+constexpr float kUniformShare = 0.25f;
+}
+
 SkyEmitter::SkyEmitter(const Vec3f& radiance, bool visible, int n) : radiance_(radiance), visible_(visible) {
     samples = n;
 }
 
-LightSample SkyEmitter::sample(const Vec3f&, const Vec3f& ng, const Vec2f& u) const {
+LightSample SkyEmitter::sample(const Vec3f&, const Vec3f& n, const Vec2f& u) const {
     LightSample s;
-    s.wi = cosine_hemisphere(u, ng);
     s.distance = INFINITY;
-    const float c = s.wi.dot(ng);
-    if (c <= 1e-6f) return s;  // weight zero: the grazing edge of the hemisphere
-    s.pdf = c / float(kPi);
+    if (u.x < kUniformShare) {
+        const Vec3f local = uniform_cone(Vec2f(u.x / kUniformShare, u.y), 0.0f);
+        Vec3f t, b;
+        orthonormal_frame(n, t, b);
+        s.wi = t * local.x + b * local.y + n * local.z;
+    } else {
+        s.wi = cosine_hemisphere(Vec2f((u.x - kUniformShare) / (1.0f - kUniformShare), u.y), n);
+    }
+    const float c = s.wi.dot(n);
+    if (c <= 0.0f) return s;  // weight zero: the horizon itself
+    s.pdf = kUniformShare / (2.0f * float(kPi)) + (1.0f - kUniformShare) * c / float(kPi);
     s.weight = radiance_ / s.pdf;
     return s;
 }

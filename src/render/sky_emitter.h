@@ -1,5 +1,5 @@
-// SkyEmitter: a uniform sky, constant radiance from every direction, sampled by the cosine about
-// the surface's normal (the sky term of an ambient-occlusion look).
+// SkyEmitter: a uniform sky, constant radiance from every direction, sampled mostly by the cosine about
+// the shading normal (the sky term of an ambient-occlusion look).
 #pragma once
 #include "render/emitter.h"
 
@@ -8,7 +8,7 @@ namespace kao {
 class SkyEmitter : public Emitter {
 public:
     SkyEmitter(const Vec3f& radiance, bool visible, int samples);
-    LightSample sample(const Vec3f& p, const Vec3f& ng, const Vec2f& u) const override;
+    LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
     Vec3f escaped(const Vec3f&) const override { return radiance_; }
     bool visible_in_background() const override { return visible_; }
 
