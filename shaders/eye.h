@@ -17,9 +17,9 @@ struct EyeLook {
     SpecularLobe cornea{0.025f, 0.12f};  // the tear film: IOR 1.376, nearly a mirror
 };
 
-class EyeShader : public SurfaceShader {
+class EyeShader : public GlossyShader {
 public:
-    explicit EyeShader(const EyeLook& look = {}) : look_(look) {}
+    explicit EyeShader(const EyeLook& look = {}) : GlossyShader({look.cornea, 0.5f}), look_(look) {}
     Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint& sp) const override;
 

@@ -6,9 +6,10 @@
 
 namespace kao {
 
-class PropShader : public SurfaceShader {
+class PropShader : public GlossyShader {
 public:
-    PropShader(const Vec3f& albedo, const SpecularLobe& specular) : albedo_(albedo), specular_(specular) {}
+    PropShader(const Vec3f& albedo, const SpecularLobe& specular)
+        : GlossyShader({specular, specular.f0 > 0.0f ? 0.3f : 0.0f}), albedo_(albedo), specular_(specular) {}
     Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint&) const override { return albedo_; }
 

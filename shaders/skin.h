@@ -20,7 +20,7 @@ struct SkinLook {
     SpecularLobe specular{0.028f, 0.55f};  // skin's IOR 1.4; a broad, oily sheen
 };
 
-class SkinShader : public SurfaceShader {
+class SkinShader : public GlossyShader {
 public:
     enum class Mode { Lit, Photo };
     SkinShader(std::shared_ptr<const PhotoProjection> photo, Mode mode, const SkinLook& look = {});

@@ -12,9 +12,9 @@ struct TeethLook {
     SpecularLobe specular{0.04f, 0.3f};
 };
 
-class TeethShader : public SurfaceShader {
+class TeethShader : public GlossyShader {
 public:
-    explicit TeethShader(const TeethLook& look = {}) : look_(look) {}
+    explicit TeethShader(const TeethLook& look = {}) : GlossyShader({look.specular, 0.3f}), look_(look) {}
     Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint&) const override { return look_.enamel; }
 

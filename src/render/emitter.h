@@ -28,6 +28,11 @@ public:
     // Radiance seen along a ray that escapes the scene in direction `d` (environment and sky;
     // zero for lights with a position).
     virtual Vec3f escaped(const Vec3f& d) const { return Vec3f(0.0f); }
+    // Lights that escaping rays see (sky, environment) are also found by sampling the shader;
+    // the integrator weighs the two strategies by the power heuristic, with this density of
+    // `sample`'s directions (solid angle).
+    virtual bool seen_by_escaping_rays() const { return false; }
+    virtual float pdf(const Vec3f& p, const Vec3f& n, const Vec3f& wi) const { return 0.0f; }
     // Whether escaped rays show it as the background (else alpha 0 there).
     virtual bool visible_in_background() const { return false; }
     // Shadow rays per camera sample.

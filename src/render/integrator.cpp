@@ -112,28 +112,65 @@ struct Lighting {
 
 float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
-// Direct light at a hit: each emitter's own number of shadow rays, averaged. With `unshadowed`,
-// also the same sum without occlusion (what a shadow catcher compares against).
+float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
+
+Vec3f mul(const Vec3f& a, const Vec3f& b) { return Vec3f(a.x * b.x, a.y * b.y, a.z * b.z); }
+
+// What one strategy's sample brings: the light if unshadowed, and the same regardless of shadow.
+struct LightContribution {
+    Vec3f lit{0, 0, 0}, all{0, 0, 0};
+};
+
+// One sample of emitter `e` by the emitter's own strategy, weighted against the shader's
+// (`mis`: the emitter is also found by shader sampling).
+void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const ShadingPoint& sp, const SurfaceShader& shader,
+                    const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, uint64_t& rays) {
+    const LightSample ls = e.sample(sp.p, sp.n, u);
+    if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) return;
+    Vec3f f = shader.scatter(sp, ls.wi, wo);
+    if (f == Vec3f(0.0f)) return;
+    if (mis && !ls.delta) f *= power_heuristic(ls.pdf, shader.direction_pdf(sp, wo, ls.wi));
+    const Vec3f v = mul(f, ls.weight);
+    c.all += v;
+    ++rays;
+    const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
+    if (!occluded(L.scene.get(), origin, ls.wi, tfar)) c.lit += v;
+}
+
+// One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
+void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, const SurfaceShader& shader,
+                   const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, uint64_t& rays) {
+    Vec3f wi;
+    const float pdf = shader.sample_direction(sp, wo, u, wi);
+    if (pdf <= 0.0f || wi.dot(sp.ng) <= 0.0f) return;
+    const Vec3f le = e.escaped(wi);
+    if (le == Vec3f(0.0f)) return;
+    const Vec3f f = shader.scatter(sp, wi, wo);
+    if (f == Vec3f(0.0f)) return;
+    const Vec3f v = mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf);
+    c.all += v;
+    ++rays;
+    if (!occluded(L.scene.get(), origin, wi, INFINITY)) c.lit += v;
+}
+
+// Direct light at a hit: each emitter's own number of samples, averaged; lights that escaping
+// rays see get as many shader samples beside them (multiple importance sampling). With
+// `unshadowed`, also the same sum without occlusion (what a shadow catcher compares against).
 Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
                    const Vec3f& origin, const PixelSampler& ps, uint32_t s, uint64_t& rays, Vec3f* unshadowed) {
     Vec3f total(0.0f);
     for (size_t k = 0; k < L.emitters.size(); ++k) {
         const Emitter& e = *L.emitters[k];
+        const bool mis = e.seen_by_escaping_rays();
         const uint32_t n = uint32_t(std::max(1, e.samples));
-        Vec3f lit(0.0f), all(0.0f);
+        const uint32_t pair = PixelSampler::kFirstEmitterPair + 2 * uint32_t(k);
+        LightContribution c;
         for (uint32_t j = 0; j < n; ++j) {
-            const LightSample ls = e.sample(sp.p, sp.n, ps.get_2d(s * n + j, PixelSampler::kFirstEmitterPair + uint32_t(k)));
-            if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) continue;
-            const Vec3f f = shader.scatter(sp, ls.wi, wo);
-            if (f == Vec3f(0.0f)) continue;
-            const Vec3f c(f.x * ls.weight.x, f.y * ls.weight.y, f.z * ls.weight.z);
-            all += c;
-            ++rays;
-            const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-            if (!occluded(L.scene.get(), origin, ls.wi, tfar)) lit += c;
+            sample_emitter(L, e, mis, sp, shader, wo, origin, ps.get_2d(s * n + j, pair), c, rays);
+            if (mis) sample_shader(L, e, sp, shader, wo, origin, ps.get_2d(s * n + j, pair + 1), c, rays);
         }
-        total += lit / float(n);
-        if (unshadowed) *unshadowed += all / float(n);
+        total += c.lit / float(n);
+        if (unshadowed) *unshadowed += c.all / float(n);
     }
     return total;
 }

@@ -70,7 +70,8 @@ inline float to_unit_float(uint32_t v) {
 // The sample stream of one pixel in one frame.
 class PixelSampler {
 public:
-    // Dimension pairs: the pixel position, the shutter time (and a spare), then one per emitter.
+    // Dimension pairs: the pixel position, the shutter time (and a spare), then two per emitter
+    // (its own samples, and the shader's samples toward it).
     static constexpr uint32_t kPixelPair = 0, kTimePair = 1, kFirstEmitterPair = 2;
 
     PixelSampler(int64_t frame_key, int x, int y)

@@ -2,6 +2,7 @@
 // Implementations live in shaders/, one model per file; the shot's loader picks them.
 #pragma once
 #include "base/math.h"
+#include "render/sampling.h"
 #include <cstdint>
 
 namespace kao {
@@ -31,6 +32,17 @@ public:
     // Radiance the surface gives off toward wo by itself, unlit and unshadowed; zero for every
     // physical material. Diagnostic shaders (shaders/zebra) draw with it so lights do not mix in.
     virtual Vec3f emission(const ShadingPoint& sp, const Vec3f& wo) const { return Vec3f(0.0f); }
+    // Importance sampling of the shader's own reflection, the integrator's second strategy for
+    // lights that escaping rays see (sky, environment): a direction wi for the 2D sample u and
+    // its solid-angle pdf (0: none). The default, the cosine about n, suits diffuse shaders;
+    // glossy ones mix in their lobe (shaders/microfacet.h).
+    virtual float sample_direction(const ShadingPoint& sp, const Vec3f& wo, const Vec2f& u, Vec3f& wi) const {
+        wi = cosine_hemisphere(u, sp.n);
+        return direction_pdf(sp, wo, wi);
+    }
+    virtual float direction_pdf(const ShadingPoint& sp, const Vec3f&, const Vec3f& wi) const {
+        return std::max(0.0f, wi.dot(sp.n)) / float(kPi);
+    }
     // A shadow catcher (shaders/shadow_catcher) is invisible in RGB; the integrator turns the
     // shadow it receives into alpha and the `shadow` AOV.
     virtual bool shadow_catcher() const { return false; }

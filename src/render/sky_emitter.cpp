@@ -26,11 +26,15 @@ LightSample SkyEmitter::sample(const Vec3f&, const Vec3f& n, const Vec2f& u) con
     } else {
         s.wi = cosine_hemisphere(Vec2f((u.x - kUniformShare) / (1.0f - kUniformShare), u.y), n);
     }
-    const float c = s.wi.dot(n);
-    if (c <= 0.0f) return s;  // weight zero: the horizon itself
-    s.pdf = kUniformShare / (2.0f * float(kPi)) + (1.0f - kUniformShare) * c / float(kPi);
-    s.weight = radiance_ / s.pdf;
+    s.pdf = pdf(Vec3f(0.0f), n, s.wi);
+    if (s.pdf > 0.0f) s.weight = radiance_ / s.pdf;  // else weight zero: the horizon itself
     return s;
+}
+
+float SkyEmitter::pdf(const Vec3f&, const Vec3f& n, const Vec3f& wi) const {
+    const float c = wi.dot(n);
+    if (c <= 0.0f) return 0.0f;
+    return kUniformShare / (2.0f * float(kPi)) + (1.0f - kUniformShare) * c / float(kPi);
 }
 
 }  // namespace kao
