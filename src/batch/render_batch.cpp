@@ -35,7 +35,10 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
         const auto t0 = std::chrono::steady_clock::now();
         const std::string path = expand_frame_pattern(options.output_pattern, frame);
         try {
-            const FrameResult r = renderer.render(frame);
+            FrameResult r = renderer.render(frame);
+            // The integrator always traces the pixel-centre ray and fills depth; the shot decides
+            // whether Z is delivered.
+            if (!shot.settings.aovs.z) r.film.depth.clear();
             ExrMetadata meta;
             meta.rate = shot.rate;
             meta.world_to_camera = r.world_to_camera;
@@ -43,6 +46,7 @@ BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::os
             meta.pixel_aspect = shot.format.pixel_aspect;
             meta.working_space = color->working_space();
             meta.timecode = timecode_of(shot, frame);
+            meta.overscan_percent = shot.settings.overscan_percent;
             meta.software = std::string("kao ") + KAO_VERSION_STRING;
             meta.strings["kao/shotFile"] = shot.path;
             meta.strings["kao/shotHash"] = shot_hash;

@@ -1,4 +1,5 @@
-// EXR writing with OpenEXR's C++ API: header attributes, a half RGBA buffer, the float Z slice.
+// EXR writing with OpenEXR's C++ API: the header (OpenEXR's standard attributes where it has one),
+// the data and display windows, half RGBA, and the AOVs as FLOAT slices read straight from the film.
 //
 // Z is the Film's depth as-is: camera-space distance along the view axis, FLOAT (half would lose
 // depth precision), and +infinity where nothing was hit. OpenEXR calls Z the distance from the
@@ -8,13 +9,28 @@
 // a depth merge. Those pixels also have A = 0. Nuke's own ScanlineRender writes 1/z instead: a comp
 // that wants that converts with an Expression node (1/Z), which maps +inf to exactly 0, the same
 // value ScanlineRender gives empty pixels. Inverting in kao would lose the distance's units.
+//
+// DWAA/DWAB and the AOVs. OpenEXR 3.1's DwaCompressor (ImfDwaCompressor.cpp,
+// initializeDefaultChannelRules, relevantChannelRules) chooses each channel's scheme from its
+// pixel type and the part of its name after the last '.': R, G, B, Y, BY and RY are lossy DCT in
+// HALF *and* FLOAT, A is RLE, everything else zlib. So in a single DWA part N.Y, P.Y, motion.Y and
+// albedo.R/G/B would be quantised (measured with 3.1.5 at the default level 45: errors up to 0.017
+// on values in [0, 1]) while N.X, Z or partId stayed exact. Under DWA kao therefore writes two
+// parts with the same header: "beauty" (R, G, B, A; the chosen DWA) and "data" (every AOV; ZIP,
+// lossless). OpenImageIO reads them as subimages 0 and 1; Nuke's Read node shows both parts'
+// channels together.
 #include "io/exr_writer.h"
 #include "base/error.h"
+#include "io/aov_channels.h"
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <Imath/half.h>
@@ -65,20 +81,53 @@ Imath::M44f to_m44f(const Mat4d& m) {
     return f;
 }
 
-void check_film(const std::string& path, const Film& film) {
-    const size_t pixels = size_t(std::max(film.width, 0)) * size_t(std::max(film.height, 0));
-    if (film.width <= 0 || film.height <= 0 || film.rgba.size() != pixels * 4 || film.depth.size() != pixels)
-        throw RenderError("cannot write EXR " + path + ": the film is " + std::to_string(film.width) + "x" +
-                          std::to_string(film.height) + " but holds " + std::to_string(film.rgba.size()) +
-                          " colour and " + std::to_string(film.depth.size()) + " depth values");
+Imath::Box2i display_window(const Film& film) {
+    return Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(film.display_width - 1, film.display_height - 1));
 }
 
-Imf::Header make_header(const std::string& path, const Film& film, const ExrMetadata& meta,
-                        ExrCompression c) {
-    Imf::Header header(film.width, film.height, float(meta.pixel_aspect), Imath::V2f(0, 0), 1,
-                       Imf::INCREASING_Y, compression_entry(c).imf);
-    for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::Channel(Imf::HALF));
-    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+Imath::Box2i data_window(const Film& film) {
+    return Imath::Box2i(Imath::V2i(film.x0, film.y0), Imath::V2i(film.x0 + film.width - 1, film.y0 + film.height - 1));
+}
+
+// The film's size, windows and buffers agree: RGBA 4 values per pixel, each AOV none or its
+// channel count per pixel.
+void check_film(const std::string& path, const Film& film) {
+    const std::string where = "cannot write EXR " + path + ": the film is " + std::to_string(film.width) + "x" +
+                              std::to_string(film.height);
+    if (film.width <= 0 || film.height <= 0 || film.display_width <= 0 || film.display_height <= 0)
+        throw RenderError(where + " with a display window of " + std::to_string(film.display_width) + "x" +
+                          std::to_string(film.display_height));
+    const size_t pixels = film.pixels();
+    if (film.rgba.size() != pixels * 4)
+        throw RenderError(where + " but holds " + std::to_string(film.rgba.size()) + " colour values");
+    for (const AovChannels& aov : aov_channels()) {
+        const size_t n = (film.*aov.buffer).size();
+        if (n != 0 && n != pixels * aov.per_pixel())
+            throw RenderError(where + " but holds " + std::to_string(n) + " " + aov.name + " values");
+    }
+}
+
+bool has_aovs(const Film& film) {
+    for (const AovChannels& aov : aov_channels())
+        if (!(film.*aov.buffer).empty()) return true;
+    return false;
+}
+
+void add_chromaticities(Imf::Header& header, const std::string& working_space) {
+    // The working space's primaries and white, so a compositor need not assume them.
+    if (working_space == "Linear Rec.709") Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709, D65
+    if (working_space == "ACES2065-1")
+        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(0.7347f, 0.2653f), Imath::V2f(0.0f, 1.0f),
+                                                            Imath::V2f(0.0001f, -0.077f), Imath::V2f(0.32168f, 0.33767f)));
+    if (working_space == "CIE-XYZ-D65")
+        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(1, 0), Imath::V2f(0, 1), Imath::V2f(0, 0),
+                                                            Imath::V2f(0.3127f, 0.3290f)));
+}
+
+// Every part's header: the windows and all attributes, no channels yet.
+Imf::Header base_header(const std::string& path, const Film& film, const ExrMetadata& meta) {
+    Imf::Header header(display_window(film), data_window(film), float(meta.pixel_aspect), Imath::V2f(0, 0), 1,
+                       Imf::INCREASING_Y, Imf::ZIP_COMPRESSION);
     Imf::addFramesPerSecond(header, Imf::Rational(meta.rate.numerator, unsigned(meta.rate.denominator)));
     Imf::addWorldToCamera(header, to_m44f(meta.world_to_camera));
     Imf::addWorldToNDC(header, to_m44f(meta.world_to_ndc));
@@ -86,15 +135,13 @@ Imf::Header make_header(const std::string& path, const Film& film, const ExrMeta
         const Timecode& t = *meta.timecode;
         Imf::addTimeCode(header, Imf::TimeCode(t.hours, t.minutes, t.seconds, t.frames, t.drop_frame));
     }
-    // The working space's primaries and white, so a compositor need not assume them.
-    if (meta.working_space == "Linear Rec.709") Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709, D65
-    if (meta.working_space == "ACES2065-1")
-        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(0.7347f, 0.2653f), Imath::V2f(0.0f, 1.0f),
-                                                            Imath::V2f(0.0001f, -0.077f), Imath::V2f(0.32168f, 0.33767f)));
-    if (meta.working_space == "CIE-XYZ-D65")
-        Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(1, 0), Imath::V2f(0, 1), Imath::V2f(0, 0),
-                                                            Imath::V2f(0.3127f, 0.3290f)));
+    add_chromaticities(header, meta.working_space);
     if (!meta.software.empty()) header.insert("software", Imf::StringAttribute(meta.software));
+    header.insert("kao/overscanPercent", Imf::FloatAttribute(float(meta.overscan_percent)));
+    // partId's names as text. OpenEXR's idManifest attribute would be the standard place, but
+    // Debian's OpenEXR 3.1.5 reads back the attribute after an idManifest with its name's first
+    // four bytes lost (a kao/x after it comes back as "x"), so kao does not write one.
+    if (!film.part.empty()) header.insert("kao/partIds", Imf::StringAttribute(part_id_legend()));
     for (const auto& [name, value] : meta.strings) {
         if (header.find(name) != header.end())
             throw RenderError("cannot write EXR " + path + ": metadata \"" + name +
@@ -104,22 +151,58 @@ Imf::Header make_header(const std::string& path, const Film& film, const ExrMeta
     return header;
 }
 
-// The colour as interleaved half RGBA, the layout of the film's float buffer.
-std::vector<half> half_rgba(const Film& film) {
-    return std::vector<half>(film.rgba.begin(), film.rgba.end());
+// One part of the file: its header (with its channels) and the slices its pixels come from.
+struct ExrPart {
+    Imf::Header header;
+    Imf::FrameBuffer pixels;
+};
+
+// A channel of `values` (interleaved, `per_pixel` per pixel, rows of the film) starting at `first`.
+template <class T>
+void add_channel(ExrPart& part, const Film& film, const char* name, Imf::PixelType type, const T* first,
+                 size_t per_pixel) {
+    part.header.channels().insert(name, Imf::Channel(type));
+    const size_t x_stride = per_pixel * sizeof(T);
+    part.pixels.insert(name, Imf::Slice::Make(type, first, data_window(film), x_stride, x_stride * size_t(film.width)));
 }
 
-Imf::FrameBuffer frame_buffer(const Film& film, std::vector<half>& rgba) {
-    Imf::FrameBuffer fb;
-    const size_t pixel_stride = 4 * sizeof(half), row_stride = pixel_stride * size_t(film.width);
-    const char* channel_names[4] = {"R", "G", "B", "A"};
-    for (int ch = 0; ch < 4; ++ch)
-        fb.insert(channel_names[ch],
-                  Imf::Slice(Imf::HALF, reinterpret_cast<char*>(rgba.data() + ch), pixel_stride, row_stride));
-    // OutputFile only reads from its slices; the film stays unchanged.
-    char* depth = reinterpret_cast<char*>(const_cast<float*>(film.depth.data()));
-    fb.insert("Z", Imf::Slice(Imf::FLOAT, depth, sizeof(float), sizeof(float) * size_t(film.width)));
-    return fb;
+void add_beauty(ExrPart& part, const Film& film, const std::vector<half>& rgba) {
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (size_t c = 0; c < 4; ++c) add_channel(part, film, names[c], Imf::HALF, rgba.data() + c, 4);
+}
+
+void add_aovs(ExrPart& part, const Film& film) {
+    for (const AovChannels& aov : aov_channels()) {
+        const std::vector<float>& values = film.*aov.buffer;
+        if (values.empty()) continue;
+        for (size_t c = 0; c < aov.per_pixel(); ++c)
+            add_channel(part, film, aov.channels[c], Imf::FLOAT, values.data() + c, aov.per_pixel());
+    }
+}
+
+ExrPart named_part(const Imf::Header& base, const char* name, Imf::Compression compression) {
+    ExrPart part{base, {}};
+    part.header.compression() = compression;
+    part.header.setName(name);
+    part.header.setType(Imf::SCANLINEIMAGE);
+    return part;
+}
+
+// One part with everything, or under DWA the beauty and the AOVs apart (see the top of the file).
+std::vector<ExrPart> plan_parts(const Imf::Header& base, const Film& film, const std::vector<half>& rgba,
+                                ExrCompression c) {
+    const Imf::Compression chosen = compression_entry(c).imf;
+    if (!exr_compression_is_dwa(c) || !has_aovs(film)) {
+        ExrPart part{base, {}};
+        part.header.compression() = chosen;
+        add_beauty(part, film, rgba);
+        add_aovs(part, film);
+        return {part};
+    }
+    std::vector<ExrPart> parts{named_part(base, "beauty", chosen), named_part(base, "data", Imf::ZIP_COMPRESSION)};
+    add_beauty(parts[0], film, rgba);
+    add_aovs(parts[1], film);
+    return parts;
 }
 
 }  // namespace
@@ -136,14 +219,27 @@ ExrCompression parse_exr_compression(const std::string& name, const std::string&
 
 std::string exr_compression_name(ExrCompression c) { return compression_entry(c).name; }
 
+bool exr_compression_is_dwa(ExrCompression c) { return c == ExrCompression::Dwaa || c == ExrCompression::Dwab; }
+
 void write_exr(const std::string& path, const Film& film, const ExrMetadata& meta, ExrCompression c) {
     check_film(path, film);
     try {
-        Imf::Header header = make_header(path, film, meta, c);
-        std::vector<half> rgba = half_rgba(film);
-        Imf::OutputFile file(path.c_str(), header);
-        file.setFrameBuffer(frame_buffer(film, rgba));
-        file.writePixels(film.height);
+        const std::vector<half> rgba(film.rgba.begin(), film.rgba.end());
+        const std::vector<ExrPart> parts = plan_parts(base_header(path, film, meta), film, rgba, c);
+        if (parts.size() == 1) {  // a plain single-part file, as every reader expects
+            Imf::OutputFile file(path.c_str(), parts[0].header);
+            file.setFrameBuffer(parts[0].pixels);
+            file.writePixels(film.height);
+            return;
+        }
+        std::vector<Imf::Header> headers;
+        for (const ExrPart& p : parts) headers.push_back(p.header);
+        Imf::MultiPartOutputFile file(path.c_str(), headers.data(), int(headers.size()));
+        for (size_t i = 0; i < parts.size(); ++i) {
+            Imf::OutputPart part(file, int(i));
+            part.setFrameBuffer(parts[i].pixels);
+            part.writePixels(film.height);
+        }
     } catch (const RenderError&) {
         throw;
     } catch (const std::exception& e) {

@@ -1,5 +1,8 @@
-// The EXR writer: one finished Film as a scanline OpenEXR file (RGBA half, Z float) with the
-// camera, frame rate and provenance in standard header attributes.
+// The EXR writer: one finished Film as a scanline OpenEXR file for compositing: R, G, B, A half and
+// every AOV the film holds as FLOAT channels (io/aov_channels.h names them), over the film's data
+// window (the display window plus overscan), with the camera, frame rate, timecode, colour space
+// and provenance in the header. Under DWAA/DWAB the AOVs go into a second, ZIP-compressed part
+// (see exr_writer.cpp for why).
 #pragma once
 #include "base/math.h"
 #include "render/film.h"
@@ -39,6 +42,7 @@ struct ExrMetadata {
     // "ACES2065-1" or "CIE-XYZ-D65"); another space's are not known, and are not written.
     std::string working_space = "Linear Rec.709";
     std::optional<Timecode> timecode;  // timeCode (SMPTE), when the shot gives one
+    double overscan_percent = 0;       // kao/overscanPercent: the shot's overscan, per side
 };
 
 enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };
@@ -48,8 +52,13 @@ enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, D
 ExrCompression parse_exr_compression(const std::string& name, const std::string& source);
 std::string exr_compression_name(ExrCompression c);
 
-// Writes the film to `path`; on failure removes what it wrote and throws RenderError with the path
-// and OpenEXR's message (also for a film whose buffers do not match its size). Frames reach their
+// Whether `c` compresses some channels lossily by their names (DWAA, DWAB): the AOVs then get their
+// own lossless part.
+bool exr_compression_is_dwa(ExrCompression c);
+
+// Writes the film to `path`: every AOV buffer that is not empty, Z included (an empty depth buffer
+// writes no Z). On failure removes what it wrote and throws RenderError with the path and
+// OpenEXR's message (also for a film whose buffers do not match its size). Frames reach their
 // final paths through batch::write_atomically (temporary file, fsync, rename).
 void write_exr(const std::string& path, const Film& film, const ExrMetadata& meta, ExrCompression c);
 

@@ -1,6 +1,7 @@
-// PNG output through OpenImageIO.
+// PNG output through OpenImageIO; a film shows its display window (the overscan cropped).
 #include "io/png_output.h"
 #include "base/error.h"
+#include "render/film_crop.h"
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,8 @@ void write_rgb8(const std::string& path, int w, int h, const std::vector<unsigne
 
 }  // namespace
 
-void write_png(const std::string& path, const Film& film, const Vec3f& bg) {
+void write_png(const std::string& path, const Film& frame, const Vec3f& bg) {
+    const Film film = crop_to_display(frame);
     std::vector<unsigned char> px(size_t(film.width) * size_t(film.height) * 3);
     for (size_t i = 0; i < size_t(film.width) * size_t(film.height); ++i) {
         const float* p = &film.rgba[4 * i];

@@ -7,7 +7,7 @@
 
 namespace kao {
 
-// A film composited over a flat background (scene-linear RGB).
+// A film's display window (the overscan cropped) composited over a flat background (scene-linear RGB).
 void write_png(const std::string& path, const Film& film, const Vec3f& background);
 void write_png(const std::string& path, const Image& image);
 

@@ -1,6 +1,8 @@
-// Previews: premultiplied RGB (the frame over black) through OCIO, quantised, written by OIIO.
+// Previews: the display window (overscan cropped) as premultiplied RGB (the frame over black)
+// through OCIO, quantised, written by OIIO.
 #include "io/preview_output.h"
 #include "base/error.h"
+#include "render/film_crop.h"
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
@@ -19,7 +21,8 @@ std::string preview_path(const std::string& frame_path, const PreviewSettings& p
     return std::filesystem::path(frame_path).replace_extension(p.format).string();
 }
 
-void write_preview(const std::string& path, const Film& film, const PreviewSettings& p, const ColorConfig& color) {
+void write_preview(const std::string& path, const Film& frame, const PreviewSettings& p, const ColorConfig& color) {
+    const Film film = crop_to_display(frame);
     const size_t n = size_t(film.width) * size_t(film.height);
     std::vector<float> rgb(3 * n);
     for (size_t i = 0; i < n; ++i)

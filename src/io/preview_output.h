@@ -18,6 +18,7 @@ struct PreviewSettings {
 void check_preview(const PreviewSettings& p, const ColorConfig& color, const std::string& where);
 // The preview's path: the frame's path with the format's extension.
 std::string preview_path(const std::string& frame_path, const PreviewSettings& p);
+// The film's display window (the overscan cropped) over black, through the display and view.
 void write_preview(const std::string& path, const Film& film, const PreviewSettings& p, const ColorConfig& color);
 
 }  // namespace kao

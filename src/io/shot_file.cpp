@@ -6,6 +6,7 @@
 #include "io/face_file.h"
 #include <filesystem>
 #include "base/error.h"
+#include "io/aov_channels.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
 #include "io/json_document.h"
@@ -102,9 +103,33 @@ std::string read_output(const JsonField& root, const std::string& shot_path) {
     return (shot.parent_path() / out).lexically_normal().string();
 }
 
+// "aovs": the AOV names (io/aov_channels.h), each at most once; the list replaces the default (Z).
+AovSelection read_aovs(const JsonField& f) {
+    const std::vector<std::string> names = aov_names();
+    const std::string choices = "one of " + quoted_list(names);
+    const size_t n = f.expect_array("an array of AOV names (" + quoted_list(names) + ")");
+    AovSelection selection;
+    for (const AovChannels& aov : aov_channels()) selection.*aov.selected = false;
+    for (size_t i = 0; i < n; ++i) {
+        const JsonField e = f.at(i);
+        const std::string name = e.string("an AOV name, " + choices);
+        const auto aov = std::find_if(aov_channels().begin(), aov_channels().end(),
+                                      [&](const AovChannels& a) { return name == a.name; });
+        if (aov == aov_channels().end()) {
+            const std::string near = closest_name(name, names);
+            e.fail("unknown AOV \"" + name + "\"" + (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)") +
+                   ": expected " + choices);
+        }
+        if (selection.*aov->selected) e.fail("AOV \"" + name + "\" is listed twice");
+        selection.*aov->selected = true;
+    }
+    return selection;
+}
+
 RenderSettings read_render(const JsonField& f) {
     const std::string samples = "an integer from 1 to " + std::to_string(kMaxSamples);
-    f.expect_object({"samples", "dicing_rate_px", "offscreen_dicing_scale", "compression", "filter_width_px"},
+    f.expect_object({"samples", "dicing_rate_px", "offscreen_dicing_scale", "compression", "filter_width_px", "aovs",
+                     "overscan_percent"},
                     "an object of render settings");
     RenderSettings s;
     if (f.has("samples")) s.samples = f.at("samples").integer_in(1, kMaxSamples, samples);
@@ -121,6 +146,9 @@ RenderSettings read_render(const JsonField& f) {
             c.fail(e.what());
         }
     }
+    if (f.has("aovs")) s.aovs = read_aovs(f.at("aovs"));
+    if (f.has("overscan_percent"))
+        s.overscan_percent = f.at("overscan_percent").number_in(0, 50, "a percentage from 0 to 50 (per side)");
     return s;
 }
 

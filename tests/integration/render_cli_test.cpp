@@ -1,10 +1,13 @@
 // End to end through the kao binary: a small shot rendered to EXR and read back with
 // OpenImageIO (channels, header attributes, alpha where the object is, depth of a known point);
 // bad input gives exit code 2, one clear message and no output file.
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,11 +22,12 @@ kao::test::ToolRun run_kao(const std::string& args, const fs::path& dir) {
 }
 
 
-// A 2 x 2 square at z = 0 facing +Z (one bicubic patch), a camera 4 units away on the axis.
-std::string square_shot(const std::string& output, const std::string& extra = "") {
+// A unit square at z = 0 facing +Z (one bicubic patch), a camera 4 units away on the axis.
+std::string square_shot(const std::string& output, const std::string& extra = "",
+                        const std::string& render = R"({"samples": 4})") {
     std::ostringstream s;
     s << R"({"kao_shot": 1, "format": {"width": 64, "height": 48}, "fps": "30000/1001", "frames": [1, 3],)"
-      << R"("output": ")" << output << R"(", "render": {"samples": 4},)" << extra
+      << R"("output": ")" << output << R"(", "render": )" << render << "," << extra
       << R"("surfaces": [{"degree": 3, "patches": [[)";
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i)
@@ -79,6 +83,75 @@ TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
     int partial = 0;
     for (int x = 0; x < 64; ++x) partial += at(x, 24, 3) > 0.02f && at(x, 24, 3) < 0.98f;
     EXPECT_GE(partial, 2);
+}
+
+// The shot's "aovs" and "overscan_percent" reach the file: the chosen channels only (no Z: the
+// list replaces the default), the data window grown by 10% a side (6.4 -> 6 and 4.8 -> 5 px) over
+// the 64x48 display window, pixel-centre data on the square; the preview shows the display window.
+TEST(RenderCli, AovsAndOverscanFromTheShotReachTheExr) {
+    const kao::test::ScratchDir dir("render_aovs");
+    write(dir / "shot.json",
+          square_shot("frames/sq.####.exr", "",
+                      R"({"samples": 2, "aovs": ["N", "P", "motion", "albedo", "partId", "shadow"], "overscan_percent": 10})"));
+    const kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 2 --preview png", dir);
+    ASSERT_EQ(r.code, 0) << r.err << r.out;
+    const fs::path frame = dir / "frames/sq.0002.exr";
+    auto in = OIIO::ImageInput::open(frame.string());
+    ASSERT_TRUE(in) << OIIO::geterror();
+    const OIIO::ImageSpec spec = in->spec();
+    EXPECT_EQ(spec.x, -6);
+    EXPECT_EQ(spec.y, -5);
+    EXPECT_EQ(spec.width, 76);
+    EXPECT_EQ(spec.height, 58);
+    EXPECT_EQ(spec.full_x, 0);
+    EXPECT_EQ(spec.full_y, 0);
+    EXPECT_EQ(spec.full_width, 64);
+    EXPECT_EQ(spec.full_height, 48);
+    std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"A", "B", "G", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "R", "albedo.B",
+                                               "albedo.G", "albedo.R", "motion.X", "motion.Y", "partId", "shadow"}));
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("kao/overscanPercent", -1), 10.0f);
+    EXPECT_FALSE(spec.get_string_attribute("kao/partIds").empty());
+
+    const int n = spec.nchannels;
+    std::vector<float> px(size_t(spec.width) * size_t(spec.height) * size_t(n));
+    ASSERT_TRUE(in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, px.data()));
+    auto at = [&](int display_x, int display_y, const std::string& channel) {
+        const int c = spec.channelindex(channel);
+        EXPECT_GE(c, 0) << channel;
+        return px[(size_t(display_y - spec.y) * size_t(spec.width) + size_t(display_x - spec.x)) * size_t(n) + size_t(c)];
+    };
+    EXPECT_EQ(at(32, 24, "partId"), 5.0f);  // a prop (a shot surface)
+    EXPECT_EQ(at(-6, -5, "partId"), 0.0f);  // the overscan's corner: nothing
+    EXPECT_NEAR(at(32, 24, "N.Z"), 1.0f, 1e-5);
+    EXPECT_NEAR(at(32, 24, "P.Z"), 0.0f, 1e-5);
+    EXPECT_NEAR(at(32, 24, "P.X"), 0.0f, 0.05);  // the pixel centre is a little off the axis
+    EXPECT_GT(at(32, 24, "albedo.R"), 0.0f);
+
+    auto png = OIIO::ImageInput::open((dir / "frames/sq.0002.png").string());
+    ASSERT_TRUE(png) << OIIO::geterror();
+    EXPECT_EQ(png->spec().width, 64);
+    EXPECT_EQ(png->spec().height, 48);
+    EXPECT_EQ(png->spec().x, 0);
+}
+
+// A 29.97 drop-frame shot starting at 00:00:00;00: the frame 17982 frames later is written with
+// timeCode 00:10:00;00 (drop-frame) in its EXR header.
+TEST(RenderCli, DropFrameTimecodeTenMinutesOnInTheHeader) {
+    const kao::test::ScratchDir dir("render_timecode");
+    write(dir / "shot.json", square_shot("tc.####.exr", R"("timecode": "00:00:00;00",)", R"({"samples": 1})"));
+    const kao::test::ToolRun r =
+        run_kao("render " + (dir / "shot.json").string() + " --frames 17983 --resolution 16x12", dir);
+    ASSERT_EQ(r.code, 0) << r.err << r.out;
+    Imf::InputFile file((dir / "tc.17983.exr").string().c_str());
+    ASSERT_TRUE(Imf::hasTimeCode(file.header()));
+    const Imf::TimeCode tc = Imf::timeCode(file.header());
+    EXPECT_EQ(tc.hours(), 0);
+    EXPECT_EQ(tc.minutes(), 10);
+    EXPECT_EQ(tc.seconds(), 0);
+    EXPECT_EQ(tc.frame(), 0);
+    EXPECT_TRUE(tc.dropFrame());
 }
 
 TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {

@@ -89,6 +89,10 @@ TEST(ShotFile, MinimalShotLoadsWithDefaults) {
     EXPECT_EQ(shot.output, (test_folder() / "minimal.####.exr").lexically_normal().string());
     EXPECT_EQ(shot.settings.samples, 16);
     EXPECT_EQ(shot.settings.compression, "zip");
+    EXPECT_TRUE(shot.settings.aovs.z);  // Z alone by default
+    EXPECT_FALSE(shot.settings.aovs.normal || shot.settings.aovs.position || shot.settings.aovs.motion ||
+                 shot.settings.aovs.albedo || shot.settings.aovs.part || shot.settings.aovs.shadow);
+    EXPECT_EQ(shot.settings.overscan_percent, 0.0);
     ASSERT_EQ(shot.surfaces.size(), 1u);
     ASSERT_EQ(shot.surfaces[0].patches.size(), 1u);
     EXPECT_EQ(shot.surfaces[0].patches[0].cp(3, 2), Vec3d(3, 2, 0));  // index i + 5 * j
@@ -143,6 +147,29 @@ TEST(ShotFile, FullShotLoadsEveryValue) {
     EXPECT_EQ(s.lights.sky.color, Vec3d(0.1, 0.1, 0.2));
     EXPECT_EQ(s.lights.sky.intensity, 0.5);
     EXPECT_TRUE(s.lights.sky.visible);
+}
+
+// "aovs" replaces the default: listing some AOVs without Z drops Z; an empty list is the beauty only.
+TEST(ShotFile, AovsAndOverscan) {
+    json shot = minimal_shot();
+    shot["render"] = {{"aovs", {"N", "partId", "albedo"}}, {"overscan_percent", 12.5}};
+    const Shot s = load_shot(write_shot("aovs", shot));
+    EXPECT_FALSE(s.settings.aovs.z);
+    EXPECT_TRUE(s.settings.aovs.normal);
+    EXPECT_TRUE(s.settings.aovs.part);
+    EXPECT_TRUE(s.settings.aovs.albedo);
+    EXPECT_FALSE(s.settings.aovs.position || s.settings.aovs.motion || s.settings.aovs.shadow);
+    EXPECT_EQ(s.settings.overscan_percent, 12.5);
+
+    shot["render"] = {{"aovs", {"N", "P", "motion", "albedo", "partId", "shadow", "Z"}}, {"overscan_percent", 50}};
+    const Shot all = load_shot(write_shot("aovs_all", shot));
+    const AovSelection& a = all.settings.aovs;
+    EXPECT_TRUE(a.z && a.normal && a.position && a.motion && a.albedo && a.part && a.shadow);
+    EXPECT_EQ(all.settings.overscan_percent, 50);
+
+    shot["render"] = {{"aovs", json::array()}};
+    const AovSelection none = load_shot(write_shot("aovs_none", shot)).settings.aovs;
+    EXPECT_FALSE(none.z || none.normal || none.position || none.motion || none.albedo || none.part || none.shadow);
 }
 
 TEST(ShotFile, FpsAsArray) {
@@ -366,6 +393,36 @@ TEST(ShotFileErrors, CompressionNotAString) {
     shot["render"] = {{"compression", 5}};
     EXPECT_EQ(load_error("compression_number", shot, "/render/compression"),
               "expected an EXR compression name like \"zip\", got 5");
+}
+
+TEST(ShotFileErrors, UnknownAovListsTheChoices) {
+    json shot = minimal_shot();
+    shot["render"] = {{"aovs", {"Z", "normal"}}};
+    EXPECT_EQ(load_error("aov_unknown", shot, "/render/aovs/1"),
+              "unknown AOV \"normal\": expected one of \"Z\", \"N\", \"P\", \"motion\", \"albedo\", "
+              "\"partId\", \"shadow\"");
+    shot["render"] = {{"aovs", {"partID"}}};
+    EXPECT_EQ(load_error("aov_near", shot, "/render/aovs/0").substr(0, 45),
+              "unknown AOV \"partID\" (did you mean \"partId\"?)");
+}
+
+TEST(ShotFileErrors, BadAovLists) {
+    json shot = minimal_shot();
+    shot["render"] = {{"aovs", {"N", "P", "N"}}};
+    EXPECT_EQ(load_error("aov_twice", shot, "/render/aovs/2"), "AOV \"N\" is listed twice");
+    shot["render"] = {{"aovs", "N"}};
+    EXPECT_EQ(load_error("aov_string", shot, "/render/aovs").substr(0, 30), "expected an array of AOV names");
+    shot["render"] = {{"aovs", {"N", 3}}};
+    EXPECT_EQ(load_error("aov_number", shot, "/render/aovs/1").substr(0, 23), "expected an AOV name, o");
+}
+
+TEST(ShotFileErrors, OverscanOutOfRange) {
+    json shot = minimal_shot();
+    for (const json& bad : {json(60), json(-1), json("10%")}) {
+        shot["render"] = {{"overscan_percent", bad}};
+        EXPECT_EQ(load_error("overscan", shot, "/render/overscan_percent"),
+                  "expected a percentage from 0 to 50 (per side), got " + bad.dump());
+    }
 }
 
 TEST(ShotFileErrors, SamplesOutOfRange) {
