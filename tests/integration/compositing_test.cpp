@@ -1,6 +1,6 @@
 // Compositing over a live plate: a kao frame laid over a plate with OpenImageIO's `over` (what
 // `oiiotool fg.exr plate.exr --over` does) shows no dark or light fringe at the silhouette. The
-// square is lit head-on by a distant light and a sky nothing occludes, so its colour O is the
+// square is lit head-on by a distant light alone (a delta light: no noise), so its colour O is the
 // same everywhere; with correct premultiplication every composite pixel is A O + (1 - A) P, on
 // the line between object and plate, whatever its coverage A.
 #include <OpenImageIO/imagebuf.h>
@@ -22,7 +22,7 @@ std::string slanted_square_shot(const std::string& output) {
     std::ostringstream s;
     s << R"({"kao_shot": 1, "format": {"width": 96, "height": 64}, "fps": 24, "frames": [1, 1],)"
       << R"("output": ")" << output << R"(", "render": {"samples": 16},)"
-      << R"("light": {"direction": [0, 0, 1], "intensity": 2.0}, "sky": {"intensity": 0.25},)"
+      << R"("light": {"direction": [0, 0, 1], "intensity": 2.0}, "sky": {"intensity": 0.0},)"
       << R"("surfaces": [{"degree": 3, "albedo": [0.8, 0.6, 0.4], "transform": {"rotate_deg": [0, 0, 27]}, "patches": [[)";
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i)
