@@ -77,6 +77,9 @@ target_link_libraries(kao_bench PRIVATE kao_batch)
 add_executable(kao_photograph tools/photograph.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_photograph PRIVATE kao_io)
+add_executable(kao_make_environment tools/make_environment.cpp)
+target_compile_options(kao_make_environment PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao_make_environment PRIVATE kao_render OpenEXR::OpenEXR)
 
 # --- Tests: tests/ mirrors src/ -----------------------------------------------------------------
 if(KAO_BUILD_TESTS)

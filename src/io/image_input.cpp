@@ -31,4 +31,11 @@ Image load_image(const std::string& path, const std::string& color_space, const 
     return img;
 }
 
+std::string image_open_error(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (in) return "";
+    const std::string why = OIIO::geterror();
+    return why.empty() ? "not an image OpenImageIO reads" : why;
+}
+
 }  // namespace kao

@@ -12,4 +12,8 @@ namespace kao {
 Image load_image(const std::string& path, const std::string& color_space,
                  const ColorConfig& color = ColorConfig::default_config());
 
+// Why the image at `path` cannot be opened (its header read), or "" when it can: for checking a
+// file named in a shot before anything renders.
+std::string image_open_error(const std::string& path);
+
 }  // namespace kao

@@ -1,5 +1,5 @@
 // Shot file reading: the shot format's sections (format, fps, frames, output, render, surfaces,
-// camera, lights), read from a validated JSON document (io/json_document.h).
+// camera, lights: io/light_file), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
 #include "io/color_config.h"
 #include "io/face_animation_file.h"
@@ -10,6 +10,7 @@
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
 #include "io/json_document.h"
+#include "io/light_file.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -317,39 +318,7 @@ CameraPath read_camera(const JsonField& f) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Lights
-
-int read_light_samples(const JsonField& f) {
-    return int(f.integer_in(1, 1024, "a shadow-ray count from 1 to 1024"));
-}
-
-DistantLight read_light(const JsonField& f) {
-    f.expect_object({"direction", "color", "intensity", "angle_deg", "samples"},
-                    "a light object {direction, color, intensity, angle_deg, samples}");
-    DistantLight light;
-    if (f.has("direction")) {
-        const JsonField d = f.at("direction");
-        const std::string expectation = "a non-zero direction [x, y, z] toward the light";
-        const Vec3d direction = d.vec3(expectation);
-        if (direction.length() == 0) d.expected(expectation);
-        light.direction = direction.normalized();
-    }
-    if (f.has("color")) light.color = f.at("color").color();
-    if (f.has("intensity")) light.intensity = f.at("intensity").non_negative_number();
-    if (f.has("angle_deg")) light.angle_deg = f.at("angle_deg").number_in(0.0, 90.0, "an angular diameter from 0 to 90 degrees");
-    if (f.has("samples")) light.samples = read_light_samples(f.at("samples"));
-    return light;
-}
-
-Sky read_sky(const JsonField& f) {
-    f.expect_object({"color", "intensity", "visible", "samples"}, "a sky object {color, intensity, visible, samples}");
-    Sky sky;
-    if (f.has("color")) sky.color = f.at("color").color();
-    if (f.has("intensity")) sky.intensity = f.at("intensity").non_negative_number();
-    if (f.has("visible")) sky.visible = f.at("visible").boolean("true or false");
-    if (f.has("samples")) sky.samples = read_light_samples(f.at("samples"));
-    return sky;
-}
+// Colour and faces
 
 // The shot's colour config and working space, checked now: the config must load and have the
 // working space.
@@ -415,7 +384,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
-        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "sky", "color", "timecode"},
+        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "lights", "sky", "color", "timecode"},
         top_level);
     Shot shot;
     shot.path = path;
@@ -429,10 +398,8 @@ Shot read_shot(const JsonField& root, const std::string& path) {
         root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces)");
     if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
     shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
-    // One key light unless the shot says otherwise.
-    shot.lights.distant = {root.has("light") ? read_light(root.at("light")) : DistantLight{}};
-    if (root.has("sky")) shot.lights.sky = read_sky(root.at("sky"));
     if (root.has("color")) shot.color = read_color(root.at("color"), path);
+    shot.lights = read_shot_lights(root, shot);  // after the colour settings: it checks colour spaces
     if (root.has("timecode")) {
         const JsonField t = root.at("timecode");
         Timecode tc;

@@ -18,7 +18,7 @@ struct DistantLight {
     int samples = 1;
 };
 
-// A spherical area light: uniform radiance over its surface.
+// A spherical area light: uniform radiance over its surface, emitted outward.
 struct SphereLight {
     Vec3d position{0, 0, 0};
     double radius = 0.1;
@@ -36,13 +36,16 @@ struct RectLight {
     int samples = 1;
 };
 
-// An environment light: a lat-long (equirectangular) HDR/EXR image around the scene. Column 0 is
-// azimuth -180° (world -Z turned by `rotation_deg` about +Y), row 0 is straight up (+Y).
+// An environment light: a lat-long (equirectangular) HDR/EXR image around the scene, mapped as
+// Blender maps an Environment Texture (with Blender's Z up as kao's +Y, its -Y front as kao's +Z;
+// render/latlong.h): row 0 is straight up (+Y); left to right the columns wrap -X, -Z, +X (the
+// image centre), +Z, back to -X. `rotation_deg` turns it about +Y, counter-clockwise seen from
+// above: at 90 the image centre faces -Z.
 struct EnvironmentLight {
-    std::string image;                // path, resolved against the shot file
+    std::string image;                // path, resolved against the shot file's folder
     std::string color_space;          // its OCIO colour space (empty: the working space)
     double intensity = 1.0;           // multiplies the image's radiance
-    double rotation_deg = 0.0;        // about world +Y
+    double rotation_deg = 0.0;        // about world +Y, right-handed
     bool visible = false;             // the background shows it (else alpha 0 there)
     int samples = 1;
 };
@@ -59,7 +62,7 @@ struct ShotLights {
     std::vector<DistantLight> distant;
     std::vector<SphereLight> spheres;
     std::vector<RectLight> rects;
-    std::optional<EnvironmentLight> environment;  // replaces the sky when given
+    std::optional<EnvironmentLight> environment;  // replaces the uniform sky when given
     Sky sky;
 };
 

@@ -2,6 +2,7 @@
 // InputError naming the file, the exact JSON pointer and what was expected.
 #include "io/shot_file.h"
 #include "base/error.h"
+#include "support/shot_json.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <filesystem>
@@ -13,65 +14,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path test_folder() {
-    static const fs::path folder = [] {
-        const fs::path f = fs::path(::testing::TempDir()) / "kao_shot_file_test";
-        fs::remove_all(f);
-        fs::create_directories(f);
-        return f;
-    }();
-    return folder;
-}
-
-// A flat biquartic patch over [0,4] x [0,4] in z = 0: point (i, j) at (i, j, 0).
-json flat_patch(int degree) {
-    const int n = degree + 1;
-    json points = json::array();
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) points.push_back({i, j, 0});
-    return points;
-}
-
-json minimal_shot() {
-    return json{
-        {"kao_shot", 1},
-        {"format", {{"width", 320}, {"height", 180}}},
-        {"fps", 25},
-        {"frames", {1, 10}},
-        {"surfaces", {{{"degree", 4}, {"patches", {flat_patch(4)}}}}},
-        {"camera", {{"keys", {{{"frame", 1}, {"position", {0, 0, 5}}, {"look_at", {0, 0, 0}}}}}}},
-    };
-}
-
-std::string write_shot_text(const std::string& name, const std::string& text) {
-    const fs::path path = test_folder() / (name + ".json");
-    std::ofstream(path) << text;
-    return path.string();
-}
-
-std::string write_shot(const std::string& name, const json& shot) {
-    return write_shot_text(name, shot.dump(2));
-}
-
-// The error from loading `path`: checks it names the file and `pointer`, and returns the rest.
-std::string load_error(const std::string& path, const std::string& pointer) {
-    try {
-        load_shot(path);
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), path);
-        EXPECT_EQ(e.where(), pointer);
-        const std::string prefix = path + ": " + (pointer.empty() ? "" : pointer + ": ");
-        const std::string what = e.what();
-        EXPECT_EQ(what.substr(0, prefix.size()), prefix);
-        return what.substr(std::min(prefix.size(), what.size()));
-    }
-    ADD_FAILURE() << path << " loaded without an error";
-    return "";
-}
-
-std::string load_error(const std::string& name, const json& shot, const std::string& pointer) {
-    return load_error(write_shot(name, shot), pointer);
-}
+using test::flat_patch;
+using test::load_error;
+using test::minimal_shot;
+using test::write_shot;
+using test::write_shot_text;
+fs::path test_folder() { return test::shot_test_folder(); }
 
 // --- valid shots ----------------------------------------------------------------------------
 
