@@ -66,7 +66,10 @@ nlohmann::json lights_json(const ShotLights& l) {
     j["sky"] = {{"color", vec(l.sky.color)}, {"intensity", l.sky.intensity}};
     if (l.environment)
         j["environment"] = {{"image", std::filesystem::absolute(l.environment->image).string()},
-                            {"intensity", l.environment->intensity}, {"rotation_deg", l.environment->rotation_deg}};
+                            {"intensity", l.environment->intensity}, {"rotation_deg", l.environment->rotation_deg},
+                            // cycles_frame.py's Mapping node is of type Point: it turns the lookup,
+                            // so the image turns the other way (render/environment_emitter.h).
+                            {"blender_rotation_deg", -l.environment->rotation_deg}};
     return j;
 }
 

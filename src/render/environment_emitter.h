@@ -25,7 +25,7 @@ class EnvironmentEmitter : public Emitter {
 public:
     // `image`: scene-linear RGB in the working space; `rotation_rad` about +Y.
     EnvironmentEmitter(Image image, float intensity, float rotation_rad, bool visible, int samples);
-    LightSample sample(const Vec3f& p, const Vec3f& ng, const Vec2f& u) const override;
+    LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
     Vec3f escaped(const Vec3f& d) const override;
     bool visible_in_background() const override { return visible_; }
 

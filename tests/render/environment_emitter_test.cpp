@@ -98,17 +98,35 @@ TEST(EnvironmentEmitter, TwoValuedImageGivesItsAnalyticIrradiance) {
                                  false, 1);
     // Facing up: each row's ramp integrates to the box's value, so E = pi (A + B) / 2.
     EXPECT_TRUE(test::agrees(test::estimate_irradiance(env, Vec3f(0.0f), Vec3f(0, 1, 0), kSamples), kPi * (a + b) / 2,
-                             2e-3));
+                             6e-3));
     // Facing -Z: E = (pi/2) * integral of L(phi) max(0, -sin phi) dphi = pi A plus, at each of the
     // two seams, (pi/2)(B - A) * integral over [0, D/2] of (1/2 - x/D) sin x dx (D: a texel's
     // width in phi).
     const double d = 2 * kPi / w, half = d / 2;
     const double ramp = 0.5 * (1 - std::cos(half)) - (std::sin(half) - half * std::cos(half)) / d;
     const double expected = kPi * a + kPi * (b - a) * ramp;
-    EXPECT_TRUE(test::agrees(test::estimate_irradiance(env, Vec3f(0.0f), Vec3f(0, 0, -1), kSamples), expected, 2e-3));
-    // Facing +Z, the dark half.
+    EXPECT_TRUE(test::agrees(test::estimate_irradiance(env, Vec3f(0.0f), Vec3f(0, 0, -1), kSamples), expected, 4e-3));
+    // Facing +Z, the dark half (sampled less: noisier).
     EXPECT_TRUE(test::agrees(test::estimate_irradiance(env, Vec3f(0.0f), Vec3f(0, 0, 1), kSamples),
-                             kPi * b + kPi * (a - b) * ramp, 2e-3));
+                             kPi * b + kPi * (a - b) * ramp, 1.2e-2));
+}
+
+TEST(EnvironmentEmitter, LightBlendedIntoBlackTexelsIsSampledToo) {
+    // One bright texel on black: the bilinear lookup spreads it over its neighbours, which must
+    // have density too. Reference: a fine quadrature of the lookup over the hemisphere.
+    const EnvironmentEmitter env(make_image(16, 8, [](int x, int y) { return x == 5 && y == 2 ? 100.0f : 0.0f; }), 1,
+                                 0, false, 1);
+    const Vec3f n = env.direction(Vec2f(5.5f / 16, 2.5f / 8));
+    const int nt = 1024, np = 2048;
+    double expected = 0;
+    for (int i = 0; i < nt; ++i) {
+        const double theta = kPi * (i + 0.5) / nt;
+        for (int j = 0; j < np; ++j) {
+            const Vec3f d = spherical(theta, 2 * kPi * (j + 0.5) / np);
+            expected += env.escaped(d).x * std::max(0.0f, d.dot(n)) * std::sin(theta) * (kPi / nt) * (2 * kPi / np);
+        }
+    }
+    EXPECT_TRUE(test::agrees(test::estimate_irradiance(env, Vec3f(0.0f), n, kSamples), expected, 1e-2));
 }
 
 // A rotation of a whole number of texels (of the 64 x 32 studio image): the density is then

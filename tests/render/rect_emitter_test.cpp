@@ -32,16 +32,17 @@ Vec3f f(const Vec3d& v) { return to_float(v); }
 
 struct Case {
     Vec3d centre, eu, ev, p, n;
+    double relative;  // the tolerance: four standard errors of 2^19 samples, rounded up
 };
 
 TEST(RectEmitter, IrradianceMatchesAFineGridIntegral) {
     const Case cases[] = {
         // Straight below a 1 x 2 soft box facing down.
-        {{0, 2, 0}, {1, 0, 0}, {0, 0, 2}, {0, 0, 0}, {0, 1, 0}},
+        {{0, 2, 0}, {1, 0, 0}, {0, 0, 2}, {0, 0, 0}, {0, 1, 0}, 2e-3},
         // Off to the side, surface tilted toward it; a parallelogram.
-        {{1, 1.5, -0.5}, {0.8, 0, 0.3}, {0.2, 0, 1.2}, {-0.4, 0.2, 0.3}, Vec3d(0.4, 1, -0.2).normalized()},
+        {{1, 1.5, -0.5}, {0.8, 0, 0.3}, {0.2, 0, 1.2}, {-0.4, 0.2, 0.3}, Vec3d(0.4, 1, -0.2).normalized(), 3e-3},
         // Close and large: part of it below the surface's horizon.
-        {{0.3, 0.4, 0}, {2, 0, 0}, {0, 0, 2}, {0, 0, 0}, Vec3d(1, 0.3, 0).normalized()},
+        {{0.3, 0.4, 0}, {2, 0, 0}, {0, 0, 2}, {0, 0, 0}, Vec3d(1, 0.3, 0).normalized(), 1.2e-2},
     };
     for (const Case& c : cases) {
         // edge_u x edge_v must point toward p: flip ev where needed.
@@ -49,7 +50,7 @@ TEST(RectEmitter, IrradianceMatchesAFineGridIntegral) {
         const RectEmitter light(f(c.centre), f(c.eu), f(ev), Vec3f(1.5f), 1);
         const double expected = grid_irradiance(c.centre, c.eu, ev, 1.5, c.p, c.n);
         ASSERT_GT(expected, 0.05);
-        EXPECT_TRUE(test::agrees(test::estimate_irradiance(light, f(c.p), f(c.n), kSamples), expected, 1.5e-2))
+        EXPECT_TRUE(test::agrees(test::estimate_irradiance(light, f(c.p), f(c.n), kSamples), expected, c.relative))
             << "centre " << c.centre;
     }
 }
