@@ -88,7 +88,7 @@ LightSample EnvironmentEmitter::sample(const Vec3f&, const Vec3f&, const Vec2f& 
     return s;
 }
 
-float EnvironmentEmitter::pdf(const Vec3f& wi) const {
+float EnvironmentEmitter::pdf(const Vec3f&, const Vec3f&, const Vec3f& wi) const {
     const Vec2f st = coordinates(wi);
     const float sin_theta = std::sin(float(kPi) * st.y);
     if (!(sin_theta > 0.0f)) return 0.0f;

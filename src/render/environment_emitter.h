@@ -28,9 +28,10 @@ public:
     LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
     Vec3f escaped(const Vec3f& d) const override;
     bool visible_in_background() const override { return visible_; }
-
-    // The solid-angle density of sampling the unit direction `wi` (world space).
-    float pdf(const Vec3f& wi) const;
+    // Escaping rays see it: the integrator also samples shaders toward it (MIS), with this
+    // solid-angle density of `sample`'s directions (the same at every p and n).
+    bool seen_by_escaping_rays() const override { return true; }
+    float pdf(const Vec3f& p, const Vec3f& n, const Vec3f& wi) const override;
     // The image's (s, t) of a world direction, and the world direction at (s, t).
     Vec2f coordinates(const Vec3f& d) const;
     Vec3f direction(const Vec2f& st) const;

@@ -28,4 +28,17 @@ LightSample RectEmitter::sample(const Vec3f& p, const Vec3f&, const Vec2f& u) co
     return s;
 }
 
+float RectEmitter::pdf(const Vec3f& p, const Vec3f&, const Vec3f& wi) const {
+    const float cos_light = -wi.dot(normal_);
+    if (cos_light <= 0.0f || !(area_ > 0.0f)) return 0.0f;
+    const float t = (corner_ - p).dot(normal_) / wi.dot(normal_);  // along wi to the plane
+    if (!(t > 0.0f)) return 0.0f;
+    // The hit's (a, b) in corner + a edge_u + b edge_v, from the dual basis of the edges.
+    const Vec3f h = p + wi * t - corner_;
+    const Vec3f cross = edge_u_.cross(edge_v_);
+    const float a = edge_v_.cross(cross).dot(h) / cross.length2(), b = cross.cross(edge_u_).dot(h) / cross.length2();
+    if (a < 0.0f || a > 1.0f || b < 0.0f || b > 1.0f) return 0.0f;
+    return t * t / (cos_light * area_);
+}
+
 }  // namespace kao

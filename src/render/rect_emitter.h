@@ -13,6 +13,8 @@ public:
     // `edge_u`, `edge_v`: the full edge vectors through `center`.
     RectEmitter(const Vec3f& center, const Vec3f& edge_u, const Vec3f& edge_v, const Vec3f& radiance, int samples);
     LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
+    // The solid-angle density of `wi` from `p`: 0 unless the ray meets the rectangle's front.
+    float pdf(const Vec3f& p, const Vec3f& n, const Vec3f& wi) const override;
 
     const Vec3f& normal() const { return normal_; }
     float area() const { return area_; }

@@ -53,7 +53,7 @@ LightSample SphereEmitter::sample(const Vec3f& p, const Vec3f&, const Vec2f& u) 
     return s;
 }
 
-float SphereEmitter::pdf(const Vec3f& p, const Vec3f& wi) const {
+float SphereEmitter::pdf(const Vec3f& p, const Vec3f&, const Vec3f& wi) const {
     Cone c;
     if (!cone_toward(center_, radius_, p, c)) return 0.0f;
     if (1.0f - wi.dot(c.axis) > c.one_minus_cos) return 0.0f;

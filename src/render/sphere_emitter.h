@@ -15,7 +15,7 @@ public:
     SphereEmitter(const Vec3f& center, float radius, const Vec3f& radiance, int samples);
     LightSample sample(const Vec3f& p, const Vec3f& n, const Vec2f& u) const override;
     // The solid-angle density of `wi` from `p` (0 outside the cone or from inside the sphere).
-    float pdf(const Vec3f& p, const Vec3f& wi) const;
+    float pdf(const Vec3f& p, const Vec3f& n, const Vec3f& wi) const override;
 
 private:
     Vec3f center_;

@@ -40,6 +40,9 @@ Vec3f spherical(double theta, double phi) {  // theta from +Y, phi from +X towar
 
 constexpr int kSamples = 1 << 20;
 
+// The environment's density of a direction (the same from every point and normal).
+float density(const EnvironmentEmitter& env, const Vec3f& d) { return env.pdf(Vec3f(0.0f), Vec3f(0, 1, 0), d); }
+
 TEST(EnvironmentEmitter, MappingFollowsBlendersEnvironmentTexture) {
     const EnvironmentEmitter env(make_image(8, 4, [](int, int) { return 1.0f; }), 1, 0, false, 1);
     const auto st = [&](const Vec3f& d) { return env.coordinates(d); };
@@ -75,6 +78,14 @@ TEST(EnvironmentEmitter, RotationTurnsTheImageAboutY) {
         mean += turned.sample(Vec3f(0.0f), Vec3f(0, 1, 0), Vec2f(ux, uy)).wi / 1000.0f;
     }
     EXPECT_LT((mean.normalized() - Vec3f(0, 0, -1)).length(), 0.02f);
+}
+
+TEST(EnvironmentEmitter, EscapingRaysSeeItAndItsDensityIgnoresThePoint) {
+    const EnvironmentEmitter env(studio_image(), 1, 0.2f, false, 1);
+    EXPECT_TRUE(env.seen_by_escaping_rays());
+    const Vec3f d = Vec3f(-0.4f, 0.5f, 0.3f).normalized();
+    EXPECT_EQ(env.pdf(Vec3f(3, 1, 2), Vec3f(1, 0, 0), d), density(env, d));
+    EXPECT_GT(density(env, d), 0.0f);
 }
 
 TEST(EnvironmentEmitter, IntensityScalesTheImage) {
@@ -141,7 +152,7 @@ double box_probability(const EnvironmentEmitter& env, double t0, double t1, doub
         const double theta = t0 + (t1 - t0) * (i + 0.5) / n;
         for (int j = 0; j < n; ++j) {
             const double phi = p0 + (p1 - p0) * (j + 0.5) / n;
-            sum += env.pdf(spherical(theta, phi)) * std::sin(theta);
+            sum += density(env, spherical(theta, phi)) * std::sin(theta);
         }
     }
     return sum * (t1 - t0) * (p1 - p0) / (double(n) * n);
@@ -188,7 +199,7 @@ TEST(EnvironmentEmitter, SampleDensityIsTheDensityOfItsDirection) {
     for (int i = 0; i < n; ++i) {
         const float ux = test::uniform01(rng), uy = test::uniform01(rng);
         const LightSample s = env.sample(Vec3f(0.0f), Vec3f(0, 1, 0), Vec2f(ux, uy));
-        mismatches += std::abs(s.pdf - env.pdf(s.wi)) > 1e-3f * s.pdf;  // only on texel edges, by rounding
+        mismatches += std::abs(s.pdf - density(env, s.wi)) > 1e-3f * s.pdf;  // only on texel edges, by rounding
         EXPECT_NEAR(s.weight.x, env.escaped(s.wi).x / s.pdf, 2e-3f * s.weight.x + 1e-6f);
     }
     EXPECT_LT(mismatches, n / 1000);
@@ -206,7 +217,7 @@ TEST(EnvironmentEmitter, BrightTexelsAreSampledProportionallyMoreOften) {
         const int x = int(st.x * 64), y = int(st.y * 32);
         return x >= x0 && x < x0 + 4 && y >= 14 && y < 18;
     };
-    EXPECT_NEAR(env.pdf(env.direction(Vec2f(22.5f / w, 15.5f / h))) / env.pdf(env.direction(Vec2f(42.5f / w, 15.5f / h))),
+    EXPECT_NEAR(density(env, env.direction(Vec2f(22.5f / w, 15.5f / h))) / density(env, env.direction(Vec2f(42.5f / w, 15.5f / h))),
                 50.0f, 1e-3f);
     std::mt19937 rng(23);
     int bright = 0, dark = 0;

@@ -1,9 +1,10 @@
 // The integrator: a shadow catcher is invisible in RGB and its alpha and `shadow` matte are the
 // light it loses; light sampling and shader sampling together (MIS) estimate a uniform sky's
-// reflection without bias, for a diffuse and for a glossy shader; partId and the pixel-centre
+// reflection without bias, for a diffuse and for a glossy shader, and an environment image's; partId and the pixel-centre
 // data AOVs name what was hit.
 #include "render/integrator.h"
 #include "render/distant_emitter.h"
+#include "render/environment_emitter.h"
 #include "render/sky_emitter.h"
 #include "shaders/prop.h"
 #include "shaders/shadow_catcher.h"
@@ -146,6 +147,27 @@ TEST(Integrator, UniformSkyIsEstimatedWithoutBiasForDiffuseAndGlossyShaders) {
     const float expected = sky_reflection(glossy, wo);
     EXPECT_GT(expected, 0.3f * 0.9f);  // the lobe adds to what the base loses
     EXPECT_NEAR(mean_red(render(plane, {&glossy}, {&sky}, eye, 64)), expected, 0.01f * expected);
+}
+
+// An environment image through light and shader sampling (MIS with its texel density): a
+// constant one reflects as the uniform sky does; one bright on the left half (the z < 0
+// hemisphere) and dim on the right gives a diffuse plane facing up pi (A + B) / 2 of irradiance.
+TEST(Integrator, EnvironmentIsEstimatedWithoutBiasThroughMis) {
+    const std::vector<BiquarticPatch> plane = {flat_patch(Vec3d(-3, 0, -3), Vec3d(0, 0, 6), Vec3d(6, 0, 0))};
+    const Vec3d eye(0, 2.0, 2.0);
+    Image constant{16, 8, std::vector<float>(16 * 8 * 3, 1.0f)};
+    const EnvironmentEmitter uniform(constant, 1, 0.3f, false, 2);
+    const PropShader glossy(Vec3f(0.3f), SpecularLobe{0.04f, 0.25f});
+    const float expected = sky_reflection(glossy, to_float(eye.normalized()));
+    EXPECT_NEAR(mean_red(render(plane, {&glossy}, {&uniform}, eye, 64)), expected, 0.01f * expected);
+    Image halves{16, 8, std::vector<float>(16 * 8 * 3, 0.5f)};
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            for (int c = 0; c < 3; ++c) halves.rgb[size_t(3 * (16 * y + x) + c)] = 3.0f;
+    const EnvironmentEmitter two_valued(halves, 1, 0, false, 2);
+    const PropShader diffuse(Vec3f(0.5f), SpecularLobe{0.0f, 0.5f});
+    const float radiance = 0.5f / float(kPi) * float(kPi) * (3.0f + 0.5f) / 2;
+    EXPECT_NEAR(mean_red(render(plane, {&diffuse}, {&two_valued}, eye, 64)), radiance, 0.01f * radiance);
 }
 
 }  // namespace

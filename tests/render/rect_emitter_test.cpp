@@ -69,6 +69,18 @@ TEST(RectEmitter, SampleWeightAndDensityAreTheAreaChangeOfVariables) {
     EXPECT_NEAR(s.weight.x, cos_l * 2.0f / d2, 1e-4f * s.weight.x);
 }
 
+TEST(RectEmitter, DensityOfADirectionIsTheSamplesDensity) {
+    const RectEmitter light(Vec3f(0.2f, 2, 0), Vec3f(1, 0, 0.3f), Vec3f(0.2f, 0, 2), Vec3f(1.0f), 1);  // faces -Y
+    const Vec3f p(0.3f, 0.0f, 0.1f), n(0, 1, 0);
+    for (int i = 0; i < 64; ++i) {
+        const LightSample s = light.sample(p, n, Vec2f((i % 8 + 0.5f) / 8, (i / 8 + 0.5f) / 8));
+        EXPECT_NEAR(light.pdf(p, n, s.wi), s.pdf, 1e-4f * s.pdf);
+    }
+    EXPECT_EQ(light.pdf(p, n, Vec3f(0, -1, 0)), 0.0f);                // away from it
+    EXPECT_EQ(light.pdf(p, n, Vec3f(0.8f, 0.6f, 0.0f)), 0.0f);        // past its edge
+    EXPECT_EQ(light.pdf(Vec3f(0, 3, 0), n, Vec3f(0, -1, 0)), 0.0f);   // from behind
+}
+
 TEST(RectEmitter, DarkBehind) {
     const RectEmitter light(Vec3f(0, 2, 0), Vec3f(1, 0, 0), Vec3f(0, 0, 2), Vec3f(1.0f), 1);  // faces -Y
     for (int i = 0; i < 16; ++i) {

@@ -45,7 +45,7 @@ TEST(SphereEmitter, SampledDistanceReachesTheNearSide) {
         const Vec3f q = p + s.wi * s.distance;
         EXPECT_NEAR((q - centre).length(), 0.3f, 1e-4f);
         EXPECT_LE((q - p).dot(q - centre), 1e-5f) << "the far side faces away from p";
-        EXPECT_NEAR(s.pdf, light.pdf(p, s.wi), 1e-3f * s.pdf);
+        EXPECT_NEAR(s.pdf, light.pdf(p, Vec3f(0, 1, 0), s.wi), 1e-3f * s.pdf);
     }
 }
 
@@ -53,7 +53,7 @@ TEST(SphereEmitter, NoLightFromInside) {
     const SphereEmitter light(Vec3f(0.0f), 1.0f, Vec3f(1.0f), 1);
     const LightSample s = light.sample(Vec3f(0.2f, 0.1f, 0.0f), Vec3f(0, 1, 0), Vec2f(0.3f, 0.6f));
     EXPECT_EQ(s.weight, Vec3f(0.0f));
-    EXPECT_EQ(light.pdf(Vec3f(0.2f, 0.1f, 0.0f), Vec3f(0, 1, 0)), 0.0f);
+    EXPECT_EQ(light.pdf(Vec3f(0.2f, 0.1f, 0.0f), Vec3f(0, 1, 0), Vec3f(0, 1, 0)), 0.0f);
 }
 
 TEST(SphereEmitter, ADistantSmallSphereKeepsItsSolidAngle) {
