@@ -83,7 +83,9 @@ TEST(Integrator, ShadowCatcherGivesOnlyTheShadowItReceives) {
             if (std::isinf(f.film.depth[i])) continue;
             if (std::abs(p[1] - 0.5f) < 1e-3f) {  // the occluder: an ordinary lit surface
                 ++occluder;
-                if (std::abs(p[0]) < 0.25f && std::abs(p[2]) < 0.25f) EXPECT_FLOAT_EQ(c[3], 1.0f);
+                if (std::abs(p[0]) < 0.25f && std::abs(p[2]) < 0.25f) {
+                    EXPECT_FLOAT_EQ(c[3], 1.0f);
+                }
                 continue;
             }
             ASSERT_LT(std::abs(p[1]), 1e-3f);
