@@ -127,10 +127,28 @@ AovSelection read_aovs(const JsonField& f) {
     return selection;
 }
 
+// Motion blur: the shutter as a fraction of a frame (0.5 = 180 degrees), centred on the frame
+// or opening on it, and the time steps the scene is evaluated at over it.
+MotionBlur read_motion_blur(const JsonField& f) {
+    f.expect_object({"shutter", "position", "steps"}, "an object {shutter, position, steps}");
+    MotionBlur m;
+    if (f.has("shutter"))
+        m.shutter = f.at("shutter").number_in(0.0, 1.0, "a shutter from 0 (closed: no blur) to 1 frame (0.5 = 180 degrees)");
+    if (f.has("position")) {
+        const JsonField p = f.at("position");
+        const std::string expectation = "\"centered\" (on the frame) or \"open\" (opening on the frame)";
+        const std::string position = p.string(expectation);
+        if (position != "centered" && position != "open") p.expected(expectation);
+        m.centered = position == "centered";
+    }
+    if (f.has("steps")) m.steps = f.at("steps").integer_in(2, 16, "a number of time steps from 2 to 16");
+    return m;
+}
+
 RenderSettings read_render(const JsonField& f) {
     const std::string samples = "an integer from 1 to " + std::to_string(kMaxSamples);
     f.expect_object({"samples", "dicing_rate_px", "offscreen_dicing_scale", "compression", "filter_width_px", "aovs",
-                     "overscan_percent"},
+                     "overscan_percent", "motion_blur"},
                     "an object of render settings");
     RenderSettings s;
     if (f.has("samples")) s.samples = f.at("samples").integer_in(1, kMaxSamples, samples);
@@ -150,6 +168,7 @@ RenderSettings read_render(const JsonField& f) {
     if (f.has("aovs")) s.aovs = read_aovs(f.at("aovs"));
     if (f.has("overscan_percent"))
         s.overscan_percent = f.at("overscan_percent").number_in(0, 50, "a percentage from 0 to 50 (per side)");
+    if (f.has("motion_blur")) s.motion_blur = read_motion_blur(f.at("motion_blur"));
     return s;
 }
 

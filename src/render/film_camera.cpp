@@ -19,6 +19,14 @@ void FilmCamera::generate_ray(double x, double y, Vec3f& origin, Vec3f& directio
                     .normalized();
 }
 
+bool FilmCamera::project(const Vec3d& world, Vec2d& raster) const {
+    const Vec3d c = transform_point(world_to_camera_, world);
+    if (-c.z <= 0) return false;
+    raster.x = 0.5 * format_.width + focal_px_ * c.x / -c.z;
+    raster.y = 0.5 * format_.height - focal_px_ * format_.pixel_aspect * c.y / -c.z;
+    return true;
+}
+
 // OpenEXR's worldToNDC: a world point times this matrix, divided by w, gives NDC x right and y
 // down, (0, 0) at the display window's upper left corner and (1, 1) at its lower right; z is
 // discarded (here it holds 1/depth). Row-vector convention, like worldToCamera.

@@ -13,6 +13,8 @@ public:
 
     // World-space ray through raster position (x right, y down, in pixels; pixel centres at +0.5).
     void generate_ray(double x, double y, Vec3f& origin, Vec3f& direction) const;
+    // Raster position (x right, y down, pixels) of a world point; false behind the camera.
+    bool project(const Vec3d& world, Vec2d& raster) const;
     // Distance along the view axis of a world point (the EXR Z channel's measure).
     double view_depth(const Vec3d& world) const { return -transform_point(world_to_camera_, world).z; }
 

@@ -2,6 +2,13 @@
 // the frame, the patch network diced for that frame's camera, the Embree scene built, the image
 // integrated. Each stage is timed for tools/bench. A plain function of its inputs: any frame can
 // be rendered alone and comes out the same.
+//
+// Motion blur (RenderSettings::motion_blur): the shot is also evaluated at the shutter's time
+// steps; the mesh diced at the frame's own time is re-evaluated on each step's patch network
+// (the same patches and (u, w), so the same triangles) and the cameras of the steps make the
+// rays. The motion AOV measures the same motion (MotionSpan); without blur, from the frame to
+// the next. Whatever does not move (a shot without animated faces; a still camera) gets no time
+// steps, so a still shot renders exactly as without blur.
 #pragma once
 #include "render/film.h"
 #include "render/emitter.h"
@@ -21,6 +28,8 @@ struct FrameResult {
     Mat4d world_to_camera, world_to_ndc;  // as OpenEXR's header attributes define them
     FrameTimings seconds;
     size_t triangles = 0;
+    size_t time_steps = 1;  // of the traced mesh (1: no deformation blur)
+    size_t camera_steps = 1;  // of the rays' camera (1: no camera blur)
     RenderStats stats;
 };
 
@@ -32,6 +41,9 @@ public:
     const Shot& shot() const { return shot_; }
 
 private:
+    // The shot at a (fractional) frame time.
+    FrameState state_at(double frame) const;
+
     const Shot& shot_;
     std::vector<const SurfaceShader*> shaders_;
     std::vector<const Emitter*> emitters_;

@@ -1,5 +1,5 @@
-// Integrator: emission + direct light from every emitter, per pixel, per sample; shadow catchers;
-// the pixel-centre data AOVs.
+// Integrator: emission + direct light from every emitter, per pixel, per sample (each at its
+// shutter time); shadow catchers; the pixel-centre data AOVs.
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
@@ -21,21 +21,21 @@ float sample_tent(float u) {
     return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(2.0f - 2.0f * u);
 }
 
-RTCRayHit make_ray(const Vec3f& o, const Vec3f& d, float tnear, float tfar) {
+RTCRayHit make_ray(const Vec3f& o, const Vec3f& d, float tnear, float tfar, float time) {
     RTCRayHit rh;
     rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
     rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
     rh.ray.tnear = tnear; rh.ray.tfar = tfar;
-    rh.ray.mask = 0xffffffffu; rh.ray.flags = 0; rh.ray.time = 0;
+    rh.ray.mask = 0xffffffffu; rh.ray.flags = 0; rh.ray.time = time;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     return rh;
 }
 
-bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar) {
+bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar, float time) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRay r = make_ray(o, d, 0.0f, tfar).ray;
+    RTCRay r = make_ray(o, d, 0.0f, tfar, time).ray;
     rtcOccluded1(scene, &ctx, &r);
     return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
@@ -44,7 +44,7 @@ bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar) {
 // A sphere hit: its normal, and in uw its own coordinates: the angle from its gaze axis (radians)
 // and the azimuth around it.
 ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
-    const RaySphere& s = scene.spheres()[rh.hit.primID];
+    const RaySphere s = scene.sphere_at(rh.hit.primID, rh.ray.time);
     ShadingPoint sp;
     const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
     sp.p = o + d * rh.ray.tfar;
@@ -54,6 +54,7 @@ ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
     sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
     sp.patch = UINT32_MAX;
     sp.surface = s.slot;
+    sp.time = rh.ray.time;
     sp.pref = sp.shadow_origin = sp.p;
     sp.nref = sp.n;
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
@@ -71,17 +72,24 @@ ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
     sp.p = o + d * rh.ray.tfar;
     sp.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-    sp.n = (m.normals[idx[0]] * b0 + m.normals[idx[1]] * b1 + m.normals[idx[2]] * b2).normalized();
+    // The vertices and their normals at the ray's time (the mesh's own when it stands still).
+    const float time = rh.ray.time;
+    const Vec3f corner_p[3] = {scene.vertex_position(idx[0], time), scene.vertex_position(idx[1], time),
+                               scene.vertex_position(idx[2], time)};
+    const Vec3f corner_n[3] = {scene.vertex_normal(idx[0], time), scene.vertex_normal(idx[1], time),
+                               scene.vertex_normal(idx[2], time)};
+    sp.n = (corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2).normalized();
     const Vec2f* uw = &m.corner_uw[3 * size_t(t)];
     sp.uw = uw[0] * b0 + uw[1] * b1 + uw[2] * b2;
     sp.patch = m.triangle_patch[t];
     sp.surface = scene.surface_of_patch(sp.patch);
+    sp.time = time;
     if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
     const bool flipped = sp.n.dot(sp.ng) < 0;
     if (flipped) sp.n = -sp.n;
-    const Vec3f* corner[3] = {&m.positions[idx[0]], &m.positions[idx[1]], &m.positions[idx[2]]};
+    const Vec3f* corner[3] = {&corner_p[0], &corner_p[1], &corner_p[2]};
     const float sign = flipped ? -1.0f : 1.0f;
-    const Vec3f vn[3] = {m.normals[idx[0]] * sign, m.normals[idx[1]] * sign, m.normals[idx[2]] * sign};
+    const Vec3f vn[3] = {corner_n[0] * sign, corner_n[1] * sign, corner_n[2] * sign};
     const float bary[3] = {b0, b1, b2};
     sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
     sp.pref = sp.p;
@@ -134,7 +142,7 @@ void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const Shading
     c.all += v;
     ++rays;
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    if (!occluded(L.scene.get(), origin, ls.wi, tfar)) c.lit += v;
+    if (!occluded(L.scene.get(), origin, ls.wi, tfar, sp.time)) c.lit += v;
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
@@ -150,7 +158,7 @@ void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, 
     const Vec3f v = mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf);
     c.all += v;
     ++rays;
-    if (!occluded(L.scene.get(), origin, wi, INFINITY)) c.lit += v;
+    if (!occluded(L.scene.get(), origin, wi, INFINITY, sp.time)) c.lit += v;
 }
 
 // Direct light at a hit: each emitter's own number of samples, averaged; lights that escaping
@@ -175,11 +183,11 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
     return total;
 }
 
-SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, const PixelSampler& ps, uint32_t s,
-                         uint64_t& rays) {
+SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, float time, const PixelSampler& ps,
+                         uint32_t s, uint64_t& rays) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY);
+    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY, time);
     rtcIntersect1(L.scene.get(), &ctx, &rh);
     ++rays;
     SampleValue v;
@@ -211,14 +219,15 @@ SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, cons
     return v;
 }
 
-// The data AOVs of one pixel from the ray through its centre: Z, N, P and partId.
-void centre_aovs(const RayScene& scene, const FilmCamera& camera, const IntegratorSettings& settings, int x, int y,
-                 Film& film, uint64_t& rays) {
+// The data AOVs of one pixel from the ray through its centre, from the frame's own camera at the
+// frame's own time: Z, N, P, partId and motion.
+void centre_aovs(const RayScene& scene, const FilmCamera& camera, const IntegratorSettings& settings,
+                 const MotionSpan* motion, int x, int y, Film& film, uint64_t& rays) {
     Vec3f o, d;
     camera.generate_ray(x + film.x0 + 0.5, y + film.y0 + 0.5, o, d);
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY);
+    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY, settings.frame_time);
     rtcIntersect1(scene.get(), &ctx, &rh);
     ++rays;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
@@ -228,6 +237,11 @@ void centre_aovs(const RayScene& scene, const FilmCamera& camera, const Integrat
     if (!film.normal.empty()) std::copy(&sp.n.x, &sp.n.x + 3, &film.normal[3 * i]);
     if (!film.position.empty()) std::copy(&sp.p.x, &sp.p.x + 3, &film.position[3 * i]);
     if (!film.part.empty() && sp.surface < settings.slot_part.size()) film.part[i] = float(settings.slot_part[sp.surface]);
+    if (!film.motion.empty() && motion) {
+        const Vec2f m = motion_of_hit(*motion, scene, rh, sp.p);
+        film.motion[2 * i] = m.x;
+        film.motion[2 * i + 1] = m.y;
+    }
 }
 
 }  // namespace
@@ -246,15 +260,16 @@ Film make_film(const Format& format, double overscan_percent, const AovSelection
     return film;
 }
 
-void render_image(const RayScene& scene, const FilmCamera& camera, const std::vector<const SurfaceShader*>& shaders,
+void render_image(const RayScene& scene, const ShutterCamera& camera, const std::vector<const SurfaceShader*>& shaders,
                   const std::vector<const Emitter*>& emitters, const IntegratorSettings& settings, Film& film,
-                  RenderStats* stats) {
+                  RenderStats* stats, const MotionSpan* motion) {
     bool background = false;
     for (const Emitter* e : emitters) background = background || e->visible_in_background();
     const Lighting L{scene, shaders, emitters, background};
     std::atomic<uint64_t> total_rays{0};
     const float radius = float(0.5 * settings.filter_width_px);
     const int n = std::max(1, settings.samples);
+    const bool blur = camera.steps() > 1 || scene.mesh_steps() > 1 || scene.sphere_steps() > 1;
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
         [&](const tbb::blocked_range2d<int>& tile) {
@@ -268,9 +283,12 @@ void render_image(const RayScene& scene, const FilmCamera& camera, const std::ve
                     SampleValue sum;
                     for (int s = 0; s < n; ++s) {
                         const Vec2f u = ps.get_2d(uint32_t(s), PixelSampler::kPixelPair);
+                        // Stratified over the shutter: the time pair's first dimension.
+                        const float time = blur ? ps.get_2d(uint32_t(s), PixelSampler::kTimePair).x : 0.0f;
                         Vec3f o, d;
-                        camera.generate_ray(rx + 0.5 + radius * sample_tent(u.x), ry + 0.5 + radius * sample_tent(u.y), o, d);
-                        const SampleValue v = shade_sample(L, o, d, ps, uint32_t(s), rays);
+                        camera.generate_ray(rx + 0.5 + radius * sample_tent(u.x), ry + 0.5 + radius * sample_tent(u.y), time,
+                                            o, d);
+                        const SampleValue v = shade_sample(L, o, d, time, ps, uint32_t(s), rays);
                         sum.rgb += v.rgb;
                         sum.alpha += v.alpha;
                         sum.albedo += v.albedo;
@@ -286,7 +304,7 @@ void render_image(const RayScene& scene, const FilmCamera& camera, const std::ve
                     if (!film.albedo.empty())
                         for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
                     if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
-                    centre_aovs(scene, camera, settings, x, y, film, rays);
+                    centre_aovs(scene, camera.at_frame(), settings, motion, x, y, film, rays);
                 }
             }
             total_rays += rays;

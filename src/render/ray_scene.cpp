@@ -1,6 +1,8 @@
-// RayScene: Embree triangle geometry over the tessellation's shared vertex buffer.
+// RayScene: Embree quad geometry over the tessellation's shared vertex buffer (one per time step
+// when the scene moves), and the spheres.
 #include "render/ray_scene.h"
 #include "base/error.h"
+#include "render/shutter.h"
 #include <cstring>
 #include <string>
 
@@ -14,11 +16,43 @@ RayDevice::~RayDevice() { rtcReleaseDevice(device_); }
 
 namespace {
 constexpr uint32_t kPairBit = 0x80000000u;
+
+// A motion's time steps: none (still) or at least two, each with one entry per element.
+template <class Step, class Size>
+void check_steps(const std::vector<Step>& steps, size_t per_step, const char* what, Size size_of) {
+    if (steps.size() == 1) throw RenderError(std::string("RayScene: one time step of ") + what + " (give none, or 2 or more)");
+    for (const Step& s : steps)
+        if (size_of(s) != per_step) throw RenderError(std::string("RayScene: a time step of ") + what + " of another size");
+}
+
+void copy_sphere_buffer(RTCGeometry g, unsigned slot, const std::vector<RaySphere>& spheres) {
+    auto* sv = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, slot, RTC_FORMAT_FLOAT4,
+                                                           4 * sizeof(float), spheres.size()));
+    for (size_t k = 0; k < spheres.size(); ++k) {
+        sv[4 * k] = spheres[k].center.x;
+        sv[4 * k + 1] = spheres[k].center.y;
+        sv[4 * k + 2] = spheres[k].center.z;
+        sv[4 * k + 3] = spheres[k].radius;
+    }
+}
+
+void copy_vertex_buffer(RTCGeometry g, unsigned slot, const std::vector<Vec3f>& positions) {
+    // Embree reads vertices as 16-byte loads: its own buffers carry the padding it needs.
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, slot, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), positions.size()));
+    std::memcpy(v, positions.data(), positions.size() * sizeof(Vec3f));
+}
+
 }  // namespace
 
 RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface,
-                   std::vector<RaySphere> spheres)
-    : mesh_(std::move(mesh)), patch_surface_(std::move(patch_surface)), spheres_(std::move(spheres)) {
+                   std::vector<RaySphere> spheres, SceneMotion motion)
+    : mesh_(std::move(mesh)), patch_surface_(std::move(patch_surface)), spheres_(std::move(spheres)),
+      motion_(std::move(motion)) {
+    check_steps(motion_.vertices, mesh_.positions.size(), "mesh vertices", [](const MeshVertices& v) {
+        return v.positions.size() == v.normals.size() ? v.positions.size() : ~size_t(0);
+    });
+    check_steps(motion_.spheres, spheres_.size(), "spheres", [](const std::vector<RaySphere>& s) { return s.size(); });
     const size_t n_tri = mesh_.triangle_count();
     prim_triangle_.reserve(n_tri);
     for (size_t t = 0; t < n_tri; ++t) {
@@ -31,10 +65,12 @@ RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint3
     // Robust mode: shared edges watertight (near-exact vertex hits aside: tests/tessellate).
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_QUAD);
-    // Embree reads vertices as 16-byte loads: its own buffers carry the padding it needs.
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), mesh_.positions.size()));
-    std::memcpy(v, mesh_.positions.data(), mesh_.positions.size() * sizeof(Vec3f));
+    if (motion_.vertices.empty()) {
+        copy_vertex_buffer(g, 0, mesh_.positions);
+    } else {
+        rtcSetGeometryTimeStepCount(g, unsigned(motion_.vertices.size()));
+        for (size_t k = 0; k < motion_.vertices.size(); ++k) copy_vertex_buffer(g, unsigned(k), motion_.vertices[k].positions);
+    }
     auto* q = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
                                                              4 * sizeof(uint32_t), prim_triangle_.size()));
     const uint32_t* idx = mesh_.indices.data();
@@ -54,13 +90,11 @@ RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint3
     rtcReleaseGeometry(g);
     // The spheres always get their geometry (possibly empty) so the IDs stay fixed.
     RTCGeometry sg = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    auto* sv = static_cast<float*>(rtcSetNewGeometryBuffer(sg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                           4 * sizeof(float), spheres_.size()));
-    for (size_t k = 0; k < spheres_.size(); ++k) {
-        sv[4 * k] = spheres_[k].center.x;
-        sv[4 * k + 1] = spheres_[k].center.y;
-        sv[4 * k + 2] = spheres_[k].center.z;
-        sv[4 * k + 3] = spheres_[k].radius;
+    if (motion_.spheres.empty()) {
+        copy_sphere_buffer(sg, 0, spheres_);
+    } else {
+        rtcSetGeometryTimeStepCount(sg, unsigned(motion_.spheres.size()));
+        for (size_t k = 0; k < motion_.spheres.size(); ++k) copy_sphere_buffer(sg, unsigned(k), motion_.spheres[k]);
     }
     rtcCommitGeometry(sg);
     rtcAttachGeometryByID(scene_, sg, kSphereGeometry);
@@ -69,6 +103,30 @@ RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint3
     const RTCError err = rtcGetDeviceError(device.get());
     if (err != RTC_ERROR_NONE)
         throw RenderError("Embree could not build the scene (error " + std::to_string(int(err)) + ")");
+}
+
+Vec3f RayScene::vertex_position(uint32_t v, float time) const {
+    if (motion_.vertices.empty()) return mesh_.positions[v];
+    const TimeSegment s = time_segment(time, motion_.vertices.size());
+    return motion_.vertices[s.step].positions[v] * (1.0f - s.t) + motion_.vertices[s.step + 1].positions[v] * s.t;
+}
+
+Vec3f RayScene::vertex_normal(uint32_t v, float time) const {
+    if (motion_.vertices.empty()) return mesh_.normals[v];
+    const TimeSegment s = time_segment(time, motion_.vertices.size());
+    return motion_.vertices[s.step].normals[v] * (1.0f - s.t) + motion_.vertices[s.step + 1].normals[v] * s.t;
+}
+
+RaySphere RayScene::sphere_at(uint32_t k, float time) const {
+    if (motion_.spheres.empty()) return spheres_[k];
+    const TimeSegment s = time_segment(time, motion_.spheres.size());
+    const RaySphere &a = motion_.spheres[s.step][k], &b = motion_.spheres[s.step + 1][k];
+    RaySphere r = a;
+    r.center = a.center * (1.0f - s.t) + b.center * s.t;
+    r.radius = a.radius * (1.0f - s.t) + b.radius * s.t;
+    const Vec3f forward = a.forward * (1.0f - s.t) + b.forward * s.t;
+    if (forward.length() > 0) r.forward = forward.normalized();
+    return r;
 }
 
 uint32_t RayScene::triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const {

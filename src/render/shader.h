@@ -17,6 +17,7 @@ struct ShadingPoint {
     Vec3f shadow_origin;  // where shadow rays start: p lifted onto the smooth surface (shadow_terminator.h)
     uint32_t patch = 0;
     uint32_t surface = 0;
+    float time = 0;  // the ray's time over the shutter (0 open, 1 close): shadow rays trace at it
 };
 
 class SurfaceShader {

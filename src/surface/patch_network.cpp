@@ -128,4 +128,20 @@ void PatchNetwork::find_corners() {
     }
 }
 
+bool same_topology(const PatchNetwork& a, const PatchNetwork& b) {
+    // Border order and owner sides follow the geometry (find_borders sorts by position), so each
+    // of a's borders is looked up in b by its first side; equal counts then make it one to one.
+    if (a.size() != b.size() || a.borders().size() != b.borders().size()) return false;
+    const auto same_side = [](const EdgeRef& x, const EdgeRef& y) { return x.patch == y.patch && x.edge == y.edge; };
+    for (const Border& x : a.borders()) {
+        const Border& y = b.borders()[b.border_of(x.sides[0].patch, x.sides[0].edge)];
+        if (x.shared != y.shared || x.collapsed != y.collapsed) return false;
+        if (!x.shared) continue;
+        const bool same_order = same_side(x.sides[0], y.sides[0]) && same_side(x.sides[1], y.sides[1]);
+        const bool swapped = same_side(x.sides[0], y.sides[1]) && same_side(x.sides[1], y.sides[0]);
+        if ((!same_order && !swapped) || x.reversed != y.reversed) return false;
+    }
+    return true;
+}
+
 }  // namespace kao

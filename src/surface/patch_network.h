@@ -56,6 +56,11 @@ private:
     uint32_t corner_count_ = 0;
 };
 
+// Whether two networks have the same topology: as many patches, and the same patch edges joined
+// (shared, the same way round, or collapsed), whichever side owns each border. The same surface
+// at another time keeps it unless a moving part comes to touch another or leaves it.
+bool same_topology(const PatchNetwork& a, const PatchNetwork& b);
+
 // The corners (0..3, see PatchNetwork::corner_of) at the start and end of a patch edge.
 std::pair<int, int> edge_corners(PatchEdge e);
 // (u, w) on a patch of parameter t along one of its edges.

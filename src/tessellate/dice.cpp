@@ -208,6 +208,8 @@ TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan)
     m.corner_uw.resize(3 * size_t(l.triangle_count));
     m.triangle_patch.resize(l.triangle_count);
     m.quad_start.assign(l.triangle_count, 0);
+    m.inner_grids.resize(net.size());
+    for (uint32_t p = 0; p < net.size(); ++p) m.inner_grids[p] = {p, l.patch_start[p], plan[p].nu, plan[p].nw};
 
     for (uint32_t c = 0; c < net.corner_count(); ++c) {
         auto [p, k] = net.corner_owner(c);

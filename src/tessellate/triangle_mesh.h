@@ -22,6 +22,14 @@ struct TriangleMesh {
     // (a, b, c) and t + 1 is (a, c, d) over the cell a-b-c-d. The ray tracer stores such pairs as
     // one quad (half the primitives to build and traverse).
     std::vector<uint8_t> quad_start;      // 1 per triangle
+    // Each patch's inner grid: (nu - 1) x (nw - 1) vertices from first_vertex, u fastest, at
+    // (i / nu, j / nw) for i, j from 1, so another time's network can evaluate them a row at a
+    // time (vertices_on) as the dicing did.
+    struct InnerGrid {
+        uint32_t patch, first_vertex;
+        int nu, nw;
+    };
+    std::vector<InnerGrid> inner_grids;   // 1 per patch
 
     size_t triangle_count() const { return triangle_patch.size(); }
 };

@@ -474,5 +474,40 @@ TEST(ShotFileErrors, PointerEscapesSlashAndTilde) {
     EXPECT_EQ(load_error("escaped_key", shot, "/format/a~1b~0c").substr(0, 19), "unknown key \"a/b~c\"");
 }
 
+// --- motion blur ------------------------------------------------------------------------------
+
+TEST(ShotFile, MotionBlurIsReadWithItsDefaults) {
+    json shot = minimal_shot();
+    EXPECT_EQ(load_shot(write_shot("no_blur", shot)).settings.motion_blur.shutter, 0.0);
+    shot["render"] = {{"motion_blur", {{"shutter", 0.5}, {"position", "open"}, {"steps", 5}}}};
+    const MotionBlur m = load_shot(write_shot("blur", shot)).settings.motion_blur;
+    EXPECT_EQ(m.shutter, 0.5);
+    EXPECT_FALSE(m.centered);
+    EXPECT_EQ(m.steps, 5);
+    shot["render"] = {{"motion_blur", {{"shutter", 0.25}}}};
+    const MotionBlur d = load_shot(write_shot("blur_defaults", shot)).settings.motion_blur;
+    EXPECT_EQ(d.shutter, 0.25);
+    EXPECT_TRUE(d.centered);
+    EXPECT_EQ(d.steps, 2);
+}
+
+TEST(ShotFileErrors, BadMotionBlur) {
+    json shot = minimal_shot();
+    shot["render"] = {{"motion_blur", {{"shutter", 1.5}}}};
+    EXPECT_EQ(load_error("blur_shutter", shot, "/render/motion_blur/shutter"),
+              "expected a shutter from 0 (closed: no blur) to 1 frame (0.5 = 180 degrees), got 1.5");
+    shot["render"] = {{"motion_blur", {{"position", "middle"}}}};
+    EXPECT_EQ(load_error("blur_position", shot, "/render/motion_blur/position"),
+              "expected \"centered\" (on the frame) or \"open\" (opening on the frame), got \"middle\"");
+    shot["render"] = {{"motion_blur", {{"steps", 1}}}};
+    EXPECT_EQ(load_error("blur_steps", shot, "/render/motion_blur/steps"),
+              "expected a number of time steps from 2 to 16, got 1");
+    shot["render"] = {{"motion_blur", 0.5}};
+    EXPECT_EQ(load_error("blur_number", shot, "/render/motion_blur"),
+              "expected an object {shutter, position, steps}, got 0.5");
+    shot["render"] = {{"motion_blur", {{"angle", 180}}}};
+    EXPECT_EQ(load_error("blur_key", shot, "/render/motion_blur/angle").substr(0, 19), "unknown key \"angle\"");
+}
+
 }  // namespace
 }  // namespace kao

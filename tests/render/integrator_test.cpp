@@ -46,7 +46,7 @@ TestFrame render(const std::vector<BiquarticPatch>& patches, const std::vector<c
     settings.samples = samples;
     settings.slot_part = std::vector<FramePart>(patches.size(), FramePart::Prop);
     Film film = make_film(format, 0.0, aovs);
-    render_image(scene, camera, shaders, emitters, settings, film);
+    render_image(scene, ShutterCamera(camera), shaders, emitters, settings, film);
     return {camera, std::move(film)};
 }
 

@@ -5,15 +5,18 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <fstream>
+#include <unistd.h>
 
 namespace kao::test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// One folder per test process: CTest runs the cases in parallel processes, and a shared folder
+// removed by one process's first case lost another's files.
 fs::path shot_test_folder() {
     static const fs::path folder = [] {
-        const fs::path f = fs::path(::testing::TempDir()) / "kao_shot_file_test";
+        const fs::path f = fs::path(::testing::TempDir()) / ("kao_shot_file_test_" + std::to_string(::getpid()));
         fs::remove_all(f);
         fs::create_directories(f);
         return f;
