@@ -85,21 +85,13 @@ MotionGeometry geometry_at(const MotionStates& motion, const TriangleMesh& mesh)
 // What the motion AOV measures: the first and last of the motion's times, the geometry from
 // `ends` (the AOV's own, without blur) or else from the scene's steps (still: the scene's own).
 MotionSpan span_of(const MotionStates& motion, const RayScene& scene, const MotionGeometry& ends, double frames) {
-    MotionSpan span;
-    span.camera[0] = &motion.cameras.front();
-    span.camera[1] = &motion.cameras.back();
+    MotionSpan span = MotionSpan::over_steps(scene, motion.cameras.front(), motion.cameras.back(), frames);
     if (!ends.vertices.empty()) {
         span.vertices[0] = &ends.vertices.front().positions;
         span.vertices[1] = &ends.vertices.back().positions;
         span.spheres[0] = &ends.spheres.front();
         span.spheres[1] = &ends.spheres.back();
-    } else {
-        span.vertices[0] = &scene.positions_at_step(0);
-        span.vertices[1] = &scene.positions_at_step(scene.mesh_steps() - 1);
-        span.spheres[0] = &scene.spheres_at_step(0);
-        span.spheres[1] = &scene.spheres_at_step(scene.sphere_steps() - 1);
     }
-    span.frames = frames;
     return span;
 }
 

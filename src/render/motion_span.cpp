@@ -21,6 +21,19 @@ Vec3d point_at_end(const MotionSpan& span, const RayScene& scene, const RTCRayHi
 
 }  // namespace
 
+MotionSpan MotionSpan::over_steps(const RayScene& scene, const FilmCamera& open, const FilmCamera& close,
+                                  double frames) {
+    MotionSpan span;
+    span.camera[0] = &open;
+    span.camera[1] = &close;
+    span.vertices[0] = &scene.positions_at_step(0);
+    span.vertices[1] = &scene.positions_at_step(scene.mesh_steps() - 1);
+    span.spheres[0] = &scene.spheres_at_step(0);
+    span.spheres[1] = &scene.spheres_at_step(scene.sphere_steps() - 1);
+    span.frames = frames;
+    return span;
+}
+
 Vec2f motion_of_hit(const MotionSpan& span, const RayScene& scene, const RTCRayHit& rh, const Vec3f& p) {
     Vec2d raster[2];
     for (int e = 0; e < 2; ++e)

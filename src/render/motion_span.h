@@ -17,6 +17,10 @@ struct MotionSpan {
     const std::vector<Vec3f>* vertices[2] = {nullptr, nullptr};    // mesh vertex positions at each end
     const std::vector<RaySphere>* spheres[2] = {nullptr, nullptr};  // the spheres at each end
     double frames = 1;                                              // the span's length
+
+    // The span over `scene`'s own time steps, first to last, seen by the two cameras.
+    static MotionSpan over_steps(const RayScene& scene, const FilmCamera& open, const FilmCamera& close,
+                                 double frames);
 };
 
 // The motion of the hit `rh` (found at its ray's time, at world point `p`): pixels per frame;

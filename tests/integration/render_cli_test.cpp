@@ -4,6 +4,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
+#include "support/exr_windows.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -99,14 +100,7 @@ TEST(RenderCli, AovsAndOverscanFromTheShotReachTheExr) {
     auto in = OIIO::ImageInput::open(frame.string());
     ASSERT_TRUE(in) << OIIO::geterror();
     const OIIO::ImageSpec spec = in->spec();
-    EXPECT_EQ(spec.x, -6);
-    EXPECT_EQ(spec.y, -5);
-    EXPECT_EQ(spec.width, 76);
-    EXPECT_EQ(spec.height, 58);
-    EXPECT_EQ(spec.full_x, 0);
-    EXPECT_EQ(spec.full_y, 0);
-    EXPECT_EQ(spec.full_width, 64);
-    EXPECT_EQ(spec.full_height, 48);
+    kao::test::expect_windows(spec, {-6, -5, 76, 58}, {0, 0, 64, 48});
     std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"A", "B", "G", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "R", "albedo.B",

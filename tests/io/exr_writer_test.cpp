@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
+#include "support/exr_windows.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -204,14 +205,7 @@ TEST(ExrWriter, DataWindowHasTheOverscanAndDisplayWindowTheFormat) {
     auto in = open_exr(path);
     ASSERT_TRUE(in);
     const OIIO::ImageSpec& spec = in->spec();
-    EXPECT_EQ(spec.x, -6);
-    EXPECT_EQ(spec.y, -4);
-    EXPECT_EQ(spec.width, 76);
-    EXPECT_EQ(spec.height, 44);
-    EXPECT_EQ(spec.full_x, 0);
-    EXPECT_EQ(spec.full_y, 0);
-    EXPECT_EQ(spec.full_width, 64);
-    EXPECT_EQ(spec.full_height, 36);
+    kao::test::expect_windows(spec, {-6, -4, 76, 44}, {0, 0, 64, 36});
     // The file's pixels run over the data window; display pixel (dx, dy) is its pixel
     // (dx - spec.x, dy - spec.y), and must be the film's pixel (dx - x0, dy - y0).
     const std::vector<float> px = read_all(*in, 0);

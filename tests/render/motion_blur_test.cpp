@@ -122,13 +122,7 @@ Film render_moving(double px_per_frame, double shutter) {
     }
     RayDevice device;
     const RayScene scene(device, std::move(mesh), {0}, {sphere_at(0)}, std::move(motion));
-    MotionSpan span;
-    span.camera[0] = span.camera[1] = &camera;
-    span.vertices[0] = &scene.positions_at_step(0);
-    span.vertices[1] = &scene.positions_at_step(scene.mesh_steps() - 1);
-    span.spheres[0] = &scene.spheres_at_step(0);
-    span.spheres[1] = &scene.spheres_at_step(scene.sphere_steps() - 1);
-    span.frames = shutter;
+    const MotionSpan span = MotionSpan::over_steps(scene, camera, camera, shutter);
     IntegratorSettings settings;
     settings.samples = 32;
     settings.frame_time = 0.5f;
