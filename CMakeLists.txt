@@ -97,4 +97,9 @@ if(KAO_BUILD_TESTS)
     KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>")
   add_dependencies(kao_tests kao kao_photograph)
   gtest_discover_tests(kao_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Render farm: a one-node Slurm cluster started by the test renders demo frames as a job array
+  # (tools/farm slurm-submit); needs root or sudo, and installs slurm-wlm and munge when missing.
+  add_test(NAME Farm.SlurmJobArrayMatchesLocalRender
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:kao>)
+  set_tests_properties(Farm.SlurmJobArrayMatchesLocalRender PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
