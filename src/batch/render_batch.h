@@ -1,10 +1,14 @@
-// Render batch: renders a list of frames of a shot to an output pattern, one after another,
-// each written atomically, with one progress line per finished frame. A failed frame is
-// reported and the batch goes on; the summary says which failed.
+// Render batch: renders a list of frames of a loaded shot to an output pattern, one after another,
+// each written atomically (batch/atomic_output.h) and logged (batch/batch_log.h). With `resume`,
+// a frame whose file is already complete (io/exr_frame_check.h) is skipped and an incomplete one
+// rendered again. A failed frame is reported and the batch goes on; a stop request (SIGINT,
+// SIGTERM) abandons the frame in progress and ends the batch. Frames do not depend on each other
+// or on the batch they are in: a frame renders the same alone, in a range, on any thread count.
 #pragma once
+#include "base/stop_request.h"
+#include "batch/batch_log.h"
+#include "batch/loaded_shot.h"
 #include "io/preview_output.h"
-#include "scene/shot.h"
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -14,15 +18,11 @@ struct BatchOptions {
     std::vector<int> frames;
     std::string output_pattern;
     std::string compression = "zip";
-    PreviewSettings preview;  // dailies beside the EXRs (none by default)
+    PreviewSettings preview;            // dailies beside the EXRs (none by default)
+    bool resume = false;                // skip frames already complete at their final paths
+    const StopRequest* stop = nullptr;  // polled between frames and inside them
 };
 
-struct BatchSummary {
-    int done = 0;
-    std::vector<int> failed;
-    double wall_seconds = 0;
-};
-
-BatchSummary render_batch(const Shot& shot, const BatchOptions& options, std::ostream& log);
+BatchTotals render_batch(const LoadedShot& shot, const BatchOptions& options, BatchLog& log);
 
 }  // namespace kao

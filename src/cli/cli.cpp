@@ -4,16 +4,20 @@
 #include "cli/expression_command.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
+#include "batch/atomic_output.h"
 #include "batch/render_batch.h"
+#include "batch/stop_signals.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
 #include "io/frame_range.h"
 #include "io/shot_file.h"
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <chrono>
+#include <cstdlib>
 #include <iostream>
+#include <thread>
 #include <memory>
-#include <optional>
 #include <regex>
 
 namespace kao {
@@ -31,6 +35,8 @@ struct RenderRequest {
     double dicing_rate = 0;
     int threads = 0;
     PreviewSettings preview;
+    bool resume = false;
+    std::string log_json;
 };
 
 void add_request_options(CLI::App& cmd, RenderRequest& r) {
@@ -41,22 +47,25 @@ void add_request_options(CLI::App& cmd, RenderRequest& r) {
     cmd.add_option("--resolution", r.resolution, "Image size WxH, e.g. 1920x1080");
     cmd.add_option("--compression", r.compression, "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab");
     cmd.add_option("--dicing-rate", r.dicing_rate, "Tessellation edge length in pixels")->check(CLI::PositiveNumber);
-    cmd.add_option("--threads", r.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+    cmd.add_option("--threads", r.threads, "Worker threads (default: SLURM_CPUS_PER_TASK, else all cores)")
+        ->check(CLI::Range(1, 1024));
     cmd.add_option("--preview", r.preview.format, "Also write png or jpg previews beside the EXRs (dailies)");
     cmd.add_option("--display", r.preview.display, "The previews' OCIO display (default sRGB)");
     cmd.add_option("--view", r.preview.view, "The previews' OCIO view (default Standard)");
+    cmd.add_flag("--resume", r.resume, "Skip frames whose EXR is already complete; render missing or broken ones");
+    cmd.add_option("--log-json", r.log_json, "Also write the batch log as JSON lines to this file");
 }
 
 // Loads the shot and applies the command line; every problem is an InputError, found before
 // any frame renders.
 struct Prepared {
-    Shot shot;
+    std::unique_ptr<LoadedShot> loaded;
     BatchOptions batch;
 };
 
-Prepared prepare(const RenderRequest& r) {
-    Prepared p{load_shot(r.shot_path), {}};
-    Shot& shot = p.shot;
+// The shot with the command line's overrides applied.
+Shot overridden_shot(const RenderRequest& r) {
+    Shot shot = load_shot(r.shot_path);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
     if (!r.resolution.empty()) {
@@ -69,6 +78,12 @@ Prepared prepare(const RenderRequest& r) {
     }
     if (!r.compression.empty()) shot.settings.compression = r.compression;
     parse_exr_compression(shot.settings.compression, "--compression");
+    return shot;
+}
+
+Prepared prepare(const RenderRequest& r) {
+    Prepared p;
+    const Shot shot = overridden_shot(r);
     if (r.frames.empty()) {
         for (int f = shot.frame_start; f <= shot.frame_end; ++f) p.batch.frames.push_back(f);
     } else {
@@ -82,27 +97,51 @@ Prepared prepare(const RenderRequest& r) {
     p.batch.compression = shot.settings.compression;
     check_preview(r.preview, *color_config_of(shot), "--preview");
     p.batch.preview = r.preview;
+    p.batch.resume = r.resume;
+    check_output_folder(expand_frame_pattern(p.batch.output_pattern, p.batch.frames.front()));
+    p.loaded = std::make_unique<LoadedShot>(shot);
     return p;
 }
 
-int render_command(const RenderRequest& r) {
-    Prepared p = prepare(r);
-    std::optional<tbb::global_control> threads;
-    if (r.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
-    const BatchSummary s = render_batch(p.shot, p.batch, std::cout);
-    std::cout << "SUMMARY done " << s.done << " failed " << s.failed.size() << " wall " << s.wall_seconds << "s";
-    if (!s.failed.empty()) {
-        std::cout << " failed frames:";
-        for (int f : s.failed) std::cout << " " << f;
+// --threads, else the farm's SLURM_CPUS_PER_TASK, else every core.
+int thread_count(const RenderRequest& r) {
+    if (r.threads > 0) return r.threads;
+    if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+        char* end = nullptr;
+        const long n = std::strtol(slurm, &end, 10);
+        if (end != slurm && *end == '\0' && n >= 1 && n <= 1024) return int(n);
+        throw InputError("SLURM_CPUS_PER_TASK", "", "expected a whole number of threads, got \"" + std::string(slurm) + "\"");
     }
-    std::cout << std::endl;
-    return s.failed.empty() ? 0 : 1;
+    return int(std::thread::hardware_concurrency());
+}
+
+// Start-up is measured from the program's start (static initialisation, before main).
+const auto g_process_start = std::chrono::steady_clock::now();
+double seconds_since_start() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - g_process_start).count();
+}
+
+int render_command(const RenderRequest& r) {
+    StopRequest& stop = install_stop_signals();
+    const int threads = thread_count(r);
+    const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    Prepared p = prepare(r);
+    BatchLog log(std::cout, r.log_json);
+    p.batch.stop = &stop;
+    log.started(p.batch.frames.size(), threads, seconds_since_start(), p.loaded->shot().path);
+    const BatchTotals t = render_batch(*p.loaded, p.batch, log);
+    log.summary(t);
+    if (t.stopped_by) return 128 + t.stopped_by;
+    return t.failed.empty() ? 0 : 1;
 }
 
 int check_command(const RenderRequest& r) {
     const Prepared p = prepare(r);
-    std::cout << p.shot.path << ": ok (" << p.batch.frames.size() << " frames, " << p.shot.surfaces.size()
-              << " surfaces, " << p.shot.faces.size() << " faces, " << p.shot.format.width << "x" << p.shot.format.height << ")" << std::endl;
+    const Shot& shot = p.loaded->shot();
+    thread_count(r);
+    std::cout << shot.path << ": ok (" << p.batch.frames.size() << " frames, " << shot.surfaces.size() << " surfaces, "
+              << shot.faces.size() << " faces, " << shot.format.width << "x" << shot.format.height
+              << "; every file it names loaded, output folder writable)" << std::endl;
     return 0;
 }
 

@@ -7,7 +7,7 @@
 namespace kao {
 
 void write_json(const std::string& path, const nlohmann::json& j) {
-    make_parent_folder(path);
+    check_output_folder(path);
     write_atomically(path, [&](const std::string& temp) {
         std::ofstream out(temp);
         out << j.dump(1) << "\n";

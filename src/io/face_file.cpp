@@ -1,5 +1,6 @@
 // Face file reading and validation.
 #include "io/face_file.h"
+#include "io/image_input.h"
 #include "base/error.h"
 #include "face/landmarks.h"
 #include "io/json_document.h"
@@ -29,7 +30,7 @@ std::string photo_image(const JsonField& f, const std::string& face_path, FacePh
     const std::string rel = img.string("an image path");
     const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(face_path).parent_path() / rel;
     auto in = OIIO::ImageInput::open(path.string());
-    if (!in) img.fail("cannot read the photo \"" + path.string() + "\": " + OIIO::geterror());
+    if (!in) img.fail("cannot read the photo \"" + path.string() + "\": " + oiio_error_line(OIIO::geterror()));
     photo.width = in->spec().width;
     photo.height = in->spec().height;
     return path.string();

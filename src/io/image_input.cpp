@@ -3,9 +3,37 @@
 #include "base/error.h"
 #include "io/color_config.h"
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
 #include <algorithm>
 
 namespace kao {
+
+namespace {
+
+// libpng and OIIO's PNG reader print their own lines on stderr when a file is cut short, besides
+// the error OIIO returns; kao reports that error as its one message, so stderr is pointed at
+// /dev/null while the pixels are read (images are read at start-up, before any thread renders).
+class QuietStderr {
+public:
+    QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+        if (null >= 0) ::close(null);
+    }
+    ~QuietStderr() {
+        if (saved_ < 0) return;
+        ::dup2(saved_, STDERR_FILENO);
+        ::close(saved_);
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_;
+};
+
+}  // namespace
 
 Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
     if (!color.has_color_space(color_space)) {
@@ -13,11 +41,17 @@ Image load_image(const std::string& path, const std::string& color_space, const 
         color.to_working(none, color_space, path);  // throws, naming the spaces the config has
     }
     auto in = OIIO::ImageInput::open(path);
-    if (!in) throw InputError(path, "", "cannot read the image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
+    if (!in) throw InputError(path, "", "cannot read the image: " + oiio_error_line(OIIO::geterror()));
+    const OIIO::ImageSpec spec = in->spec();
     std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-        throw InputError(path, "", "cannot read the image's pixels: " + in->geterror());
+    std::string why;
+    {
+        const QuietStderr quiet;
+        if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) why = oiio_error_line(in->geterror());
+        in.reset();  // a reader closed with errors left prints them: inside the quiet scope
+        OIIO::geterror();
+    }
+    if (!why.empty()) throw InputError(path, "", "cannot read the image's pixels: " + why);
     Image img;
     img.width = spec.width;
     img.height = spec.height;
@@ -31,10 +65,21 @@ Image load_image(const std::string& path, const std::string& color_space, const 
     return img;
 }
 
+std::string oiio_error_line(const std::string& text) {
+    std::string line;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t end = std::min(text.find('\n', start), text.size());
+        if (end > start) line += (line.empty() ? "" : "; ") + text.substr(start, end - start);
+        start = end + 1;
+    }
+    return line;
+}
+
 std::string image_open_error(const std::string& path) {
     auto in = OIIO::ImageInput::open(path);
     if (in) return "";
-    const std::string why = OIIO::geterror();
+    const std::string why = oiio_error_line(OIIO::geterror());
     return why.empty() ? "not an image OpenImageIO reads" : why;
 }
 

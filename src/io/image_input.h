@@ -16,4 +16,8 @@ Image load_image(const std::string& path, const std::string& color_space,
 // file named in a shot before anything renders.
 std::string image_open_error(const std::string& path);
 
+// OpenImageIO's error text (its messages joined by newlines) as one line, for kao's one-line
+// messages.
+std::string oiio_error_line(const std::string& text);
+
 }  // namespace kao

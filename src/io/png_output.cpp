@@ -1,5 +1,6 @@
 // PNG output through OpenImageIO; a film shows its display window (the overscan cropped).
 #include "io/png_output.h"
+#include "io/image_input.h"
 #include "base/error.h"
 #include "render/film_crop.h"
 #include <OpenImageIO/imageio.h>

@@ -1,6 +1,7 @@
 // Previews: the display window (overscan cropped) as premultiplied RGB (the frame over black)
 // through OCIO, quantised, written by OIIO.
 #include "io/preview_output.h"
+#include "io/image_input.h"
 #include "base/error.h"
 #include "render/film_crop.h"
 #include <OpenImageIO/imageio.h>
@@ -36,7 +37,7 @@ void write_preview(const std::string& path, const Film& frame, const PreviewSett
     OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
     if (p.format == "jpg") spec.attribute("Compression", "jpeg:92");
     if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
-        throw RenderError("cannot write the preview " + path + ": " + (out ? out->geterror() : OIIO::geterror()));
+        throw RenderError("cannot write the preview " + path + ": " + oiio_error_line(out ? out->geterror() : OIIO::geterror()));
 }
 
 }  // namespace kao

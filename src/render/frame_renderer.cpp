@@ -107,7 +107,7 @@ FrameState FrameRenderer::state_at(double frame) const {
     return evaluate(shot_, animated_ ? build_world_surfaces(shot_, frame) : world_, frame);
 }
 
-FrameResult FrameRenderer::render(int frame) const {
+FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     FrameResult r;
     auto t0 = std::chrono::steady_clock::now();
     const FrameState state = state_at(frame);
@@ -120,6 +120,7 @@ FrameResult FrameRenderer::render(int frame) const {
                         [this](double t) { return state_at(t); });
     const bool blur = shutter.blurs() && motion.any();
     r.seconds.evaluate = since(t0);
+    throw_if_stopped(stop);
 
     t0 = std::chrono::steady_clock::now();
     DicingRate rate;
@@ -143,6 +144,7 @@ FrameResult FrameRenderer::render(int frame) const {
     scene.set_reference(state.reference);
     r.time_steps = scene.mesh_steps();
     r.seconds.bvh = since(t0);
+    throw_if_stopped(stop);
 
     t0 = std::chrono::steady_clock::now();
     const ShutterCamera cameras = blur && motion.camera_moves ? ShutterCamera(camera, motion.cameras) : ShutterCamera(camera);
@@ -153,6 +155,7 @@ FrameResult FrameRenderer::render(int frame) const {
     is.filter_width_px = shot_.settings.filter_width_px;
     is.frame_key = frame;
     is.frame_time = blur ? shutter.ray_time(frame) : 0.0f;
+    is.stop = stop;
     for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));
     r.film = make_film(shot_.format, shot_.settings.overscan_percent, shot_.settings.aovs);
     render_image(scene, cameras, shaders_, emitters_, is, r.film, &r.stats, motion.any() ? &span : nullptr);

@@ -37,7 +37,8 @@ class FrameRenderer {
 public:
     // `shaders`: one per shading slot; `emitters`: the shot's lights; both owned by the caller.
     FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders, std::vector<const Emitter*> emitters);
-    FrameResult render(int frame) const;
+    // `stop` (may be null): polled between stages and per tile; Stopped is thrown once it is set.
+    FrameResult render(int frame, const StopRequest* stop = nullptr) const;
     const Shot& shot() const { return shot_; }
 
 private:

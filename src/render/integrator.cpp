@@ -273,6 +273,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
         [&](const tbb::blocked_range2d<int>& tile) {
+            if (settings.stop && settings.stop->requested()) return;
             uint64_t rays = 0;
             for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
                 for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
@@ -309,6 +310,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
             }
             total_rays += rays;
         });
+    throw_if_stopped(settings.stop);
     if (stats) stats->rays = total_rays;
 }
 

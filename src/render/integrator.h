@@ -12,6 +12,7 @@
 #include "render/film_camera.h"
 #include "render/motion_span.h"
 #include "render/ray_scene.h"
+#include "base/stop_request.h"
 #include "render/shader.h"
 #include "render/shutter_camera.h"
 #include "scene/shot.h"
@@ -25,6 +26,7 @@ struct IntegratorSettings {
     int64_t frame_key = 0;                // the frame number: seeds the sampler
     std::vector<FramePart> slot_part;     // per shading slot, for the partId AOV
     float frame_time = 0;                 // the frame's own ray time in the shutter: the pixel-centre rays'
+    const StopRequest* stop = nullptr;    // polled per tile: render_image throws Stopped once it is set
 };
 
 struct RenderStats {
@@ -38,7 +40,8 @@ Film make_film(const Format& format, double overscan_percent, const AovSelection
 // Fills `film` (from make_film). Shaders: one per shading slot (index = slot); emitters: the
 // frame's lights, owned by the caller. Camera samples get shutter times (motion blur) when the
 // camera or the scene has more than one time step. `motion`: what the motion AOV measures
-// (null: nothing moves, the AOV stays zero).
+// (null: nothing moves, the AOV stays zero). Throws Stopped (the film half filled) when
+// settings.stop is requested.
 void render_image(const RayScene& scene, const ShutterCamera& camera, const std::vector<const SurfaceShader*>& shaders,
                   const std::vector<const Emitter*>& emitters, const IntegratorSettings& settings, Film& film,
                   RenderStats* stats = nullptr, const MotionSpan* motion = nullptr);

@@ -4,7 +4,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
-#include "support/exr_windows.h"
+#include "support/exr_expectations.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -139,13 +139,7 @@ TEST(RenderCli, DropFrameTimecodeTenMinutesOnInTheHeader) {
         run_kao("render " + (dir / "shot.json").string() + " --frames 17983 --resolution 16x12", dir);
     ASSERT_EQ(r.code, 0) << r.err << r.out;
     Imf::InputFile file((dir / "tc.17983.exr").string().c_str());
-    ASSERT_TRUE(Imf::hasTimeCode(file.header()));
-    const Imf::TimeCode tc = Imf::timeCode(file.header());
-    EXPECT_EQ(tc.hours(), 0);
-    EXPECT_EQ(tc.minutes(), 10);
-    EXPECT_EQ(tc.seconds(), 0);
-    EXPECT_EQ(tc.frame(), 0);
-    EXPECT_TRUE(tc.dropFrame());
+    kao::test::expect_timecode(file.header(), 0, 10, 0, 0, true);
 }
 
 TEST(RenderCli, BadShotIsExitTwoWithFileAndPointerAndNoOutput) {

@@ -11,7 +11,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
-#include "support/exr_windows.h"
+#include "support/exr_expectations.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -264,13 +264,7 @@ TEST(ExrWriter, TimeCodeWhenTheShotGivesOne) {
     meta.timecode = Timecode{0, 10, 0, 0, true};
     write_exr(path.string(), test_film(), meta, ExrCompression::Zip);
     Imf::InputFile file(path.string().c_str());
-    ASSERT_TRUE(Imf::hasTimeCode(file.header()));
-    const Imf::TimeCode tc = Imf::timeCode(file.header());
-    EXPECT_EQ(tc.hours(), 0);
-    EXPECT_EQ(tc.minutes(), 10);
-    EXPECT_EQ(tc.seconds(), 0);
-    EXPECT_EQ(tc.frame(), 0);
-    EXPECT_TRUE(tc.dropFrame());
+    kao::test::expect_timecode(file.header(), 0, 10, 0, 0, true);
     write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
     EXPECT_FALSE(Imf::hasTimeCode(Imf::InputFile(path.string().c_str()).header()));
 }

@@ -2,7 +2,10 @@
 #include "support/run_tool.h"
 #include <sys/wait.h>
 #include <unistd.h>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +36,45 @@ ToolRun run_tool(const std::string& binary, const std::string& args, const fs::p
     const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+BackgroundRun start_tool(const std::string& binary, const std::string& args, const fs::path& dir) {
+    BackgroundRun run{-1, dir / "bg_stdout.txt", dir / "bg_stderr.txt"};
+    const std::string cmd = "exec " + binary + " " + args + " >" + run.out.string() + " 2>" + run.err.string();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    run.pid = int(pid);
+    return run;
+}
+
+bool wait_for_output(const BackgroundRun& run, const std::string& text, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        if (slurp(run.out).find(text) != std::string::npos) return true;
+        siginfo_t info{};
+        if (::waitid(P_PID, id_t(run.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0)
+            return slurp(run.out).find(text) != std::string::npos;  // ended (left for wait_exit to reap)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+}
+
+int wait_exit(const BackgroundRun& run, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    int status = 0;
+    while (::waitpid(pid_t(run.pid), &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > end) {
+            ::kill(pid_t(run.pid), SIGKILL);
+            ::waitpid(pid_t(run.pid), &status, 0);
+            return -1;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
 }
 
 }  // namespace kao::test

@@ -26,4 +26,17 @@ ToolRun run_tool(const std::string& binary, const std::string& args, const std::
 
 std::string slurp(const std::filesystem::path& p);
 
+// A program started in the background (for signal tests): its pid is the program's own.
+struct BackgroundRun {
+    int pid = -1;
+    std::filesystem::path out, err;
+};
+BackgroundRun start_tool(const std::string& binary, const std::string& args, const std::filesystem::path& dir);
+// Waits until the run's stdout contains `text`, up to `seconds`; false if it did not (or the
+// program ended without it).
+bool wait_for_output(const BackgroundRun& run, const std::string& text, double seconds);
+// Waits for the run to end, up to `seconds`; its exit code (128 + signal when a signal ended it,
+// as a shell reports it), or -1 on time-out (the program is then killed).
+int wait_exit(const BackgroundRun& run, double seconds);
+
 }  // namespace kao::test
