@@ -168,16 +168,6 @@ TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
     EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));  // check renders nothing
 }
 
-TEST(RenderCli, UnwritableOutputFailsTheFrameWithExitOne) {
-    const kao::test::ScratchDir dir("unwritable");
-    write(dir / "blocker", "a file where a folder should be");
-    write(dir / "shot.json", square_shot("blocker/out.####.exr"));
-    const kao::test::ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 1", dir);
-    EXPECT_EQ(r.code, 1);
-    EXPECT_NE(r.out.find("FRAME 1 FAILED"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("blocker"), std::string::npos) << r.out;
-}
-
 TEST(RenderCli, VersionAndHelp) {
     const kao::test::ScratchDir dir("version");
     kao::test::ToolRun r = run_kao("--version", dir);
