@@ -59,12 +59,12 @@ void BatchLog::started(size_t frames, int threads, double startup_seconds, const
                         {"startup_seconds", rounded(startup_seconds, 4)}});
 }
 
-void BatchLog::frame_done(int frame, const std::string& path, const FrameSeconds& s, double peak_rss_mb) {
+void BatchLog::frame_done(int frame, const std::string& path, const FrameSeconds& s, double rss_mb, double peak_rss_mb) {
     text_ << "FRAME " << frame << " DONE " << seconds_text(s.total) << " " << path << std::endl;
     json(nlohmann::json{{"event", "frame"}, {"frame", frame}, {"status", "done"}, {"path", path},
                         {"seconds", rounded(s.total, 4)}, {"check_seconds", rounded(s.check, 5)},
                         {"render_seconds", rounded(s.render, 4)}, {"write_seconds", rounded(s.write, 5)},
-                        {"peak_rss_mb", rounded(peak_rss_mb, 2)}});
+                        {"rss_mb", rounded(rss_mb, 2)}, {"peak_rss_mb", rounded(peak_rss_mb, 2)}});
 }
 
 void BatchLog::frame_skipped(int frame, const std::string& path, double check_seconds) {

@@ -14,7 +14,7 @@ namespace kao {
 
 // A rendered frame's time, split so the batch machinery's share can be measured (tools/bench).
 struct FrameSeconds {
-    double total = 0;   // from the frame's start to its line
+    double total = 0;   // check + render + write: the frame's own work (its write overlaps the next render)
     double check = 0;   // --resume's check of an existing file
     double render = 0;  // FrameRenderer: evaluate, tessellate, BVH, trace
     double write = 0;   // EXR (and preview) to a temporary file, fsync, rename
@@ -34,7 +34,7 @@ public:
     BatchLog(std::ostream& text, const std::string& json_path);
 
     void started(size_t frames, int threads, double startup_seconds, const std::string& shot);
-    void frame_done(int frame, const std::string& path, const FrameSeconds& s, double peak_rss_mb);
+    void frame_done(int frame, const std::string& path, const FrameSeconds& s, double rss_mb, double peak_rss_mb);
     void frame_skipped(int frame, const std::string& path, double check_seconds);
     void frame_redone(int frame, const std::string& path, const std::string& problem);
     void frame_failed(int frame, const std::string& message);

@@ -2,12 +2,14 @@
 #include "batch/render_batch.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
-#include "batch/peak_memory.h"
+#include "batch/process_memory.h"
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
 #include "io/file_hash.h"
 #include "io/frame_pattern.h"
 #include <chrono>
+#include <future>
+#include <memory>
 
 namespace kao {
 
@@ -33,24 +35,32 @@ ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int fram
     return meta;
 }
 
-// Renders one frame and moves its files into place; the split of its time into `s`.
-void render_frame(const LoadedShot& loaded, const BatchOptions& options, ExrCompression compression,
-                  const std::string& shot_hash, int frame, const std::string& path, FrameSeconds& s) {
-    auto t = Clock::now();
-    FrameResult r = loaded.renderer().render(frame, options.stop);
-    // The integrator always traces the pixel-centre ray and fills depth; the shot decides
-    // whether Z is delivered.
-    if (!loaded.shot().settings.aovs.z) r.film.depth.clear();
-    s.render = since(t);
-    t = Clock::now();
-    const ExrMetadata meta = metadata_of(loaded, r, frame, shot_hash);
-    remove_stale_temp_files(path);
-    write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
-    if (!options.preview.format.empty())
-        write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
-            write_preview(temp, r.film, options.preview, loaded.color());
-        });
-    s.write = since(t);
+// A rendered frame on its way to disk: written on its own thread while the next frame renders
+// (the write is mostly waiting for fsync), so the batch's wall time is the renders' alone.
+struct FrameWrite {
+    int frame = 0;
+    std::string path;
+    FrameSeconds seconds;  // check and render filled before the write starts; write by the write
+    size_t position = 0;   // in the batch's frame list
+    std::future<void> done;
+};
+
+// Starts writing `r` (the EXR and any preview) to `path` through a temporary file.
+std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& options, ExrCompression compression,
+                              const std::string& shot_hash, int frame, const std::string& path, FrameResult r,
+                              double& write_seconds) {
+    return std::async(std::launch::async, [&loaded, &options, compression, &shot_hash, frame, path, &write_seconds,
+                                           r = std::move(r)] {
+        const auto t = Clock::now();
+        const ExrMetadata meta = metadata_of(loaded, r, frame, shot_hash);
+        remove_stale_temp_files(path);
+        write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
+        if (!options.preview.format.empty())
+            write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
+                write_preview(temp, r.film, options.preview, loaded.color());
+            });
+        write_seconds = since(t);
+    });
 }
 
 }  // namespace
@@ -61,23 +71,46 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
     const ExrCompression compression = parse_exr_compression(options.compression, "--compression");
     const ExpectedFrame expected = expected_frame(shot.format, shot.settings.aovs);
     const std::string shot_hash = file_hash(shot.path);
-    BatchTotals totals;
-    double rendering_seconds = 0;  // of the frames rendered (done or failed): the ETA's rate
-    int rendered = 0;
     const size_t total = options.frames.size();
+    BatchTotals totals;
+    double frame_seconds = 0;  // of the frames rendered (done or failed): the ETA's rate
+    int rendered = 0;
     const auto report_progress = [&](size_t finished) {
-        log.progress(finished, total, rendered ? rendering_seconds / rendered * double(total - finished) : 0.0);
+        log.progress(finished, total, rendered ? frame_seconds / rendered * double(total - finished) : 0.0);
+    };
+    const auto frame_ended = [&](size_t position, double seconds) {
+        frame_seconds += seconds;
+        ++rendered;
+        report_progress(position + 1);
+    };
+    // The frame being written, finished (its line logged) before the next one starts writing,
+    // before a skipped frame's line, and at the end, so the log stays in frame order.
+    std::unique_ptr<FrameWrite> writing;
+    const auto finish_write = [&] {
+        if (!writing) return;
+        try {
+            writing->done.get();
+            writing->seconds.total = writing->seconds.check + writing->seconds.render + writing->seconds.write;
+            ++totals.done;
+            log.frame_done(writing->frame, writing->path, writing->seconds, rss_mb(), peak_rss_mb());
+        } catch (const std::exception& e) {
+            totals.failed.push_back(writing->frame);
+            log.frame_failed(writing->frame, e.what());
+        }
+        frame_ended(writing->position, writing->seconds.check + writing->seconds.render + writing->seconds.write);
+        writing.reset();
     };
     for (size_t i = 0; i < total; ++i) {
         if (options.stop && options.stop->requested()) break;
         const int frame = options.frames[i];
-        const auto t0 = Clock::now();
         const std::string path = expand_frame_pattern(options.output_pattern, frame);
+        auto t = Clock::now();
         FrameSeconds s;
         if (options.resume) {
             const FrameCheck check = check_exr_frame(path, expected);
-            s.check = since(t0);
+            s.check = since(t);
             if (check.complete) {
+                finish_write();
                 ++totals.skipped;
                 log.frame_skipped(frame, path, s.check);
                 report_progress(i + 1);
@@ -85,21 +118,30 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
             }
             if (check.problem != "missing") log.frame_redone(frame, path, check.problem);
         }
+        t = Clock::now();
+        FrameResult r;
         try {
-            render_frame(loaded, options, compression, shot_hash, frame, path, s);
-            s.total = since(t0);
-            ++totals.done;
-            log.frame_done(frame, path, s, peak_rss_mb());
+            r = loaded.renderer().render(frame, options.stop);
         } catch (const Stopped&) {
             break;
         } catch (const std::exception& e) {
+            finish_write();
             totals.failed.push_back(frame);
             log.frame_failed(frame, e.what());
+            frame_ended(i, s.check + since(t));
+            continue;
         }
-        rendering_seconds += since(t0);
-        ++rendered;
-        report_progress(i + 1);
+        // The integrator always traces the pixel-centre ray and fills depth; the shot decides
+        // whether Z is delivered.
+        if (!shot.settings.aovs.z) r.film.depth.clear();
+        s.render = since(t);
+        finish_write();
+        writing = std::make_unique<FrameWrite>();
+        *writing = FrameWrite{frame, path, s, i, {}};
+        writing->done = start_write(loaded, options, compression, shot_hash, frame, path, std::move(r),
+                                    writing->seconds.write);
     }
+    finish_write();
     if (options.stop && options.stop->requested()) {
         totals.stopped_by = options.stop->signal();
         log.stopped(totals.stopped_by);

@@ -1,5 +1,6 @@
 // Render batch: renders a list of frames of a loaded shot to an output pattern, one after another,
-// each written atomically (batch/atomic_output.h) and logged (batch/batch_log.h). With `resume`,
+// each written atomically (batch/atomic_output.h) on a thread of its own while the next frame
+// renders, and logged (batch/batch_log.h) once it is in place. With `resume`,
 // a frame whose file is already complete (io/exr_frame_check.h) is skipped and an incomplete one
 // rendered again. A failed frame is reported and the batch goes on; a stop request (SIGINT,
 // SIGTERM) abandons the frame in progress and ends the batch. Frames do not depend on each other

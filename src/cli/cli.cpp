@@ -125,6 +125,7 @@ int render_command(const RenderRequest& r) {
     StopRequest& stop = install_stop_signals();
     const int threads = thread_count(r);
     const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    set_exr_threads(threads);
     Prepared p = prepare(r);
     BatchLog log(std::cout, r.log_json);
     p.batch.stop = &stop;

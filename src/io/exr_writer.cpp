@@ -33,6 +33,7 @@
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <Imath/half.h>
 #include <algorithm>
 #include <array>
@@ -248,5 +249,7 @@ void write_exr(const std::string& path, const Film& film, const ExrMetadata& met
         throw RenderError("cannot write EXR " + path + ": " + e.what());
     }
 }
+
+void set_exr_threads(int threads) { Imf::setGlobalThreadCount(std::max(0, threads)); }
 
 }  // namespace kao

@@ -62,4 +62,8 @@ bool exr_compression_is_dwa(ExrCompression c);
 // final paths through batch::write_atomically (temporary file, fsync, rename).
 void write_exr(const std::string& path, const Film& film, const ExrMetadata& meta, ExrCompression c);
 
+// How many threads OpenEXR compresses scanline blocks with (its process-wide pool; 0: none). The
+// render's threads are idle while a frame is written, so a batch gives it the same count.
+void set_exr_threads(int threads);
+
 }  // namespace kao

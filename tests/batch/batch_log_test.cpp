@@ -31,7 +31,7 @@ TEST(BatchLog, TextLinesAndJsonLinesSayTheSameEvents) {
         s.total = 4.3101;
         s.render = 4.2;
         s.write = 0.1;
-        log.frame_done(12, "out/f.0012.exr", s, 512.25);
+        log.frame_done(12, "out/f.0012.exr", s, 500.5, 512.25);
         log.frame_skipped(13, "out/f.0013.exr", 0.002);
         log.frame_failed(14, "out/f.0014.exr: File too large");
         log.progress(2, 3, 192.4);
@@ -64,6 +64,7 @@ TEST(BatchLog, TextLinesAndJsonLinesSayTheSameEvents) {
     EXPECT_DOUBLE_EQ(j[1]["seconds"].get<double>(), 4.3101);
     EXPECT_DOUBLE_EQ(j[1]["render_seconds"].get<double>(), 4.2);
     EXPECT_DOUBLE_EQ(j[1]["write_seconds"].get<double>(), 0.1);
+    EXPECT_DOUBLE_EQ(j[1]["rss_mb"].get<double>(), 500.5);
     EXPECT_DOUBLE_EQ(j[1]["peak_rss_mb"].get<double>(), 512.25);
     EXPECT_EQ(j[2]["status"], "skipped");
     EXPECT_EQ(j[3]["status"], "failed");
