@@ -3,6 +3,7 @@
 // folder that cannot be made or written is an InputError before anything renders.
 #include "batch/atomic_output.h"
 #include "base/error.h"
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,13 +15,6 @@ namespace kao {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path temp_folder(const std::string& name) {
-    const fs::path folder = fs::path(::testing::TempDir()) / ("kao_atomic_output_" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 std::string read(const fs::path& p) {
     std::ifstream f(p);
@@ -51,7 +45,7 @@ pid_t dead_pid() {
 }
 
 TEST(AtomicOutput, AFinishedWriteIsAtTheFinalPathAndNothingElseIs) {
-    const fs::path folder = temp_folder("ok");
+    const fs::path folder = kao::test::fresh_folder("atomic_output_ok");
     const std::string target = (folder / "f.exr").string();
     write_atomically(target, [](const std::string& temp) {
         EXPECT_NE(temp, "");
@@ -62,7 +56,7 @@ TEST(AtomicOutput, AFinishedWriteIsAtTheFinalPathAndNothingElseIs) {
 }
 
 TEST(AtomicOutput, AFailedWriteLeavesTheEarlierFrameAndNoTemporaryFile) {
-    const fs::path folder = temp_folder("fail");
+    const fs::path folder = kao::test::fresh_folder("atomic_output_fail");
     const std::string target = (folder / "f.exr").string();
     std::ofstream(target) << "earlier";
     EXPECT_THROW(write_atomically(target,
@@ -76,7 +70,7 @@ TEST(AtomicOutput, AFailedWriteLeavesTheEarlierFrameAndNoTemporaryFile) {
 }
 
 TEST(AtomicOutput, StaleTemporaryFilesOfDeadWritersGoLiveOnesStay) {
-    const fs::path folder = temp_folder("stale");
+    const fs::path folder = kao::test::fresh_folder("atomic_output_stale");
     const std::string target = (folder / "f.0007.exr").string();
     const fs::path dead = folder / (".f.0007.exr.tmp-" + host() + "-" + std::to_string(dead_pid()));
     const fs::path live = folder / (".f.0007.exr.tmp-" + host() + "-" + std::to_string(::getppid()));
@@ -91,7 +85,7 @@ TEST(AtomicOutput, StaleTemporaryFilesOfDeadWritersGoLiveOnesStay) {
 }
 
 TEST(AtomicOutput, AnOutputFolderThatCannotBeMadeIsAnInputErrorNamingIt) {
-    const fs::path folder = temp_folder("blocked");
+    const fs::path folder = kao::test::fresh_folder("atomic_output_blocked");
     std::ofstream(folder / "file") << "in the way";
     const std::string target = (folder / "file" / "frames" / "f.0001.exr").string();
     try {

@@ -1,9 +1,8 @@
 // Overnight batches through the kao binary [issue 6]: --resume after a kill -9 and after a
 // truncated frame, SIGTERM, bad output folders, a full disk, broken photos, threads from the
-// farm, and determinism (thread count, range or single frame).
+// farm (determinism: determinism_test.cpp).
 #include "io/exr_frame_check.h"
 #include "support/run_tool.h"
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -84,17 +83,6 @@ size_t temporary_files(const fs::path& folder) {
     size_t n = 0;
     for (const auto& e : fs::directory_iterator(folder)) n += e.path().filename().string().find(".tmp-") != std::string::npos;
     return n;
-}
-
-// Every channel of an EXR as floats.
-std::vector<float> pixels(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
-    EXPECT_TRUE(in) << path;
-    if (!in) return {};
-    const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
-    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
-    return px;
 }
 
 int count(const std::string& text, const std::string& what) {
@@ -228,22 +216,6 @@ TEST(BatchCli, ThreadsComeFromTheOptionElseSlurmElseTheMachine) {
     const ToolRun bad = kao::test::run_tool("SLURM_CPUS_PER_TASK=lots " + std::string(KAO_BINARY), render, dir);
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("SLURM_CPUS_PER_TASK"), std::string::npos) << bad.err;
-}
-
-// The animated demo face: a frame rendered inside a range on one thread and alone on two is the
-// same to the bit.
-TEST(BatchCli, AFrameIsBitIdenticalWhateverTheThreadsAndWhetherAloneOrInARange) {
-    const kao::test::ScratchDir dir("batch_determinism");
-    write(dir / "range.json", face_shot(dir / "range/f.####.exr"));
-    write(dir / "alone.json", face_shot(dir / "alone/f.####.exr"));
-    const std::string opts = " --samples 2 --resolution 128x72";
-    ASSERT_EQ(run_kao("render " + (dir / "range.json").string() + " --frames 12-14 --threads 1" + opts, dir).code, 0);
-    ASSERT_EQ(run_kao("render " + (dir / "alone.json").string() + " --frames 14 --threads 2" + opts, dir).code, 0);
-    const std::vector<float> a = pixels(frame_path(dir / "range", 14)), b = pixels(frame_path(dir / "alone", 14));
-    ASSERT_FALSE(a.empty());
-    ASSERT_EQ(a.size(), b.size());
-    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
-    EXPECT_NE(pixels(frame_path(dir / "range", 13)), a);  // the frames do differ: the test can see a change
 }
 
 }  // namespace

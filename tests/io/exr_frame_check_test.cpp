@@ -3,6 +3,7 @@
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
 #include "render/integrator.h"
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -11,13 +12,6 @@ namespace kao {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path temp_folder(const std::string& name) {
-    const fs::path folder = fs::path(::testing::TempDir()) / ("kao_exr_frame_check_" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 Format small_format() {
     Format f;
@@ -43,14 +37,14 @@ TEST(ExrFrameCheck, AWholeFrameIsCompleteWhateverItsCompressionOverscanOrParts) 
     AovSelection aovs;
     aovs.normal = true;
     for (ExrCompression c : {ExrCompression::Zip, ExrCompression::Piz, ExrCompression::Dwaa}) {
-        const std::string path = written_frame(temp_folder("whole"), aovs, c, 10);
+        const std::string path = written_frame(kao::test::fresh_folder("exr_frame_check_whole"), aovs, c, 10);
         const FrameCheck check = check_exr_frame(path, expected_frame(small_format(), aovs));
         EXPECT_TRUE(check.complete) << exr_compression_name(c) << ": " << check.problem;
     }
 }
 
 TEST(ExrFrameCheck, AMissingFrameIsNotComplete) {
-    const FrameCheck check = check_exr_frame((temp_folder("missing") / "none.exr").string(),
+    const FrameCheck check = check_exr_frame((kao::test::fresh_folder("exr_frame_check_missing") / "none.exr").string(),
                                              expected_frame(small_format(), AovSelection{}));
     EXPECT_FALSE(check.complete);
     EXPECT_EQ(check.problem, "missing");
@@ -59,7 +53,7 @@ TEST(ExrFrameCheck, AMissingFrameIsNotComplete) {
 // A writer killed at any byte leaves a frame the check refuses.
 TEST(ExrFrameCheck, AFrameCutAtAnyPointIsNotComplete) {
     const AovSelection aovs;
-    const fs::path folder = temp_folder("cut");
+    const fs::path folder = kao::test::fresh_folder("exr_frame_check_cut");
     const std::string path = written_frame(folder, aovs, ExrCompression::Zip);
     const uintmax_t size = fs::file_size(path);
     ASSERT_GT(size, 2000u);
@@ -76,7 +70,7 @@ TEST(ExrFrameCheck, AFrameCutAtAnyPointIsNotComplete) {
 TEST(ExrFrameCheck, AFrameOfAnotherSizeOrWithOtherChannelsIsNotComplete) {
     AovSelection with_normals;
     with_normals.normal = true;
-    const std::string path = written_frame(temp_folder("other"), AovSelection{}, ExrCompression::Zip);
+    const std::string path = written_frame(kao::test::fresh_folder("exr_frame_check_other"), AovSelection{}, ExrCompression::Zip);
     const FrameCheck channels = check_exr_frame(path, expected_frame(small_format(), with_normals));
     EXPECT_FALSE(channels.complete);
     EXPECT_NE(channels.problem.find("N.X"), std::string::npos) << channels.problem;
@@ -88,7 +82,7 @@ TEST(ExrFrameCheck, AFrameOfAnotherSizeOrWithOtherChannelsIsNotComplete) {
 }
 
 TEST(ExrFrameCheck, AFileThatIsNotAnExrIsNotComplete) {
-    const fs::path path = temp_folder("text") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_frame_check_text") / "f.exr";
     std::ofstream(path) << "not an image";
     EXPECT_FALSE(check_exr_frame(path.string(), expected_frame(small_format(), AovSelection{})).complete);
 }

@@ -12,6 +12,7 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenImageIO/imageio.h>
 #include "support/exr_expectations.h"
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -26,13 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-fs::path temp_folder(const std::string& name) {
-    const fs::path folder = fs::path(::testing::TempDir()) / ("kao_exr_writer_" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 // A 3x2 film; values are exact in half. Pixel (x, y): R = x, G = y, B = 0.25, A = 0.5 except the
 // last pixel, which is empty (A = 0, depth +inf).
@@ -147,7 +141,7 @@ void expect_matrix_attribute(const OIIO::ImageSpec& spec, const char* name, cons
 }
 
 TEST(ExrWriter, ChannelsAreHalfRgbaAndFloatZ) {
-    const fs::path path = temp_folder("channels") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_channels") / "f.exr";
     write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
     auto in = open_exr(path);
     ASSERT_TRUE(in);
@@ -166,7 +160,7 @@ TEST(ExrWriter, ChannelsAreHalfRgbaAndFloatZ) {
 
 // Every AOV with OpenEXR's layer.channel names: R, G, B, A half, every data channel FLOAT; one part.
 TEST(ExrWriter, EveryAovIsAFloatChannelNamedAsOpenExrLayers) {
-    const fs::path path = temp_folder("all_aovs") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_all_aovs") / "f.exr";
     write_exr(path.string(), filled_film(8, 6, 0, every_aov()), test_metadata(), ExrCompression::Zip);
     auto in = open_exr(path);
     ASSERT_TRUE(in);
@@ -186,7 +180,7 @@ TEST(ExrWriter, EveryAovIsAFloatChannelNamedAsOpenExrLayers) {
 TEST(ExrWriter, FilmWithoutDepthWritesRgbaOnly) {
     Film film = test_film();
     film.depth.clear();
-    const fs::path path = temp_folder("no_depth") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_no_depth") / "f.exr";
     write_exr(path.string(), film, test_metadata(), ExrCompression::Zip);
     auto in = open_exr(path);
     ASSERT_TRUE(in);
@@ -200,7 +194,7 @@ TEST(ExrWriter, DataWindowHasTheOverscanAndDisplayWindowTheFormat) {
     const Film film = filled_film(64, 36, 10, AovSelection{});
     ASSERT_EQ(film.x0, -6);
     ASSERT_EQ(film.y0, -4);
-    const fs::path path = temp_folder("overscan") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_overscan") / "f.exr";
     write_exr(path.string(), film, test_metadata(), ExrCompression::Zip);
     auto in = open_exr(path);
     ASSERT_TRUE(in);
@@ -218,7 +212,7 @@ TEST(ExrWriter, DataWindowHasTheOverscanAndDisplayWindowTheFormat) {
 }
 
 TEST(ExrWriter, PixelValuesRoundTripTopRowFirst) {
-    const fs::path path = temp_folder("pixels") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_pixels") / "f.exr";
     const Film film = test_film();
     write_exr(path.string(), film, test_metadata(), ExrCompression::Piz);
     auto in = open_exr(path);
@@ -236,7 +230,7 @@ TEST(ExrWriter, PixelValuesRoundTripTopRowFirst) {
 }
 
 TEST(ExrWriter, HeaderAttributes) {
-    const fs::path path = temp_folder("header") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_header") / "f.exr";
     write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
     auto in = open_exr(path);
     ASSERT_TRUE(in);
@@ -259,7 +253,7 @@ TEST(ExrWriter, HeaderAttributes) {
 
 // The SMPTE timeCode, drop-frame flag included, as OpenEXR reads it back.
 TEST(ExrWriter, TimeCodeWhenTheShotGivesOne) {
-    const fs::path path = temp_folder("timecode") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_timecode") / "f.exr";
     ExrMetadata meta = test_metadata();
     meta.timecode = Timecode{0, 10, 0, 0, true};
     write_exr(path.string(), test_film(), meta, ExrCompression::Zip);
@@ -272,7 +266,7 @@ TEST(ExrWriter, TimeCodeWhenTheShotGivesOne) {
 // What a compositor's tool sees of the header through OpenImageIO: timeCode, chromaticities and
 // kao's own attributes beside the ones HeaderAttributes checks.
 TEST(ExrWriter, HeaderAttributesThroughOpenImageIo) {
-    const fs::path path = temp_folder("header_oiio") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_header_oiio") / "f.exr";
     ExrMetadata meta = test_metadata();
     meta.timecode = Timecode{1, 2, 3, 4, false};
     meta.overscan_percent = 12.5;
@@ -313,7 +307,7 @@ TEST(ExrWriter, PartIdsAreNamedInTheHeader) {
     EXPECT_EQ(part_id_legend(), "0=none,1=skin,2=eye,3=teeth,4=cavity,5=prop");
     EXPECT_EQ(part_ids().at(size_t(FramePart::Cavity)).second, "cavity");
     EXPECT_EQ(part_ids().at(size_t(FramePart::Prop)).first, 5);
-    const fs::path folder = temp_folder("part_ids");
+    const fs::path folder = kao::test::fresh_folder("exr_writer_part_ids");
     AovSelection parts;
     parts.part = true;
     write_exr((folder / "ids.exr").string(), filled_film(4, 4, 0, parts), test_metadata(), ExrCompression::Zip);
@@ -332,7 +326,7 @@ TEST(ExrWriter, PartIdsAreNamedInTheHeader) {
 // value comes back bit for bit; the beauty part keeps DWA (lossy RGB, alpha exact).
 TEST(ExrWriter, DwaKeepsEveryAovExactInAZipPart) {
     const Film film = filled_film(48, 40, 10, every_aov());
-    const fs::path folder = temp_folder("dwa");
+    const fs::path folder = kao::test::fresh_folder("exr_writer_dwa");
     ExrMetadata meta = test_metadata();
     meta.overscan_percent = 10;
     for (const ExrCompression dwa : {ExrCompression::Dwaa, ExrCompression::Dwab}) {
@@ -396,7 +390,7 @@ TEST(ExrWriter, DwaKeepsEveryAovExactInAZipPart) {
 
 // OpenEXR's own reader: the chromaticities are Rec.709's with a D65 white.
 TEST(ExrWriter, ChromaticitiesAreRec709D65) {
-    const fs::path path = temp_folder("chroma") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_chroma") / "f.exr";
     write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
     Imf::InputFile file(path.string().c_str());
     ASSERT_TRUE(Imf::hasChromaticities(file.header()));
@@ -420,7 +414,7 @@ TEST(ExrWriter, ChromaticitiesAreRec709D65) {
 
 // OpenImageIO does not report the line order; OpenEXR's own reader does.
 TEST(ExrWriter, ScanlineFileWithIncreasingY) {
-    const fs::path path = temp_folder("line_order") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_line_order") / "f.exr";
     write_exr(path.string(), test_film(), test_metadata(), ExrCompression::Zip);
     Imf::InputFile file(path.string().c_str());
     EXPECT_EQ(file.header().lineOrder(), Imf::INCREASING_Y);
@@ -428,7 +422,7 @@ TEST(ExrWriter, ScanlineFileWithIncreasingY) {
 }
 
 TEST(ExrWriter, EveryCompressionIsRecordedAndKeepsInfiniteDepth) {
-    const fs::path folder = temp_folder("compressions");
+    const fs::path folder = kao::test::fresh_folder("exr_writer_compressions");
     for (const char* name : {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}) {
         const fs::path path = folder / (std::string(name) + ".exr");
         const Film film = test_film();
@@ -448,7 +442,7 @@ TEST(ExrWriter, EveryCompressionIsRecordedAndKeepsInfiniteDepth) {
 }
 
 TEST(ExrWriter, NoPartialFileIsLeftBehind) {
-    const fs::path folder = temp_folder("partial");
+    const fs::path folder = kao::test::fresh_folder("exr_writer_partial");
     write_exr((folder / "f.exr").string(), test_film(), test_metadata(), ExrCompression::Zip);
     write_exr((folder / "f.exr").string(), test_film(), test_metadata(), ExrCompression::Zip);  // replaces
     std::vector<std::string> files;
@@ -458,7 +452,7 @@ TEST(ExrWriter, NoPartialFileIsLeftBehind) {
 }
 
 TEST(ExrWriter, UnwritableFolderThrowsRenderErrorNamingThePath) {
-    const std::string path = (temp_folder("unwritable") / "no_such_folder" / "f.exr").string();
+    const std::string path = (kao::test::fresh_folder("exr_writer_unwritable") / "no_such_folder" / "f.exr").string();
     try {
         write_exr(path, test_film(), test_metadata(), ExrCompression::Zip);
         FAIL() << "no error";
@@ -470,7 +464,7 @@ TEST(ExrWriter, UnwritableFolderThrowsRenderErrorNamingThePath) {
 TEST(ExrWriter, FilmWithWrongBufferSizesThrowsRenderError) {
     Film film = test_film();
     film.depth.pop_back();
-    const fs::path path = temp_folder("bad_film") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_bad_film") / "f.exr";
     EXPECT_THROW(write_exr(path.string(), film, test_metadata(), ExrCompression::Zip), RenderError);
     EXPECT_FALSE(fs::exists(path));
 }
@@ -478,7 +472,7 @@ TEST(ExrWriter, FilmWithWrongBufferSizesThrowsRenderError) {
 TEST(ExrWriter, AovBufferOfTheWrongSizeThrowsRenderError) {
     Film film = test_film();
     film.normal.assign(film.pixels() * 2, 0.0f);  // N needs 3 per pixel
-    const fs::path path = temp_folder("bad_aov") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_bad_aov") / "f.exr";
     try {
         write_exr(path.string(), film, test_metadata(), ExrCompression::Zip);
         FAIL() << "no error";
@@ -491,7 +485,7 @@ TEST(ExrWriter, AovBufferOfTheWrongSizeThrowsRenderError) {
 TEST(ExrWriter, StringMetadataMayNotReplaceKaosAttributes) {
     ExrMetadata meta = test_metadata();
     meta.strings["framesPerSecond"] = "25";
-    const fs::path path = temp_folder("clash") / "f.exr";
+    const fs::path path = kao::test::fresh_folder("exr_writer_clash") / "f.exr";
     EXPECT_THROW(write_exr(path.string(), test_film(), meta, ExrCompression::Zip), RenderError);
 }
 

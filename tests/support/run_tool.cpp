@@ -24,6 +24,13 @@ ScratchDir::~ScratchDir() {
     fs::remove_all(path, ignored);
 }
 
+fs::path fresh_folder(const std::string& name) {
+    const fs::path folder = fs::temp_directory_path() / ("kao_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    return folder;
+}
+
 std::string slurp(const fs::path& p) {
     std::ifstream f(p);
     std::stringstream s;

@@ -16,6 +16,9 @@ struct ScratchDir {
     operator const std::filesystem::path&() const { return path; }
 };
 
+// An empty folder `name` under the test temp folder (emptied if it was there); left for the next run.
+std::filesystem::path fresh_folder(const std::string& name);
+
 struct ToolRun {
     int code;  // the exit code, -1 if the program did not exit normally
     std::string out, err;
