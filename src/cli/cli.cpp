@@ -2,6 +2,7 @@
 #include "cli/cli.h"
 #include "cli/build_command.h"
 #include "cli/expression_command.h"
+#include "cli/export_command.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "batch/atomic_output.h"
@@ -162,6 +163,8 @@ int run_cli(int argc, char** argv) {
     add_build_options(*build, build_req);
     ExpressionRequest expr_req;
     const ExpressionCommands expr = add_expression_commands(app, expr_req);
+    ExportRequest export_req;
+    CLI::App* exporter = add_export_command(app, export_req);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -174,6 +177,7 @@ int run_cli(int argc, char** argv) {
         if (build->parsed()) return build_command(build_req);
         if (expr.encode->parsed()) return expression_encode_command(expr_req);
         if (expr.apply->parsed()) return expression_apply_command(expr_req);
+        if (exporter->parsed()) return export_command(export_req);
         return 2;
     });
 }

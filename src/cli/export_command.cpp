@@ -1,0 +1,88 @@
+// kao export: the input read as a shot, or a face file placed in a one-face shot of its own.
+#include "cli/export_command.h"
+#include "base/error.h"
+#include "batch/atomic_output.h"
+#include "io/face_export.h"
+#include "io/frame_range.h"
+#include "io/shot_file.h"
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace kao {
+
+namespace fs = std::filesystem;
+
+CLI::App* add_export_command(CLI::App& app, ExportRequest& r) {
+    CLI::App* cmd = app.add_subcommand("export", "Export a shot's faces (or a face file) as glTF binary (.glb)");
+    cmd->add_option("input", r.input_path, "Shot file, or face file (kao_face)")->required();
+    cmd->add_option("-o,--out", r.output_path, "The .glb to write")->required();
+    cmd->add_option("--frames", r.frames, "Frames of the animation: 1-100 (default: the shot's)");
+    cmd->add_option("--dicing-rate", r.dicing_rate, "Triangle edge length in pixels of the shot's film (default 4)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--texture-size", r.texture_px, "The baked texture's width and height (default 2048)")
+        ->check(CLI::Range(64, 16384));
+    cmd->add_option("--expressions", r.expressions_dir,
+                    "With a face file: the expression library to export as morph targets");
+    return cmd;
+}
+
+namespace {
+
+bool is_face_file(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "", "cannot read the file");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    return j.is_object() && j.contains("kao_face");
+}
+
+// A face file seen from the front (the demo face's frontal camera) in a shot of its own, posed
+// by nothing, with the library's expressions as its morph targets; written beside the output
+// while it is read.
+Shot face_shot(const ExportRequest& r) {
+    nlohmann::json face{{"id", fs::path(r.input_path).parent_path().filename().string()},
+                        {"face", fs::absolute(r.input_path).string()}};
+    if (!r.expressions_dir.empty()) {
+        face["expressions"] = fs::absolute(r.expressions_dir).string();
+        face["keys"] = nlohmann::json::array({{{"frame", 1}, {"weights", nlohmann::json::object()}}});
+    }
+    const nlohmann::json shot{
+        {"kao_shot", 1},
+        {"format", {{"width", 1920}, {"height", 1080}}},
+        {"frames", {1, 1}},
+        {"output", "unused.####.exr"},
+        {"faces", nlohmann::json::array({face})},
+        {"camera", {{"keys", nlohmann::json::array({{{"frame", 1}, {"position", {0, 1.5, 18}}, {"look_at", {0, 0.4, 0}}, {"focal_mm", 45}}})}}},
+        {"lights", nlohmann::json::array({{{"type", "distant"}, {"direction", {0.45, 0.55, 1.0}}, {"intensity", 1.6}}})}};
+    const fs::path temp = fs::path(r.output_path).parent_path() / (".kao-export-shot-" + std::to_string(::getpid()) + ".json");
+    std::ofstream(temp) << shot.dump(1);
+    try {
+        Shot s = load_shot(temp.string());
+        fs::remove(temp);
+        return s;
+    } catch (...) {
+        fs::remove(temp);
+        throw;
+    }
+}
+
+}  // namespace
+
+int export_command(const ExportRequest& r) {
+    check_output_folder(r.output_path);
+    Shot shot = is_face_file(r.input_path) ? face_shot(r) : load_shot(r.input_path);
+    if (shot.faces.empty()) throw InputError(r.input_path, "/faces", "no face to export");
+    FaceExportOptions options;
+    if (!r.frames.empty()) options.frames = parse_frame_range(r.frames, "--frames");
+    options.dicing_rate_px = r.dicing_rate;
+    options.texture_px = r.texture_px;
+    FaceExportSummary s;
+    write_atomically(r.output_path, [&](const std::string& temp) { s = write_face_gltf(shot, options, temp); });
+    std::cout << r.output_path << ": " << s.triangles << " triangles, " << s.vertices << " vertices, "
+              << s.morph_targets << " morph targets, " << s.frames << " frames" << std::endl;
+    return 0;
+}
+
+}  // namespace kao
