@@ -1,5 +1,7 @@
 # tools/cycles_frame.py: renders the scene that kao_bench --export-cycles wrote (mesh.ply and
-# scene.json) with Blender's Cycles, for tools/bench --vs-cycles. Run as
+# scene.json) with Blender's Cycles, for tools/bench --vs-cycles. With a face.glb in DIR (kao
+# export, tools/bench --vs-cycles --gltf) the faces and eyes come from it instead, through
+# Blender's glTF importer (its camera and lights are dropped for scene.json's). Run as
 #   blender -b --factory-startup -P tools/cycles_frame.py -- DIR OUT.exr THREADS
 # Prints one JSON line: the seconds of bpy.ops.render.render (scene sync, BVH build and
 # sampling; Blender's start-up and the PLY import are not counted) and the mesh's size.
@@ -7,9 +9,13 @@
 # no adaptive sampling, no denoising, the same pixel filter width, CPU.
 import json
 import math
+import os
 import sys
 import time
 
+import numpy
+
+numpy.bool = bool  # Blender 3.4's glTF importer still uses the alias NumPy removed
 import bpy
 from mathutils import Matrix, Vector
 
@@ -20,11 +26,6 @@ scene_desc = json.load(open(folder + "/scene.json"))
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 
-# The face's tessellation, vertex colours as its albedo.
-bpy.ops.import_mesh.ply(filepath=folder + "/mesh.ply")
-face = bpy.context.selected_objects[0]
-for poly in face.data.polygons:
-    poly.use_smooth = True
 
 
 def material(name, color_node=None, rgb=(0.8, 0.8, 0.8), roughness=0.55, specular=0.35):
@@ -42,15 +43,30 @@ def material(name, color_node=None, rgb=(0.8, 0.8, 0.8), roughness=0.55, specula
     return m
 
 
-colors = face.data.vertex_colors
-face.data.materials.append(material("kao_albedo", colors[0].name if len(colors) else None))
-
-eye_material = material("eye", rgb=(0.75, 0.72, 0.7), roughness=0.12, specular=0.3)
-for e in scene_desc["eyes"]:
-    bpy.ops.mesh.primitive_uv_sphere_add(segments=64, ring_count=32, radius=e["radius"], location=e["center"])
-    eye = bpy.context.active_object
-    bpy.ops.object.shade_smooth()
-    eye.data.materials.append(eye_material)
+glb = folder + "/face.glb"
+if os.path.exists(glb):
+    # kao export's meshes (skin, cavity, teeth, eyes) with their baked textures and the frame's
+    # morph weights; its camera and lights are the same as scene.json's, which are used instead.
+    bpy.ops.import_scene.gltf(filepath=glb)
+    for ob in list(bpy.data.objects):
+        if ob.type in ("CAMERA", "LIGHT"):
+            bpy.data.objects.remove(ob)
+    meshes = [ob for ob in bpy.data.objects if ob.type == "MESH"]
+else:
+    # The face's tessellation, vertex colours as its albedo.
+    bpy.ops.import_mesh.ply(filepath=folder + "/mesh.ply")
+    face = bpy.context.selected_objects[0]
+    for poly in face.data.polygons:
+        poly.use_smooth = True
+    colors = face.data.vertex_colors
+    face.data.materials.append(material("kao_albedo", colors[0].name if len(colors) else None))
+    eye_material = material("eye", rgb=(0.75, 0.72, 0.7), roughness=0.12, specular=0.3)
+    for e in scene_desc["eyes"]:
+        bpy.ops.mesh.primitive_uv_sphere_add(segments=64, ring_count=32, radius=e["radius"], location=e["center"])
+        eye = bpy.context.active_object
+        bpy.ops.object.shade_smooth()
+        eye.data.materials.append(eye_material)
+    meshes = [face]
 
 # The camera: kao's horizontal-fit film camera.
 cam_data = bpy.data.cameras.new("kao_camera")
@@ -114,5 +130,7 @@ scene.render.filepath = out_path
 t0 = time.perf_counter()
 bpy.ops.render.render(write_still=True)
 seconds = time.perf_counter() - t0
-print("KAO_CYCLES " + json.dumps({"seconds": seconds, "triangles": len(face.data.polygons),
-                                  "vertices": len(face.data.vertices), "threads": threads}))
+print("KAO_CYCLES " + json.dumps({"seconds": seconds,
+                                  "triangles": sum(len(m.data.polygons) for m in meshes),
+                                  "vertices": sum(len(m.data.vertices) for m in meshes), "threads": threads,
+                                  "source": "glTF" if os.path.exists(glb) else "PLY"}))

@@ -3,6 +3,7 @@
 #include "cli/build_command.h"
 #include "cli/expression_command.h"
 #include "cli/export_command.h"
+#include "cli/resolution_option.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "batch/atomic_output.h"
@@ -19,7 +20,6 @@
 #include <iostream>
 #include <thread>
 #include <memory>
-#include <regex>
 
 namespace kao {
 
@@ -69,14 +69,7 @@ Shot overridden_shot(const RenderRequest& r) {
     Shot shot = load_shot(r.shot_path);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
-    if (!r.resolution.empty()) {
-        static const std::regex wxh("([0-9]{1,5})x([0-9]{1,5})");
-        std::smatch m;
-        if (!std::regex_match(r.resolution, m, wxh) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
-            throw InputError("--resolution", "", "expected WIDTHxHEIGHT like 1920x1080, got \"" + r.resolution + "\"");
-        shot.format.width = std::stoi(m[1]);
-        shot.format.height = std::stoi(m[2]);
-    }
+    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
     if (!r.compression.empty()) shot.settings.compression = r.compression;
     parse_exr_compression(shot.settings.compression, "--compression");
     return shot;

@@ -1,5 +1,6 @@
 // kao export: the input read as a shot, or a face file placed in a one-face shot of its own.
 #include "cli/export_command.h"
+#include "cli/resolution_option.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
 #include "io/face_export.h"
@@ -22,6 +23,7 @@ CLI::App* add_export_command(CLI::App& app, ExportRequest& r) {
     cmd->add_option("--frames", r.frames, "Frames of the animation: 1-100 (default: the shot's)");
     cmd->add_option("--dicing-rate", r.dicing_rate, "Triangle edge length in pixels of the shot's film (default 4)")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--resolution", r.resolution, "The film the dicing rate is measured on, WxH (default: the shot's)");
     cmd->add_option("--texture-size", r.texture_px, "The baked texture's width and height (default 2048)")
         ->check(CLI::Range(64, 16384));
     cmd->add_option("--expressions", r.expressions_dir,
@@ -74,6 +76,7 @@ int export_command(const ExportRequest& r) {
     check_output_folder(r.output_path);
     Shot shot = is_face_file(r.input_path) ? face_shot(r) : load_shot(r.input_path);
     if (shot.faces.empty()) throw InputError(r.input_path, "/faces", "no face to export");
+    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
     FaceExportOptions options;
     if (!r.frames.empty()) options.frames = parse_frame_range(r.frames, "--frames");
     options.dicing_rate_px = r.dicing_rate;

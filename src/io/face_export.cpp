@@ -192,7 +192,7 @@ tg::Value target_names(const std::vector<std::string>& names) {
 }
 
 int add_part_mesh(GltfBuilder& b, const PartMesh& part, int material, const FaceExportGeometry& g,
-                  const std::string& name) {
+                  const std::vector<double>& first_weights, const std::string& name) {
     tg::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = material;
@@ -213,7 +213,7 @@ int add_part_mesh(GltfBuilder& b, const PartMesh& part, int material, const Face
     mesh.name = name;
     mesh.primitives.push_back(prim);
     if (!g.targets.empty()) {
-        mesh.weights.assign(g.targets.size(), 0.0);
+        mesh.weights = first_weights;  // a viewer without the animation shows the first frame
         mesh.extras = target_names(g.targets);
     }
     b.model().meshes.push_back(mesh);
@@ -382,6 +382,18 @@ void add_channel(tg::Animation& a, int node, const std::string& path, int input,
     a.channels.push_back(c);
 }
 
+// The shot's weight of each target at a frame: the largest over its faces (every face's meshes
+// share the target list).
+std::vector<double> target_weights(const Shot& shot, const std::vector<std::string>& targets, int frame) {
+    std::map<std::string, double> w;
+    for (const FaceInstance& face : shot.faces)
+        if (face.animation && !face.built)
+            for (const auto& [name, value] : face.animation->weights_at(frame)) w[name] = std::max(w[name], value);
+    std::vector<double> out;
+    for (const std::string& name : targets) out.push_back(w.count(name) ? w[name] : 0.0);
+    return out;
+}
+
 }  // namespace
 
 FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& options, const std::string& path) {
@@ -427,7 +439,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
         const std::string name = shot.faces[face].id + " " + part_names[slot % kFacePartCount];
         tg::Node node;
         node.name = name;
-        node.mesh = add_part_mesh(b, part, face_material[face], g, name);
+        node.mesh = add_part_mesh(b, part, face_material[face], g, target_weights(shot, g.targets, frames.front()), name);
         summary.vertices += part.positions.size();
         roots.push_back(add_node(b, node));
         if (!g.targets.empty()) morph_nodes.push_back(roots.back());
@@ -462,11 +474,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
             rigid_trs(shot.camera.at(f).camera_to_world, t, r);
             t3.emplace_back(float(t[0]), float(t[1]), float(t[2]));
             rotations.insert(rotations.end(), r.begin(), r.end());
-            std::map<std::string, double> w;
-            for (const FaceInstance& face : shot.faces)
-                if (face.animation && !face.built)
-                    for (const auto& [name, value] : face.animation->weights_at(f)) w[name] = std::max(w[name], value);
-            for (const std::string& name : g.targets) weights.push_back(float(w.count(name) ? w[name] : 0.0));
+            for (double w : target_weights(shot, g.targets, f)) weights.push_back(float(w));
         }
         tg::Animation a;
         a.name = "shot";

@@ -8,7 +8,8 @@
 // - every expression the shot's faces use as a morph target named after it (POSITION and NORMAL
 //   deltas: the mesh's vertices on the face rebuilt with that expression alone at weight 1 [S5.1]
 //   minus the neutral ones), the names in the mesh's extras.targetNames (as Blender reads them);
-// - the shot's expression weights at every exported frame as a LINEAR `weights` animation; glTF
+// - the shot's expression weights at every exported frame as a LINEAR `weights` animation (the
+//   first frame's also as the meshes' default weights, so a single frame shows its pose); glTF
 //   blends targets linearly, kao rebuilds (jaw and lid rotations are not linear), so in-between
 //   poses are close, not equal;
 // - the eyeballs as UV spheres with their iris baked (the gaze at the neutral pose: eye turns are

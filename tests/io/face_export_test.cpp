@@ -130,6 +130,9 @@ TEST(FaceExport, WeightsAnimationFollowsTheShotsKeys) {
     ASSERT_EQ(t.size(), frames.size());
     ASSERT_EQ(w.size(), frames.size() * n);
     const FaceAnimation& anim = *e.shot.faces[0].animation;
+    const std::vector<double>& defaults = mesh_named(e.model, "lee skin").weights;
+    ASSERT_EQ(defaults.size(), n);
+    for (size_t k = 0; k < n; ++k) EXPECT_NEAR(defaults[k], w[k], 1e-6);  // the first frame's pose
     for (size_t f = 0; f < frames.size(); ++f) {
         EXPECT_NEAR(t[f], (frames[f] - frames[0]) / e.shot.rate.fps(), 1e-6);
         const std::map<std::string, double> want = anim.weights_at(frames[f]);
