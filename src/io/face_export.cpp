@@ -191,8 +191,8 @@ tg::Value target_names(const std::vector<std::string>& names) {
     return tg::Value(o);
 }
 
-int add_part_mesh(GltfBuilder& b, const PartMesh& part, int material, const FaceExportGeometry& g,
-                  const std::vector<double>& first_weights, const std::string& name) {
+// A triangle primitive of the part's positions, normals and texture coordinates.
+tg::Primitive textured_triangles(GltfBuilder& b, const PartMesh& part, int material) {
     tg::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = material;
@@ -200,6 +200,12 @@ int add_part_mesh(GltfBuilder& b, const PartMesh& part, int material, const Face
     prim.attributes["POSITION"] = b.add_vec3(part.positions, true);
     prim.attributes["NORMAL"] = b.add_vec3(part.normals, false);
     prim.attributes["TEXCOORD_0"] = b.add_vec2(part.uv);
+    return prim;
+}
+
+int add_part_mesh(GltfBuilder& b, const PartMesh& part, int material, const FaceExportGeometry& g,
+                  const std::vector<double>& first_weights, const std::string& name) {
+    tg::Primitive prim = textured_triangles(b, part, material);
     for (const MeshVertices& on : g.on_target) {
         std::vector<Vec3f> dp(part.source.size()), dn(part.source.size());
         for (size_t i = 0; i < part.source.size(); ++i) {
@@ -260,16 +266,9 @@ int add_eye_mesh(GltfBuilder& b, const WorldSphere& s, int rings, int material, 
             // Counter-clockwise seen from outside.
             m.indices.insert(m.indices.end(), {a, c, a + 1, a + 1, c, c + 1});
         }
-    tg::Primitive prim;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.material = material;
-    prim.indices = b.add_indices(m.indices);
-    prim.attributes["POSITION"] = b.add_vec3(m.positions, true);
-    prim.attributes["NORMAL"] = b.add_vec3(m.normals, false);
-    prim.attributes["TEXCOORD_0"] = b.add_vec2(m.uv);
     tg::Mesh mesh;
     mesh.name = name;
-    mesh.primitives.push_back(prim);
+    mesh.primitives.push_back(textured_triangles(b, m, material));
     b.model().meshes.push_back(mesh);
     return int(b.model().meshes.size() - 1);
 }
@@ -338,6 +337,15 @@ tg::Node aimed_node(const Vec3d& travel, const std::string& name) {
     return n;
 }
 
+tg::Light punctual(const std::string& name, const char* type, const Vec3d& color, double intensity) {
+    tg::Light l;
+    l.name = name;
+    l.type = type;
+    l.color = {color.x, color.y, color.z};
+    l.intensity = intensity;
+    return l;
+}
+
 void add_lights(GltfBuilder& b, const ShotLights& lights, std::vector<int>& roots) {
     tg::Model& m = b.model();
     const auto add = [&](tg::Light l, tg::Node node) {
@@ -348,20 +356,14 @@ void add_lights(GltfBuilder& b, const ShotLights& lights, std::vector<int>& root
     };
     for (size_t i = 0; i < lights.distant.size(); ++i) {
         const DistantLight& d = lights.distant[i];
-        tg::Light l;
-        l.name = "distant " + std::to_string(i);
-        l.type = "directional";
-        l.color = {d.color.x, d.color.y, d.color.z};
-        l.intensity = d.intensity;  // irradiance facing the light: lux in glTF's terms
+        // kao's intensity is the irradiance facing the light: lux in glTF's terms.
+        const tg::Light l = punctual("distant " + std::to_string(i), "directional", d.color, d.intensity);
         add(l, aimed_node(-d.direction, l.name));
     }
     for (size_t i = 0; i < lights.spheres.size(); ++i) {
         const SphereLight& s = lights.spheres[i];
-        tg::Light l;
-        l.name = "sphere " + std::to_string(i);
-        l.type = "point";
-        l.color = {s.color.x, s.color.y, s.color.z};
-        l.intensity = s.intensity * M_PI * s.radius * s.radius;  // radiance over the disc it shows: intensity
+        // Radiance over the disc it shows: the intensity of a point.
+        const tg::Light l = punctual("sphere " + std::to_string(i), "point", s.color, s.intensity * M_PI * s.radius * s.radius);
         tg::Node n;
         n.name = l.name;
         n.translation = {s.position.x, s.position.y, s.position.z};
