@@ -11,6 +11,7 @@
 #include "io/frame_pattern.h"
 #include "io/json_document.h"
 #include "io/light_file.h"
+#include "io/matchmove_camera.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -303,7 +304,8 @@ AimedKey read_camera_key(const JsonField& f) {
     return k;
 }
 
-CameraPath read_camera(const JsonField& f) {
+CameraPath read_camera(const JsonField& f, const Shot& shot) {
+    if (names_camera_file(f)) return read_camera_file(f, shot);  // a match-move's glTF or .chan
     f.expect_object({"filmback_mm", "keys"}, "a camera object {filmback_mm, keys}");
     double filmback_w = 36, filmback_h = 24;
     if (f.has("filmback_mm")) {
@@ -416,7 +418,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (!root.has("surfaces") && shot.faces.empty())
         root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces)");
     if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
-    shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
+    shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"), shot);
     if (root.has("color")) shot.color = read_color(root.at("color"), path);
     shot.lights = read_shot_lights(root, shot);  // after the colour settings: it checks colour spaces
     if (root.has("timecode")) {

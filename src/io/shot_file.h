@@ -23,6 +23,8 @@ constexpr int kMaxSamples = 65536;
 //                  or {matrix: 16 numbers, row-major, Imath row vectors, affine}
 //   camera: {filmback_mm?, keys: [{frame, position, look_at + roll_deg? | rotation_deg,
 //                                  focal_mm?}]}     key frames strictly increase, one aim kind
+//           or a match-move's file: {gltf, node?, animation?, start_frame?, filmback_mm?} or
+//           {chan, frame_offset?, focal_mm?, filmback_mm?} (io/matchmove_camera.h)
 //   light: {direction, color, intensity}, sky: {color, intensity, visible}     optional
 Shot load_shot(const std::string& path);
 

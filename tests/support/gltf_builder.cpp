@@ -1,0 +1,57 @@
+// glTF test support: see gltf_builder.h.
+#include "support/gltf_builder.h"
+#include <cstring>
+#include <fstream>
+
+namespace kao::test {
+
+namespace {
+
+constexpr int kFloat = 5126;
+
+size_t components_of(const std::string& type) { return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4; }
+
+}  // namespace
+
+int GltfBuilder::floats(const std::vector<float>& values, const char* type) {
+    while (bin.size() % 4) bin.push_back(0);
+    const size_t offset = bin.size(), bytes = values.size() * sizeof(float);
+    bin.resize(offset + bytes);
+    std::memcpy(bin.data() + offset, values.data(), bytes);
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
+    doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
+                                {"componentType", kFloat},
+                                {"count", values.size() / components_of(type)},
+                                {"type", type}});
+    return int(doc["accessors"].size() - 1);
+}
+
+std::vector<unsigned char> GltfBuilder::glb() const {
+    nlohmann::json d = doc;
+    if (!bin.empty()) d["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
+    std::string text = d.dump();
+    while (text.size() % 4) text += ' ';
+    std::vector<unsigned char> body = bin;
+    while (body.size() % 4) body.push_back(0);
+    std::vector<unsigned char> out = {'g', 'l', 'T', 'F'};
+    const auto u32 = [&out](uint32_t v) {
+        for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
+    };
+    u32(2);
+    u32(uint32_t(12 + 8 + text.size() + (body.empty() ? 0 : 8 + body.size())));
+    u32(uint32_t(text.size()));
+    u32(0x4E4F534Au);  // "JSON"
+    out.insert(out.end(), text.begin(), text.end());
+    if (body.empty()) return out;  // no buffer: no binary chunk
+    u32(uint32_t(body.size()));
+    u32(0x004E4942u);  // "BIN\0"
+    out.insert(out.end(), body.begin(), body.end());
+    return out;
+}
+
+std::string write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    return path;
+}
+
+}  // namespace kao::test
