@@ -62,6 +62,13 @@ bool ColorConfig::has_color_space(const std::string& name) const {
     return config_of(config_)->getColorSpace(name.c_str()) != nullptr;
 }
 
+std::string ColorConfig::texture_space() const {
+    const OCIO::ConstConfigRcPtr c = config_of(config_);
+    if (!c->hasRole(OCIO::ROLE_TEXTURE_PAINT)) return "";
+    const OCIO::ConstColorSpaceRcPtr space = c->getColorSpace(OCIO::ROLE_TEXTURE_PAINT);
+    return space ? space->getName() : "";
+}
+
 void ColorConfig::to_working(std::vector<float>& rgb, const std::string& space, const std::string& where) const {
     if (!has_color_space(space)) {
         throw InputError(where, "", "unknown colour space \"" + space + "\" in " + path_ + " (it has " +

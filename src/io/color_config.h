@@ -24,6 +24,8 @@ public:
     const std::string& working_space() const { return working_; }
     std::vector<std::string> color_spaces() const;
     bool has_color_space(const std::string& name) const;
+    // The space textures are painted in: the config's texture_paint role ("" if it has none).
+    std::string texture_space() const;
 
     // `rgb` (interleaved RGB) from `space` into the working space, in place. Throws InputError
     // (naming `where`) for an unknown space.

@@ -67,9 +67,40 @@ void check_glb_length(const std::string& path, const std::vector<unsigned char>&
                                        " bytes, the file has " + std::to_string(b.size()));
 }
 
-// Images are not needed (only geometry and texture coordinates are read): skip decoding them.
+// Without materials, images are not needed (only geometry and texture coordinates are read):
+// skip decoding them.
 bool skip_image(tg::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                 void*) {
+    return true;
+}
+
+// With materials, each image's encoded bytes are kept as tinygltf finds them (an external file's
+// contents, a data URI's, a buffer view's); the caller decodes them. tinygltf hands a buffer
+// view's bytes over without checking them against the buffer, so that is checked here first.
+struct KeptImages {
+    const tg::Model* model = nullptr;  // being loaded: its buffers and views come before its images
+    std::vector<std::shared_ptr<const std::vector<unsigned char>>> bytes;  // per image, null if none
+    std::vector<std::string> problems;                                      // per image, "" if none
+};
+
+bool keep_image(tg::Image* image, const int index, std::string*, std::string*, int, int, const unsigned char* data,
+                int size, void* user) {
+    KeptImages& kept = *static_cast<KeptImages*>(user);
+    const size_t i = size_t(index);
+    if (kept.bytes.size() <= i) {
+        kept.bytes.resize(i + 1);
+        kept.problems.resize(i + 1);
+    }
+    if (image->bufferView >= 0) {
+        const tg::BufferView& view = kept.model->bufferViews[size_t(image->bufferView)];  // tinygltf checked the index
+        const size_t have = kept.model->buffers[size_t(view.buffer)].data.size();
+        if (view.byteOffset > have || view.byteLength > have - view.byteOffset) {
+            kept.problems[i] = "its buffer view " + std::to_string(image->bufferView) + " reaches past the end of buffer " +
+                               std::to_string(view.buffer) + " (" + std::to_string(have) + " bytes)";
+            return true;
+        }
+    }
+    if (size > 0) kept.bytes[i] = std::make_shared<const std::vector<unsigned char>>(data, data + size);
     return true;
 }
 
@@ -80,12 +111,18 @@ std::string one_line(std::string s) {
     return s.empty() ? "unknown error" : s;
 }
 
-tg::Model parse_model(const std::string& path) {
+// The parsed file; with `kept`, the images' bytes go there.
+tg::Model parse_model(const std::string& path, KeptImages* kept) {
     const std::vector<unsigned char> bytes = read_bytes(path);
     tg::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
-    const std::string base_dir = std::filesystem::path(path).parent_path().string();
     tg::Model model;
+    if (kept) {
+        kept->model = &model;
+        loader.SetImageLoader(keep_image, kept);
+    } else {
+        loader.SetImageLoader(skip_image, nullptr);
+    }
+    const std::string base_dir = std::filesystem::path(path).parent_path().string();
     std::string err, warn;
     bool ok;
     if (is_glb(bytes)) {
@@ -95,12 +132,14 @@ tg::Model parse_model(const std::string& path) {
         ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                         unsigned(bytes.size()), base_dir);
     }
+    if (kept) kept->model = nullptr;
     if (!ok) throw InputError(path, "", "cannot load the glTF: " + one_line(err));
     return model;
 }
 
-// Extensions kao can ignore or handles: material extensions (materials are not read) and
-// quantized attributes (any component type is read, normalized or not).
+// Extensions kao can ignore or handles: material extensions (kao renders the core
+// metallic-roughness approximation without them) and quantized attributes (any component type is
+// read, normalized or not).
 void check_required_extensions(const Source& src) {
     const std::vector<std::string>& required = src.model.extensionsRequired;
     for (size_t i = 0; i < required.size(); ++i) {
@@ -295,15 +334,16 @@ std::vector<int> root_nodes(const Source& src, std::string& used_at) {
     return roots;
 }
 
-std::vector<Instance> scene_instances(const Source& src) {
+// The meshes the default scene instances, each with its node chain's transform and then `placement`.
+std::vector<Instance> scene_instances(const Source& src, const Mat4d& placement) {
     if (src.model.meshes.empty()) src.fail("/meshes", "no meshes: expected at least one mesh");
     std::string used_at;
     const std::vector<int> roots = root_nodes(src, used_at);
     std::vector<Instance> out;
     for (size_t i = 0; i < roots.size(); ++i)
-        collect_instances(src, roots[i], Mat4d(), 0, used_at + "/" + std::to_string(i), out);
-    if (src.model.scenes.empty() && src.model.nodes.empty())  // bare meshes: each once, untransformed
-        for (size_t i = 0; i < src.model.meshes.size(); ++i) out.push_back({int(i), Mat4d()});
+        collect_instances(src, roots[i], placement, 0, used_at + "/" + std::to_string(i), out);
+    if (src.model.scenes.empty() && src.model.nodes.empty())  // bare meshes: each once, only placed
+        for (size_t i = 0; i < src.model.meshes.size(); ++i) out.push_back({int(i), placement});
     if (out.empty()) src.fail(used_at, "no meshes: the default scene instances no mesh");
     return out;
 }
@@ -336,6 +376,13 @@ void append_points(const std::vector<double>& values, const Mat4d& m, bool direc
     }
 }
 
+// " (LINES)" for a mode glTF defines, else "".
+std::string mode_name(int mode) {
+    static const char* const names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP",
+                                        "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+    return mode >= 0 && mode <= 6 ? std::string(" (") + names[mode] + ")" : std::string();
+}
+
 int attribute(const tg::Primitive& prim, const char* name) {
     const auto it = prim.attributes.find(name);
     return it == prim.attributes.end() ? -1 : it->second;
@@ -345,8 +392,8 @@ int attribute(const tg::Primitive& prim, const char* name) {
 bool append_primitive(const Source& src, const tg::Primitive& prim, const std::string& where, const Mat4d& world,
                       TexturedMesh& mesh) {
     if (prim.mode != TINYGLTF_MODE_TRIANGLES)
-        src.fail(where + "/mode", "expected 4 (TRIANGLES), got " + std::to_string(prim.mode) +
-                                      ": kao reads triangle meshes only");
+        src.fail(where + "/mode", "expected 4 (TRIANGLES), got " + std::to_string(prim.mode) + mode_name(prim.mode) +
+                                      ": kao reads triangle lists only (no points, lines, strips or fans)");
     const int position = attribute(prim, "POSITION");
     if (position < 0) src.fail(where + "/attributes", "missing POSITION");
     const size_t first = mesh.positions.size(), first_index = mesh.indices.size();
@@ -378,19 +425,110 @@ bool append_primitive(const Source& src, const tg::Primitive& prim, const std::s
     return true;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Materials (with GltfOptions::materials)
+
+template <class T>
+const T& element(const Source& src, const std::vector<T>& array, int index, const char* name,
+                 const std::string& used_at) {
+    if (index < 0 || size_t(index) >= array.size())
+        src.fail(used_at, std::string(name) + " " + std::to_string(index) + " does not exist (the file has " +
+                              std::to_string(array.size()) + ")");
+    return array[size_t(index)];
+}
+
+// Image `index` with its bytes, which must be there: a missing external file is named.
+GltfImage read_image(const Source& src, const KeptImages& kept, int index, const std::string& used_at) {
+    const tg::Image& image = element(src, src.model.images, index, "image", used_at);
+    GltfImage out;
+    out.where = pointer("images", size_t(index));
+    out.mime_type = image.mimeType;
+    if (!image.uri.empty())
+        out.file = (std::filesystem::path(src.path).parent_path() / image.uri).lexically_normal().string();
+    const size_t i = size_t(index);
+    if (i < kept.problems.size() && !kept.problems[i].empty()) src.fail(out.where + "/bufferView", kept.problems[i]);
+    if (i < kept.bytes.size()) out.bytes = kept.bytes[i];
+    if (out.bytes) return out;
+    if (!out.file.empty())
+        src.fail(out.where + "/uri", "missing texture image: cannot read " + out.file + " (" +
+                                         (std::filesystem::exists(out.file) ? "an empty file" : "no such file") + ")");
+    src.fail(out.where, "the image has no data");
+}
+
+int checked_wrap(const Source& src, int wrap, const std::string& where) {
+    if (wrap != kGltfRepeat && wrap != kGltfClampToEdge && wrap != kGltfMirroredRepeat)
+        src.fail(where, "expected 10497 (REPEAT), 33071 (CLAMP_TO_EDGE) or 33648 (MIRRORED_REPEAT), got " +
+                            std::to_string(wrap));
+    return wrap;
+}
+
+GltfTexture read_texture(const Source& src, const KeptImages& kept, const tg::TextureInfo& info,
+                         const std::string& where) {
+    if (info.texCoord != 0)
+        src.fail(where + "/texCoord", "expected 0: kao reads the base-colour texture through TEXCOORD_0 only, got " +
+                                          std::to_string(info.texCoord));
+    const tg::Texture& texture = element(src, src.model.textures, info.index, "texture", where + "/index");
+    const std::string at = pointer("textures", size_t(info.index));
+    if (texture.source < 0) src.fail(at, "the texture has no source image (kao reads PNG/JPEG images, no texture extensions)");
+    GltfTexture out;
+    out.where = where;
+    out.image = read_image(src, kept, texture.source, at + "/source");
+    if (texture.sampler >= 0) {
+        const tg::Sampler& s = element(src, src.model.samplers, texture.sampler, "sampler", at + "/sampler");
+        const std::string sw = pointer("samplers", size_t(texture.sampler));
+        out.wrap_s = checked_wrap(src, s.wrapS, sw + "/wrapS");
+        out.wrap_t = checked_wrap(src, s.wrapT, sw + "/wrapT");
+        out.mag_filter = s.magFilter == kGltfNearest ? kGltfNearest : kGltfLinear;
+    }
+    return out;
+}
+
+// Material `index` (-1: none, glTF's default material) as the primitive at `used_at` uses it.
+GltfMaterial read_material(const Source& src, const KeptImages& kept, int index, const std::string& used_at) {
+    GltfMaterial out;
+    if (index < 0) return out;
+    const tg::Material& m = element(src, src.model.materials, index, "material", used_at);
+    out.index = index;
+    out.name = m.name;
+    out.where = pointer("materials", size_t(index));
+    const tg::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() != 4)
+        src.fail(out.where + "/pbrMetallicRoughness/baseColorFactor", "expected 4 numbers (linear RGBA)");
+    for (size_t c = 0; c < 4; ++c) out.base_color_factor[c] = pbr.baseColorFactor[c];
+    out.metallic = pbr.metallicFactor;
+    out.roughness = pbr.roughnessFactor;
+    if (pbr.baseColorTexture.index >= 0)
+        out.base_color_texture =
+            read_texture(src, kept, pbr.baseColorTexture, out.where + "/pbrMetallicRoughness/baseColorTexture");
+    return out;
+}
+
+// The mesh's compact index of the primitive's material, read on its first use.
+uint32_t material_of(const Source& src, const KeptImages& kept, const tg::Primitive& prim, const std::string& where,
+                     TexturedMesh& mesh) {
+    for (size_t k = 0; k < mesh.materials.size(); ++k)
+        if (mesh.materials[k].index == std::max(prim.material, -1)) return uint32_t(k);
+    mesh.materials.push_back(read_material(src, kept, prim.material, where + "/material"));
+    return uint32_t(mesh.materials.size() - 1);
+}
+
 }  // namespace
 
-TexturedMesh load_gltf_mesh(const std::string& path) {
-    const tg::Model model = parse_model(path);
+TexturedMesh load_gltf_mesh(const std::string& path, const GltfOptions& options) {
+    KeptImages kept;
+    const tg::Model model = parse_model(path, options.materials ? &kept : nullptr);
     const Source src{path, model};
     check_required_extensions(src);
     TexturedMesh mesh;
     std::string with_uv, without_uv;  // a primitive of each kind, for the message
-    for (const Instance& inst : scene_instances(src)) {
+    for (const Instance& inst : scene_instances(src, options.placement)) {
         const tg::Mesh& m = model.meshes[size_t(inst.mesh)];
         for (size_t p = 0; p < m.primitives.size(); ++p) {
             const std::string where = pointer("meshes", size_t(inst.mesh)) + "/primitives/" + std::to_string(p);
             (append_primitive(src, m.primitives[p], where, inst.world, mesh) ? with_uv : without_uv) = where;
+            if (!options.materials) continue;
+            const uint32_t material = material_of(src, kept, m.primitives[p], where, mesh);
+            mesh.triangle_material.resize(mesh.triangle_count(), material);
         }
     }
     if (mesh.positions.empty()) src.fail("/meshes", "no meshes: the meshes have no vertices");

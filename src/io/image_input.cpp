@@ -2,10 +2,12 @@
 #include "io/image_input.h"
 #include "base/error.h"
 #include "io/color_config.h"
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <unistd.h>
 #include <algorithm>
+#include <filesystem>
 
 namespace kao {
 
@@ -33,15 +35,15 @@ private:
     int saved_;
 };
 
-}  // namespace
+void check_color_space(const std::string& color_space, const ColorConfig& color, const std::string& file) {
+    if (color.has_color_space(color_space)) return;
+    std::vector<float> none;
+    color.to_working(none, color_space, file);  // throws, naming the spaces the config has
+}
 
-Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
-    if (!color.has_color_space(color_space)) {
-        std::vector<float> none;
-        color.to_working(none, color_space, path);  // throws, naming the spaces the config has
-    }
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw InputError(path, "", "cannot read the image: " + oiio_error_line(OIIO::geterror()));
+// The opened image's first subimage as RGB (grey repeated, alpha dropped) in the working space.
+Image read_rgb(std::unique_ptr<OIIO::ImageInput> in, const std::string& color_space, const ColorConfig& color,
+               const std::string& file, const std::string& where) {
     const OIIO::ImageSpec spec = in->spec();
     std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
     std::string why;
@@ -51,18 +53,55 @@ Image load_image(const std::string& path, const std::string& color_space, const 
         in.reset();  // a reader closed with errors left prints them: inside the quiet scope
         OIIO::geterror();
     }
-    if (!why.empty()) throw InputError(path, "", "cannot read the image's pixels: " + why);
+    if (!why.empty()) throw InputError(file, where, "cannot read the image's pixels: " + why);
     Image img;
     img.width = spec.width;
     img.height = spec.height;
     img.rgb.resize(size_t(img.width) * size_t(img.height) * 3);
     for (size_t i = 0; i < size_t(img.width) * size_t(img.height); ++i)
         for (int c = 0; c < 3; ++c) {
-            const float v = all[i * size_t(spec.nchannels) + size_t(std::min(c, spec.nchannels - 1))];
+            const int from = spec.nchannels >= 3 ? c : 0;  // grey (and alpha): the grey three times
+            const float v = all[i * size_t(spec.nchannels) + size_t(from)];
             img.rgb[3 * i + size_t(c)] = v;
         }
-    color.to_working(img.rgb, color_space, path);
+    color.to_working(img.rgb, color_space, file);
     return img;
+}
+
+// OpenImageIO picks its reader by the name's extension: one for a MIME type.
+std::string extension_of_mime(const std::string& mime) {
+    if (mime == "image/png") return "png";
+    if (mime == "image/jpeg") return "jpg";
+    if (mime == "image/webp") return "webp";
+    if (mime == "image/ktx2") return "ktx2";
+    return "";
+}
+
+}  // namespace
+
+Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
+    check_color_space(color_space, color, path);
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw InputError(path, "", "cannot read the image: " + oiio_error_line(OIIO::geterror()));
+    return read_rgb(std::move(in), color_space, color, path, "");
+}
+
+Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std::string& format_hint,
+                             const std::string& color_space, const ColorConfig& color, const std::string& file,
+                             const std::string& where) {
+    check_color_space(color_space, color, file);
+    std::string ext = extension_of_mime(format_hint);
+    if (ext.empty()) ext = std::filesystem::path(format_hint).extension().string();
+    if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+    if (ext.empty()) ext = "png";  // glTF's images are PNG or JPEG; OIIO checks the bytes' signature
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    std::unique_ptr<OIIO::ImageInput> in;
+    {
+        const QuietStderr quiet;
+        in = OIIO::ImageInput::open("memory." + ext, nullptr, &memory);
+    }
+    if (!in) throw InputError(file, where, "cannot read the image: " + oiio_error_line(OIIO::geterror()));
+    return read_rgb(std::move(in), color_space, color, file, where);
 }
 
 std::string oiio_error_line(const std::string& text) {

@@ -5,12 +5,19 @@
 #include "io/color_config.h"
 #include "render/image.h"
 #include <string>
+#include <vector>
 
 namespace kao {
 
 // Throws InputError naming the file when it cannot be read or the colour space is unknown.
 Image load_image(const std::string& path, const std::string& color_space,
                  const ColorConfig& color = ColorConfig::default_config());
+
+// An encoded image held in memory (a glTF's embedded texture): `format_hint` is its MIME type or a
+// file name whose extension says the format. Errors are InputError(file, where, ...).
+Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std::string& format_hint,
+                             const std::string& color_space, const ColorConfig& color, const std::string& file,
+                             const std::string& where);
 
 // Why the image at `path` cannot be opened (its header read), or "" when it can: for checking a
 // file named in a shot before anything renders.

@@ -1,6 +1,7 @@
 // Shader binding: props get the basic prop material (or the shadow catcher); a face's skin is
 // its photos projected back [S4.8], lit or as photographed, its oral cavity dark Lambert, its
-// teeth the teeth shader; eyeballs the eye shader.
+// teeth the teeth shader; eyeballs the eye shader; each glTF prop material the prop material with
+// its base-colour texture (or the shadow catcher).
 #include "io/shader_binding.h"
 #include "io/color_config.h"
 #include "io/image_input.h"
@@ -15,9 +16,10 @@
 namespace kao {
 
 namespace {
-std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m) {
+std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m, std::shared_ptr<const PropTexture> base_color = nullptr) {
     if (m.shadow_catcher) return std::make_unique<ShadowCatcherShader>();
-    return std::make_unique<PropShader>(to_float(m.albedo), SpecularLobe{float(m.specular), float(m.roughness)});
+    return std::make_unique<PropShader>(to_float(m.albedo), SpecularLobe{float(m.specular), float(m.roughness)},
+                                        std::move(base_color));
 }
 }  // namespace
 
@@ -38,6 +40,8 @@ BoundShaders bind_shaders(const Shot& shot) {
         b.owned.push_back(std::make_unique<TeethShader>());
     }
     for (size_t k = 0; k < 2 * shot.faces.size(); ++k) b.owned.push_back(std::make_unique<EyeShader>());
+    for (const Prop& p : shot.props)  // in slot order (prop_slot)
+        for (const PropMaterial& m : p.materials) b.owned.push_back(prop_shader(m.surface, m.base_color));
     return b;
 }
 

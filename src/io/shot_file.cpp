@@ -11,6 +11,7 @@
 #include "io/frame_pattern.h"
 #include "io/json_document.h"
 #include "io/light_file.h"
+#include "io/prop_file.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -403,7 +404,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
-        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "camera", "light", "lights", "sky", "color", "timecode"},
+        {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "props", "camera", "light", "lights", "sky", "color", "timecode"},
         top_level);
     Shot shot;
     shot.path = path;
@@ -413,11 +414,12 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     shot.output = read_output(root, path);
     if (root.has("render")) shot.settings = read_render(root.at("render"));
     if (root.has("faces")) shot.faces = read_faces(root.at("faces"), path);
-    if (!root.has("surfaces") && shot.faces.empty())
-        root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces)");
+    if (!root.has("surfaces") && shot.faces.empty() && !root.has("props"))
+        root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces or props)");
     if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
     shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"));
     if (root.has("color")) shot.color = read_color(root.at("color"), path);
+    if (root.has("props")) shot.props = read_props(root.at("props"), shot);  // after the colour settings too
     shot.lights = read_shot_lights(root, shot);  // after the colour settings: it checks colour spaces
     if (root.has("timecode")) {
         const JsonField t = root.at("timecode");
@@ -432,6 +434,8 @@ Shot read_shot(const JsonField& root, const std::string& path) {
 }
 
 }  // namespace
+
+Mat4d read_shot_transform(const JsonField& f) { return read_transform(f); }
 
 Shot load_shot(const std::string& path) {
     const JsonDocument document = load_json_file(path, "shot file");

@@ -24,6 +24,11 @@ constexpr int kMaxSamples = 65536;
 //   camera: {filmback_mm?, keys: [{frame, position, look_at + roll_deg? | rotation_deg,
 //                                  focal_mm?}]}     key frames strictly increase, one aim kind
 //   light: {direction, color, intensity}, sky: {color, intensity, visible}     optional
+//   props: [{gltf, transform?, material?, color_space?}]  glTF props (io/prop_file.h)
 Shot load_shot(const std::string& path);
+
+class JsonField;
+// A shot file's `transform` object, as above; for the readers of the shot's other sections.
+Mat4d read_shot_transform(const JsonField& f);
 
 }  // namespace kao

@@ -100,7 +100,8 @@ MotionSpan span_of(const MotionStates& motion, const RayScene& scene, const Moti
 FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders,
                              std::vector<const Emitter*> emitters)
     : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
-      world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)) {}
+      world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)),
+      props_(shot.props.empty() ? nullptr : std::make_shared<const PropMesh>(combined_prop_mesh(shot))) {}
 
 FrameState FrameRenderer::state_at(double frame) const {
     // An animated face is rebuilt for every time [S5.3]: part of evaluating the frame.
@@ -140,7 +141,7 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     r.seconds.tessellate = since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    RayScene scene(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps));
+    RayScene scene(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
     scene.set_reference(state.reference);
     r.time_steps = scene.mesh_steps();
     r.seconds.bvh = since(t0);

@@ -8,7 +8,7 @@
 // (the same patches and (u, w), so the same triangles) and the cameras of the steps make the
 // rays. The motion AOV measures the same motion (MotionSpan); without blur, from the frame to
 // the next. Whatever does not move (a shot without animated faces; a still camera) gets no time
-// steps, so a still shot renders exactly as without blur.
+// steps, so a still shot renders exactly as without blur. glTF props never get time steps.
 #pragma once
 #include "render/film.h"
 #include "render/emitter.h"
@@ -50,6 +50,7 @@ private:
     std::vector<const Emitter*> emitters_;
     bool animated_;        // faces rebuilt every frame
     WorldSurfaces world_;  // the static shot's world, built once
+    std::shared_ptr<const PropMesh> props_;  // the glTF props (static), gathered once; null: none
     RayDevice device_;
 };
 

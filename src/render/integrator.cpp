@@ -61,8 +61,54 @@ ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
     return sp;
 }
 
+// A triangle hit's finish: the geometric normal turned toward the viewer (against the ray's `d`),
+// the shading normal to its side, and the shadow rays' origin lifted onto the smooth surface the
+// corners' normals imply; Pref is the point itself. Whether the shading normal was turned.
+bool orient_triangle_point(ShadingPoint& sp, const Vec3f& d, const Vec3f (&corner_p)[3], const Vec3f (&corner_n)[3],
+                           const float (&bary)[3]) {
+    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
+    const bool flipped = sp.n.dot(sp.ng) < 0;
+    if (flipped) sp.n = -sp.n;
+    const Vec3f* corner[3] = {&corner_p[0], &corner_p[1], &corner_p[2]};
+    const float sign = flipped ? -1.0f : 1.0f;
+    const Vec3f vn[3] = {corner_n[0] * sign, corner_n[1] * sign, corner_n[2] * sign};
+    sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
+    sp.pref = sp.p;
+    sp.nref = sp.n;
+    return flipped;
+}
+
+// A prop hit (Embree triangle: primID is the prop mesh's triangle, u, v its barycentrics): the
+// interpolated normal and TEXCOORD_0 in uw; props never move, so the ray's time changes nothing.
+ShadingPoint prop_point(const RayScene& scene, const RTCRayHit& rh) {
+    const PropMesh& m = *scene.props();
+    const size_t t = rh.hit.primID;
+    const float b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0f - b1 - b2;
+    const uint32_t* idx = &m.indices[3 * t];
+    ShadingPoint sp;
+    const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    sp.p = o + d * rh.ray.tfar;
+    sp.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
+    const Vec3f corner_p[3] = {m.positions[idx[0]], m.positions[idx[1]], m.positions[idx[2]]};
+    const Vec3f corner_n[3] = {m.normals[idx[0]], m.normals[idx[1]], m.normals[idx[2]]};
+    const Vec3f n = corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2;
+    sp.n = n.length() > 0.0f ? n.normalized() : sp.ng;
+    sp.uw = m.texcoords.empty() ? Vec2f(0.0f)
+                                : m.texcoords[idx[0]] * b0 + m.texcoords[idx[1]] * b1 + m.texcoords[idx[2]] * b2;
+    sp.patch = UINT32_MAX;
+    sp.surface = m.triangle_material[t];
+    sp.time = rh.ray.time;
+    const float bary[3] = {b0, b1, b2};
+    orient_triangle_point(sp, d, corner_p, corner_n, bary);
+    return sp;
+}
+
 ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
-    if (rh.hit.geomID == RayScene::kSphereGeometry) return sphere_point(scene, rh);
+    switch (rh.hit.geomID) {
+    case RayScene::kSphereGeometry: return sphere_point(scene, rh);
+    case RayScene::kPropGeometry: return prop_point(scene, rh);
+    default: break;  // kMeshGeometry: the diced surfaces
+    }
     const TriangleMesh& m = scene.mesh();
     float b1, b2;
     const uint32_t t = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
@@ -84,16 +130,8 @@ ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
     sp.patch = m.triangle_patch[t];
     sp.surface = scene.surface_of_patch(sp.patch);
     sp.time = time;
-    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
-    const bool flipped = sp.n.dot(sp.ng) < 0;
-    if (flipped) sp.n = -sp.n;
-    const Vec3f* corner[3] = {&corner_p[0], &corner_p[1], &corner_p[2]};
-    const float sign = flipped ? -1.0f : 1.0f;
-    const Vec3f vn[3] = {corner_n[0] * sign, corner_n[1] * sign, corner_n[2] * sign};
     const float bary[3] = {b0, b1, b2};
-    sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
-    sp.pref = sp.p;
-    sp.nref = sp.n;
+    const bool flipped = orient_triangle_point(sp, d, corner_p, corner_n, bary);
     if (const BiquarticPatch* ref = scene.reference_patch(sp.patch)) {
         sp.pref = to_float(ref->evaluate(sp.uw.x, sp.uw.y));
         const Vec3f nr = to_float(ref->normal(sp.uw.x, sp.uw.y));

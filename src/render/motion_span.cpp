@@ -7,6 +7,7 @@ namespace {
 
 // Where the hit's surface point is at end `e` of the span.
 Vec3d point_at_end(const MotionSpan& span, const RayScene& scene, const RTCRayHit& rh, const Vec3f& p, int e) {
+    if (rh.hit.geomID == RayScene::kPropGeometry) return Vec3d(p);  // props stand still: only the camera moves
     if (rh.hit.geomID == RayScene::kSphereGeometry) {
         const Vec3f centre = scene.sphere_at(rh.hit.primID, rh.ray.time).center;
         return Vec3d(p - centre + (*span.spheres[e])[rh.hit.primID].center);

@@ -1,6 +1,7 @@
 // MotionSpan: what the motion AOV measures. For the surface point seen through a pixel centre,
 // where it is at the span's two ends (the same mesh triangle at the same barycentrics; a point
-// on a sphere carried with the sphere's centre) and where each end's camera sees it: the raster
+// on a sphere carried with the sphere's centre; a prop's point where it is) and where each end's
+// camera sees it: the raster
 // displacement divided by the span's length in frames, i.e. pixels per frame, +x right and +y
 // up (Nuke's convention, Film::motion). The span is the shutter (open to close) when the frame
 // blurs, else the frame to the next frame, so the vectors match the blur the beauty shows.

@@ -1,5 +1,5 @@
 // RayScene: Embree quad geometry over the tessellation's shared vertex buffer (one per time step
-// when the scene moves), and the spheres.
+// when the scene moves), the spheres, and the props' static triangles.
 #include "render/ray_scene.h"
 #include "base/error.h"
 #include "render/shutter.h"
@@ -43,16 +43,36 @@ void copy_vertex_buffer(RTCGeometry g, unsigned slot, const std::vector<Vec3f>& 
     std::memcpy(v, positions.data(), positions.size() * sizeof(Vec3f));
 }
 
+// The props as one triangle geometry with a single time step: Embree traces it the same at
+// every ray time, beside the moving face.
+void check_props(const PropMesh& props) {
+    if (props.normals.size() != props.positions.size() || props.triangle_material.size() != props.triangle_count() ||
+        (!props.texcoords.empty() && props.texcoords.size() != props.positions.size()))
+        throw RenderError("RayScene: a prop mesh whose normals, texture coordinates or materials do not match it");
+}
+
+void attach_props(RTCDevice device, RTCScene scene, const PropMesh& props) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    copy_vertex_buffer(g, 0, props.positions);
+    auto* t = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(uint32_t), props.triangle_count()));
+    std::memcpy(t, props.indices.data(), props.indices.size() * sizeof(uint32_t));
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(scene, g, RayScene::kPropGeometry);
+    rtcReleaseGeometry(g);
+}
+
 }  // namespace
 
 RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface,
-                   std::vector<RaySphere> spheres, SceneMotion motion)
+                   std::vector<RaySphere> spheres, SceneMotion motion, std::shared_ptr<const PropMesh> props)
     : mesh_(std::move(mesh)), patch_surface_(std::move(patch_surface)), spheres_(std::move(spheres)),
-      motion_(std::move(motion)) {
+      motion_(std::move(motion)), props_(props && props->triangle_count() > 0 ? std::move(props) : nullptr) {
     check_steps(motion_.vertices, mesh_.positions.size(), "mesh vertices", [](const MeshVertices& v) {
         return v.positions.size() == v.normals.size() ? v.positions.size() : ~size_t(0);
     });
     check_steps(motion_.spheres, spheres_.size(), "spheres", [](const std::vector<RaySphere>& s) { return s.size(); });
+    if (props_) check_props(*props_);
     const size_t n_tri = mesh_.triangle_count();
     prim_triangle_.reserve(n_tri);
     for (size_t t = 0; t < n_tri; ++t) {
@@ -99,6 +119,7 @@ RayScene::RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint3
     rtcCommitGeometry(sg);
     rtcAttachGeometryByID(scene_, sg, kSphereGeometry);
     rtcReleaseGeometry(sg);
+    if (props_) attach_props(device.get(), scene_, *props_);
     rtcCommitScene(scene_);
     const RTCError err = rtcGetDeviceError(device.get());
     if (err != RTC_ERROR_NONE)

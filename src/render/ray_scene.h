@@ -3,8 +3,10 @@
 // triangle pairs go to Embree as quads, the stitching triangles as quads with a repeated corner.
 // For motion blur the mesh's vertices and the spheres may come at several time steps over the
 // shutter (SceneMotion): Embree moves them by each ray's time, and the shading normals and
-// sphere axes here follow the same interpolation.
+// sphere axes here follow the same interpolation. Props (glTF meshes) are a third geometry of
+// plain triangles with no time steps: they stand still at every ray time.
 #pragma once
+#include "scene/prop_mesh.h"
 #include "tessellate/mesh_vertices.h"
 #include "tessellate/triangle_mesh.h"
 #include <embree3/rtcore.h>
@@ -47,11 +49,14 @@ struct SceneMotion {
 
 class RayScene {
 public:
-    static constexpr unsigned kMeshGeometry = 0, kSphereGeometry = 1;
+    static constexpr unsigned kMeshGeometry = 0, kSphereGeometry = 1, kPropGeometry = 2;
     // Takes the mesh; `patch_surface` maps patch index to shading slot. With `motion`, the
-    // mesh's own positions and normals are not traced: its steps' are.
+    // mesh's own positions and normals are not traced: its steps' are. `props`: the shot's
+    // props (combined_prop_mesh: triangle_material is the shading slot); null or empty: none,
+    // and no prop geometry is attached.
     RayScene(const RayDevice& device, TriangleMesh mesh, std::vector<uint32_t> patch_surface,
-             std::vector<RaySphere> spheres = {}, SceneMotion motion = {});
+             std::vector<RaySphere> spheres = {}, SceneMotion motion = {},
+             std::shared_ptr<const PropMesh> props = nullptr);
     ~RayScene();
     RayScene(const RayScene&) = delete;
     RayScene& operator=(const RayScene&) = delete;
@@ -80,6 +85,8 @@ public:
         return motion_.spheres.empty() ? spheres_ : motion_.spheres[step];
     }
     uint32_t surface_of_patch(uint32_t patch) const { return patch_surface_[patch]; }
+    // The props traced as kPropGeometry (an Embree hit's primID is the triangle); null if none.
+    const PropMesh* props() const { return props_.get(); }
     // Reference patches (Pref: each patch as its texture sees it), indexed like the mesh's
     // patches; null when the scene has none.
     void set_reference(std::shared_ptr<const std::vector<BiquarticPatch>> r) { reference_ = std::move(r); }
@@ -94,6 +101,7 @@ private:
     std::vector<uint32_t> prim_triangle_;  // first triangle of each Embree quad; high bit: a pair
     std::vector<RaySphere> spheres_;
     SceneMotion motion_;
+    std::shared_ptr<const PropMesh> props_;
     RTCScene scene_ = nullptr;
 };
 

@@ -12,6 +12,12 @@ uint32_t eye_slot(const Shot& shot, size_t face, int eye) {
     return uint32_t(shot.surfaces.size() + kFacePartCount * shot.faces.size() + 2 * face + size_t(eye));
 }
 
+uint32_t prop_slot(const Shot& shot, size_t prop, size_t material) {
+    size_t slot = shot.surfaces.size() + (kFacePartCount + 2) * shot.faces.size();
+    for (size_t p = 0; p < prop; ++p) slot += shot.props[p].materials.size();
+    return uint32_t(slot + material);
+}
+
 FramePart part_of_slot(const Shot& shot, uint32_t slot) {
     const size_t surfaces = shot.surfaces.size(), face_parts = kFacePartCount * shot.faces.size();
     if (slot < surfaces) return FramePart::Prop;
@@ -23,6 +29,7 @@ FramePart part_of_slot(const Shot& shot, uint32_t slot) {
         }
     }
     if (slot < surfaces + face_parts + 2 * shot.faces.size()) return FramePart::Eye;
+    if (slot < prop_slot(shot, shot.props.size(), 0)) return FramePart::Prop;
     return FramePart::None;
 }
 

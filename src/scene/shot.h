@@ -8,6 +8,8 @@
 #include "face/face_surface.h"
 #include "face/photo_reconstruction.h"
 #include "scene/frame_rate.h"
+#include "scene/prop_mesh.h"
+#include "scene/prop_texture.h"
 #include "scene/timecode.h"
 #include <optional>
 #include "surface/patch_network.h"
@@ -39,6 +41,21 @@ struct Surface {
     std::vector<BiquarticPatch> patches;
     Mat4d transform;  // object to world
     SurfaceMaterial material;
+};
+
+// A prop's material (from its glTF, with the shot's overrides): the prop material, whose albedo
+// multiplies the base-colour texture when there is one.
+struct PropMaterial {
+    std::string name;
+    SurfaceMaterial surface;
+    std::shared_ptr<const PropTexture> base_color;  // null: the albedo alone
+};
+
+// A prop or reference mesh from a glTF file, placed in the world (static: props never move).
+struct Prop {
+    std::string file;  // the glTF, for messages
+    PropMesh mesh;     // triangle_material indexes `materials`
+    std::vector<PropMaterial> materials;
 };
 
 // How a face's skin is shaded: `photo` shows the projected photo as it is (the paper's look,
@@ -119,6 +136,7 @@ struct Shot {
     std::optional<Timecode> timecode;  // the SMPTE timecode of frame_start, if the shot gives one
     std::vector<Surface> surfaces;
     std::vector<FaceInstance> faces;  // shading slots after the surfaces: see face_slot
+    std::vector<Prop> props;          // glTF props: shading slots after the eyeballs (prop_slot)
     CameraPath camera;
     ShotLights lights;
     RenderSettings settings;
@@ -126,9 +144,10 @@ struct Shot {
 };
 
 // Shading slots: the shot's surfaces first, then each face's parts (skin, cavity, teeth), then
-// the eyeballs (two per face).
+// the eyeballs (two per face), then each glTF prop's materials.
 uint32_t face_slot(const Shot& shot, size_t face, FacePart part);
 uint32_t eye_slot(const Shot& shot, size_t face, int eye);
+uint32_t prop_slot(const Shot& shot, size_t prop, size_t material);
 
 // What a shading slot is, as the partId AOV numbers it (0 where nothing was hit).
 enum class FramePart : uint8_t { None = 0, Skin = 1, Eye = 2, Teeth = 3, Cavity = 4, Prop = 5 };

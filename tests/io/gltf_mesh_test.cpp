@@ -248,6 +248,57 @@ TEST(GltfMesh, TexcoordsOnSomePrimitivesOnlyIsAnError) {
     EXPECT_NE(std::string(e.what()).find("missing TEXCOORD_0"), std::string::npos) << e.what();
 }
 
+// With materials: the primitives' materials in order of first use (an unused one unread), a
+// primitive without one as index -1; broken texture references are named, and are nothing to a
+// load that reads geometry only.
+TEST(GltfMesh, MaterialsAreReadOnRequestInOrderOfFirstUse) {
+    const ScratchDir dir("materials");
+    GltfBuilder b = quad();
+    json untextured = b.doc["meshes"][0]["primitives"][0];
+    b.doc["meshes"][0]["primitives"][0]["material"] = 1;
+    b.doc["meshes"][0]["primitives"].push_back(untextured);  // no material
+    b.doc["materials"] = json::array(
+        {{{"name", "unused"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 7}}}}}},
+         {{"name", "paint"},
+          {"pbrMetallicRoughness", {{"baseColorFactor", {0.25, 0.5, 0.75, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.3}}}}});
+    GltfOptions with_materials;
+    with_materials.materials = true;
+    const TexturedMesh m = load_gltf_mesh(dir.write("paint.glb", b.glb()), with_materials);
+    ASSERT_EQ(m.materials.size(), 2u);
+    EXPECT_EQ(m.materials[0].index, 1);
+    EXPECT_EQ(m.materials[0].name, "paint");
+    EXPECT_EQ(m.materials[0].base_color_factor[1], 0.5);
+    EXPECT_EQ(m.materials[0].metallic, 0.0);
+    EXPECT_EQ(m.materials[0].roughness, 0.3);
+    EXPECT_FALSE(m.materials[0].base_color_texture);
+    EXPECT_EQ(m.materials[1].index, -1);
+    EXPECT_EQ(m.triangle_material, (std::vector<uint32_t>{0, 0, 1, 1}));
+
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    const std::string dangling = dir.write("dangling.glb", b.glb());
+    EXPECT_TRUE(load_gltf_mesh(dangling).materials.empty()) << "geometry only: materials unread";
+    try {
+        load_gltf_mesh(dangling, with_materials);
+        ADD_FAILURE() << "a dangling texture index loaded";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where(), "/materials/0/pbrMetallicRoughness/baseColorTexture/index");
+        EXPECT_NE(std::string(e.what()).find("texture 7 does not exist (the file has 0)"), std::string::npos) << e.what();
+    }
+
+    // A texture whose image's buffer view reaches past the buffer.
+    b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 0;
+    b.doc["textures"] = json::array({{{"source", 0}}});
+    b.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 100000}});
+    b.doc["images"] = json::array({{{"bufferView", b.doc["bufferViews"].size() - 1}, {"mimeType", "image/png"}}});
+    try {
+        load_gltf_mesh(dir.write("overrun.glb", b.glb()), with_materials);
+        ADD_FAILURE() << "an image past its buffer loaded";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where(), "/images/0/bufferView");
+        EXPECT_NE(std::string(e.what()).find("reaches past the end of buffer 0"), std::string::npos) << e.what();
+    }
+}
+
 TEST(GltfMesh, AFileWithoutMeshesSaysSo) {
     const ScratchDir dir("empty");
     GltfBuilder b = quad();
