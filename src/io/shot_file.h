@@ -26,6 +26,11 @@ constexpr int kMaxSamples = 65536;
 //           or a match-move's file: {gltf, node?, animation?, start_frame?, filmback_mm?} or
 //           {chan, frame_offset?, focal_mm?, filmback_mm?} (io/matchmove_camera.h)
 //   light: {direction, color, intensity}, sky: {color, intensity, visible}     optional
+//   props: [{gltf, transform?, material?, color_space?}]  glTF props (io/prop_file.h)
 Shot load_shot(const std::string& path);
+
+class JsonField;
+// A shot file's `transform` object, as above; for the readers of the shot's other sections.
+Mat4d read_shot_transform(const JsonField& f);
 
 }  // namespace kao
