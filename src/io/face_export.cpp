@@ -29,6 +29,7 @@ namespace tg = tinygltf;
 Shot posed_faces(const Shot& shot, const std::map<std::string, double>& weights) {
     Shot posed = shot;
     posed.surfaces.clear();
+    posed.props.clear();  // the export holds the faces alone
     for (FaceInstance& face : posed.faces) {
         if (!face.animation) continue;
         auto a = std::make_shared<FaceAnimation>();

@@ -40,7 +40,7 @@ struct FaceExportGeometry {
     std::vector<MeshVertices> on_target;  // the mesh's vertices on each target's rebuilt faces
 };
 
-// The shot without its other surfaces and with every animated face posed by `weights` alone
+// The shot without its other surfaces and props, every animated face posed by `weights` alone
 // (no keys, speech or gaze): the faces' surfaces for one morph target (empty: neutral).
 Shot posed_faces(const Shot& shot, const std::map<std::string, double>& weights);
 
