@@ -149,6 +149,22 @@ TEST(BatchCli, SigtermStopsWithinSecondsKeepsFinishedFramesAndLeavesNoPartialFil
     EXPECT_EQ(temporary_files(frames), 0u);
 }
 
+// A second signal while the first is being honoured exits at once, still with 128 + signal, and
+// still leaves no temporary file (the handler removes the one being written).
+TEST(BatchCli, ASecondSigintExitsAtOnceLeavingNoTemporaryFile) {
+    const kao::test::ScratchDir dir("batch_sigint_twice");
+    const fs::path frames = dir / "frames";
+    write(dir / "shot.json", square_shot(frames / "f.####.exr", 320, 64));
+    const kao::test::BackgroundRun run =
+        kao::test::start_tool(KAO_BINARY, "render " + (dir / "shot.json").string() + " --frames 1-200", dir);
+    ASSERT_TRUE(kao::test::wait_for_output(run, "FRAME 1 DONE", 60)) << kao::test::slurp(run.out);
+    ::kill(run.pid, SIGINT);
+    ::kill(run.pid, SIGINT);
+    EXPECT_EQ(kao::test::wait_exit(run, 5), 128 + SIGINT);
+    complete_frames(frames, 320);  // every file at a final path is complete
+    EXPECT_EQ(temporary_files(frames), 0u);
+}
+
 TEST(BatchCli, AnOutputFolderThatCannotBeWrittenIsBadInputBeforeAnyFrame) {
     const kao::test::ScratchDir dir("batch_unwritable");
     write(dir / "in_the_way", "a file where a folder should be");
