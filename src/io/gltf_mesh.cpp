@@ -1,18 +1,11 @@
-// glTF 2.0 / GLB mesh loading: tinygltf parses the file (Debian ships it as a shared library, so
-// no TINYGLTF_IMPLEMENTATION here); this file walks the default scene's nodes, checks every index
-// it follows and reads the accessors of each triangle primitive into one world-space mesh.
+// glTF 2.0 / GLB mesh loading: io/gltf_model parses the file and reads the accessors (checked);
+// this file walks the default scene's nodes, checks every index it follows and gathers each
+// triangle primitive into one world-space mesh, with its material on request.
 #include "io/gltf_mesh.h"
-#include "base/error.h"
+#include "io/gltf_model.h"
 #include <Imath/ImathQuat.h>
-#include <tiny_gltf.h>
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <limits>
 
 namespace kao {
 
@@ -20,248 +13,38 @@ namespace {
 
 namespace tg = tinygltf;
 
-std::string pointer(const std::string& array, size_t index) {
-    return "/" + array + "/" + std::to_string(index);
-}
-
-// The file and the parsed model, for the error messages.
-struct Source {
-    const std::string& path;
-    const tg::Model& model;
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw InputError(path, where, what);
-    }
-};
-
 // ---------------------------------------------------------------------------------------------
-// Reading and parsing the file
-
-std::vector<unsigned char> read_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(path, "", std::string("cannot read the glTF file: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    if (f.bad()) throw InputError(path, "", "cannot read the glTF file: read error");
-    if (bytes.empty()) throw InputError(path, "", "empty file: expected glTF 2.0 (.gltf JSON or .glb binary)");
-    if (bytes.size() > std::numeric_limits<uint32_t>::max())
-        throw InputError(path, "", "larger than 4 GB, which glTF does not allow");
-    return bytes;
-}
-
-bool is_glb(const std::vector<unsigned char>& b) {
-    return b.size() >= 4 && b[0] == 'g' && b[1] == 'l' && b[2] == 'T' && b[3] == 'F';
-}
-
-uint32_t read_u32(const unsigned char* p) {
-    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
-// The GLB header's total length against the file's: a cut-off download says so plainly.
-void check_glb_length(const std::string& path, const std::vector<unsigned char>& b) {
-    constexpr size_t kHeader = 20;  // 12-byte header + the JSON chunk's 8-byte header
-    if (b.size() < kHeader)
-        throw InputError(path, "", "truncated GLB: " + std::to_string(b.size()) +
-                                       " bytes, less than the 20-byte header");
-    const uint32_t declared = read_u32(&b[8]);
-    if (declared > b.size())
-        throw InputError(path, "", "truncated GLB: the header declares " + std::to_string(declared) +
-                                       " bytes, the file has " + std::to_string(b.size()));
-}
-
-// Without materials, images are not needed (only geometry and texture coordinates are read):
-// skip decoding them.
-bool skip_image(tg::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
-    return true;
-}
-
-// With materials, each image's encoded bytes are kept as tinygltf finds them (an external file's
-// contents, a data URI's, a buffer view's); the caller decodes them. tinygltf hands a buffer
-// view's bytes over without checking them against the buffer, so that is checked here first.
-struct KeptImages {
-    const tg::Model* model = nullptr;  // being loaded: its buffers and views come before its images
-    std::vector<std::shared_ptr<const std::vector<unsigned char>>> bytes;  // per image, null if none
-    std::vector<std::string> problems;                                      // per image, "" if none
-};
-
-bool keep_image(tg::Image* image, const int index, std::string*, std::string*, int, int, const unsigned char* data,
-                int size, void* user) {
-    KeptImages& kept = *static_cast<KeptImages*>(user);
-    const size_t i = size_t(index);
-    if (kept.bytes.size() <= i) {
-        kept.bytes.resize(i + 1);
-        kept.problems.resize(i + 1);
-    }
-    if (image->bufferView >= 0) {
-        const tg::BufferView& view = kept.model->bufferViews[size_t(image->bufferView)];  // tinygltf checked the index
-        const size_t have = kept.model->buffers[size_t(view.buffer)].data.size();
-        if (view.byteOffset > have || view.byteLength > have - view.byteOffset) {
-            kept.problems[i] = "its buffer view " + std::to_string(image->bufferView) + " reaches past the end of buffer " +
-                               std::to_string(view.buffer) + " (" + std::to_string(have) + " bytes)";
-            return true;
-        }
-    }
-    if (size > 0) kept.bytes[i] = std::make_shared<const std::vector<unsigned char>>(data, data + size);
-    return true;
-}
-
-// tinygltf's messages are lines ending in newlines: one line, "; " between problems.
-std::string one_line(std::string s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-    for (size_t i = 0; (i = s.find('\n', i)) != std::string::npos;) s.replace(i, 1, "; ");
-    return s.empty() ? "unknown error" : s;
-}
-
-// The parsed file; with `kept`, the images' bytes go there.
-tg::Model parse_model(const std::string& path, KeptImages* kept) {
-    const std::vector<unsigned char> bytes = read_bytes(path);
-    tg::TinyGLTF loader;
-    tg::Model model;
-    if (kept) {
-        kept->model = &model;
-        loader.SetImageLoader(keep_image, kept);
-    } else {
-        loader.SetImageLoader(skip_image, nullptr);
-    }
-    const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    std::string err, warn;
-    bool ok;
-    if (is_glb(bytes)) {
-        check_glb_length(path, bytes);
-        ok = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir);
-    } else {
-        ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                        unsigned(bytes.size()), base_dir);
-    }
-    if (kept) kept->model = nullptr;
-    if (!ok) throw InputError(path, "", "cannot load the glTF: " + one_line(err));
-    return model;
-}
+// The extensions the file requires, and the primitives' indices
 
 // Extensions kao can ignore or handles: material extensions (kao renders the core
 // metallic-roughness approximation without them) and quantized attributes (any component type is
 // read, normalized or not).
-void check_required_extensions(const Source& src) {
+void check_required_extensions(const GltfFile& src) {
     const std::vector<std::string>& required = src.model.extensionsRequired;
     for (size_t i = 0; i < required.size(); ++i) {
         const std::string& e = required[i];
         if (e == "KHR_mesh_quantization" || e.rfind("KHR_materials_", 0) == 0) continue;
-        src.fail(pointer("extensionsRequired", i),
+        src.fail(gltf_pointer("extensionsRequired", i),
                  "the file requires the extension \"" + e + "\", which kao does not support");
     }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Accessors
-
-size_t component_size(int type) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-    }
-}
-
-template <class T>
-T load(const unsigned char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-// One component as a number; normalized integers map to [0, 1] or [-1, 1] (glTF 2.0 3.11).
-double read_component(const unsigned char* p, int type, bool normalized) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return normalized ? load<uint32_t>(p) / 4294967295.0 : load<uint32_t>(p);
-    default: return load<float>(p);
-    }
-}
-
-const char* type_name(int components) {
-    static const char* const names[] = {"?", "SCALAR", "VEC2", "VEC3", "VEC4"};
-    return names[components >= 1 && components <= 4 ? components : 0];
-}
-
-const tg::Accessor& accessor_at(const Source& src, int index, const std::string& used_at) {
-    if (index < 0 || size_t(index) >= src.model.accessors.size())
-        src.fail(used_at, "accessor " + std::to_string(index) + " does not exist (the file has " +
-                              std::to_string(src.model.accessors.size()) + ")");
-    return src.model.accessors[size_t(index)];
-}
-
-// The first byte of the accessor's data, after checking that its buffer view and buffer exist
-// and hold every element (`element` bytes each, `stride` apart).
-const unsigned char* accessor_bytes(const Source& src, const tg::Accessor& a, const std::string& where,
-                                    size_t element, size_t& stride) {
-    const auto& views = src.model.bufferViews;
-    if (size_t(a.bufferView) >= views.size())
-        src.fail(where + "/bufferView", "buffer view " + std::to_string(a.bufferView) +
-                                            " does not exist (the file has " + std::to_string(views.size()) + ")");
-    const tg::BufferView& view = views[size_t(a.bufferView)];
-    const std::string view_where = pointer("bufferViews", size_t(a.bufferView));
-    const auto& buffers = src.model.buffers;
-    if (view.buffer < 0 || size_t(view.buffer) >= buffers.size())
-        src.fail(view_where + "/buffer", "missing buffer: buffer " + std::to_string(view.buffer) +
-                                             " does not exist (the file has " + std::to_string(buffers.size()) + ")");
-    const std::vector<unsigned char>& data = buffers[size_t(view.buffer)].data;
-    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        src.fail(view_where, "buffer " + std::to_string(view.buffer) + " has " + std::to_string(data.size()) +
-                                 " bytes, the buffer view needs " + std::to_string(view.byteOffset + view.byteLength));
-    stride = view.byteStride ? view.byteStride : element;
-    // Each bound is checked before it is used in a product, so a huge count cannot wrap around.
-    if (a.count > 0 && (a.byteOffset > view.byteLength || a.count > view.byteLength ||
-                        (a.count > 1 && stride > view.byteLength) ||
-                        a.byteOffset + stride * (a.count - 1) + element > view.byteLength))
-        src.fail(where, "its " + std::to_string(a.count) + " elements reach past the end of buffer view " +
-                            std::to_string(a.bufferView));
-    return data.data() + view.byteOffset + a.byteOffset;
-}
-
-// The accessor's elements, `components` numbers each (a glTF accessor without a buffer view is
-// all zeros).
-std::vector<double> read_accessor(const Source& src, int index, const std::string& used_at, int components) {
-    const tg::Accessor& a = accessor_at(src, index, used_at);
-    const std::string where = pointer("accessors", size_t(index));
-    if (tg::GetNumComponentsInType(uint32_t(a.type)) != components)
-        src.fail(where + "/type", std::string("expected ") + type_name(components) + " for " + used_at);
-    const size_t size = component_size(a.componentType);
-    if (size == 0) src.fail(where + "/componentType", "unsupported component type " + std::to_string(a.componentType));
-    if (a.sparse.isSparse) src.fail(where + "/sparse", "sparse accessors are not supported");
-    constexpr size_t kMaxCount = size_t(1) << 28;
-    if (a.count > kMaxCount) src.fail(where + "/count", std::to_string(a.count) + " elements: too many");
-    std::vector<double> out(a.count * size_t(components), 0.0);
-    if (a.bufferView < 0) return out;
-    size_t stride = 0;
-    const unsigned char* p = accessor_bytes(src, a, where, size * size_t(components), stride);
-    for (size_t e = 0; e < a.count; ++e)
-        for (int c = 0; c < components; ++c)
-            out[e * size_t(components) + size_t(c)] = read_component(p + e * stride + size_t(c) * size, a.componentType, a.normalized);
-    return out;
-}
-
 // Triangle indices, each checked against the vertex count; 0, 1, 2, ... without an accessor.
-std::vector<uint32_t> read_indices(const Source& src, const tg::Primitive& prim, const std::string& where,
+std::vector<uint32_t> read_indices(const GltfFile& src, const tg::Primitive& prim, const std::string& where,
                                    size_t vertices) {
     std::vector<uint32_t> out;
     if (prim.indices < 0) {
         for (size_t i = 0; i < vertices; ++i) out.push_back(uint32_t(i));
     } else {
-        const int type = accessor_at(src, prim.indices, where + "/indices").componentType;
+        const int type = src.accessor(prim.indices, where + "/indices").componentType;
         if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-            src.fail(pointer("accessors", size_t(prim.indices)) + "/componentType",
+            src.fail(gltf_pointer("accessors", size_t(prim.indices)) + "/componentType",
                      "expected an unsigned integer type for indices, got " + std::to_string(type));
-        for (double v : read_accessor(src, prim.indices, where + "/indices", 1)) {
+        for (double v : src.read(prim.indices, where + "/indices", 1)) {
             if (v >= double(vertices))
-                src.fail(pointer("accessors", size_t(prim.indices)), "index " + std::to_string(uint64_t(v)) +
-                                                                          " is not below the vertex count " + std::to_string(vertices));
+                src.fail(gltf_pointer("accessors", size_t(prim.indices)),
+                     "index " + std::to_string(uint64_t(v)) + " is not below the vertex count " + std::to_string(vertices));
             out.push_back(uint32_t(v));
         }
     }
@@ -294,13 +77,13 @@ struct Instance {
     Mat4d world;
 };
 
-void collect_instances(const Source& src, int node, const Mat4d& parent, size_t depth,
+void collect_instances(const GltfFile& src, int node, const Mat4d& parent, size_t depth,
                        const std::string& used_at, std::vector<Instance>& out) {
     const auto& nodes = src.model.nodes;
     if (node < 0 || size_t(node) >= nodes.size())
         src.fail(used_at, "node " + std::to_string(node) + " does not exist (the file has " +
                               std::to_string(nodes.size()) + ")");
-    const std::string where = pointer("nodes", size_t(node));
+    const std::string where = gltf_pointer("nodes", size_t(node));
     if (depth > nodes.size()) src.fail(where, "the node hierarchy has a cycle");
     const tg::Node& n = nodes[size_t(node)];
     const Mat4d world = local_matrix(n) * parent;
@@ -315,12 +98,12 @@ void collect_instances(const Source& src, int node, const Mat4d& parent, size_t 
 
 // The default scene's root nodes (scene 0 if none is marked); without scenes, every node that is
 // no other node's child.
-std::vector<int> root_nodes(const Source& src, std::string& used_at) {
+std::vector<int> root_nodes(const GltfFile& src, std::string& used_at) {
     const tg::Model& m = src.model;
     if (!m.scenes.empty()) {
         const int scene = m.defaultScene >= 0 ? m.defaultScene : 0;
         if (size_t(scene) >= m.scenes.size()) src.fail("/scene", "scene " + std::to_string(scene) + " does not exist");
-        used_at = pointer("scenes", size_t(scene)) + "/nodes";
+        used_at = gltf_pointer("scenes", size_t(scene)) + "/nodes";
         return m.scenes[size_t(scene)].nodes;
     }
     std::vector<bool> is_child(m.nodes.size(), false);
@@ -335,7 +118,7 @@ std::vector<int> root_nodes(const Source& src, std::string& used_at) {
 }
 
 // The meshes the default scene instances, each with its node chain's transform and then `placement`.
-std::vector<Instance> scene_instances(const Source& src, const Mat4d& placement) {
+std::vector<Instance> scene_instances(const GltfFile& src, const Mat4d& placement) {
     if (src.model.meshes.empty()) src.fail("/meshes", "no meshes: expected at least one mesh");
     std::string used_at;
     const std::vector<int> roots = root_nodes(src, used_at);
@@ -389,7 +172,7 @@ int attribute(const tg::Primitive& prim, const char* name) {
 }
 
 // Appends one primitive; returns whether it has TEXCOORD_0 (zeros stand in if not).
-bool append_primitive(const Source& src, const tg::Primitive& prim, const std::string& where, const Mat4d& world,
+bool append_primitive(const GltfFile& src, const tg::Primitive& prim, const std::string& where, const Mat4d& world,
                       TexturedMesh& mesh) {
     if (prim.mode != TINYGLTF_MODE_TRIANGLES)
         src.fail(where + "/mode", "expected 4 (TRIANGLES), got " + std::to_string(prim.mode) + mode_name(prim.mode) +
@@ -397,7 +180,7 @@ bool append_primitive(const Source& src, const tg::Primitive& prim, const std::s
     const int position = attribute(prim, "POSITION");
     if (position < 0) src.fail(where + "/attributes", "missing POSITION");
     const size_t first = mesh.positions.size(), first_index = mesh.indices.size();
-    append_points(read_accessor(src, position, where + "/attributes/POSITION", 3), world, false, mesh.positions);
+    append_points(src.read(position, where + "/attributes/POSITION", 3), world, false, mesh.positions);
     const size_t count = mesh.positions.size() - first;
     const bool mirrored = determinant3(world) < 0.0;
     for (const uint32_t i : read_indices(src, prim, where, count)) mesh.indices.push_back(uint32_t(first) + i);
@@ -405,7 +188,7 @@ bool append_primitive(const Source& src, const tg::Primitive& prim, const std::s
         for (size_t k = first_index; k + 2 < mesh.indices.size(); k += 3) std::swap(mesh.indices[k + 1], mesh.indices[k + 2]);
     const int normal = attribute(prim, "NORMAL");
     if (normal >= 0) {
-        append_points(read_accessor(src, normal, where + "/attributes/NORMAL", 3), world.inverse().transposed(), true,
+        append_points(src.read(normal, where + "/attributes/NORMAL", 3), world.inverse().transposed(), true,
                       mesh.normals);
         if (mesh.normals.size() != mesh.positions.size())
             src.fail(where + "/attributes/NORMAL", "expected as many normals as positions");
@@ -418,7 +201,7 @@ bool append_primitive(const Source& src, const tg::Primitive& prim, const std::s
         mesh.texcoords.resize(mesh.positions.size(), Vec2f(0.0f));
         return false;
     }
-    const std::vector<double> st = read_accessor(src, uv, where + "/attributes/TEXCOORD_0", 2);
+    const std::vector<double> st = src.read(uv, where + "/attributes/TEXCOORD_0", 2);
     for (size_t i = 0; i + 1 < st.size(); i += 2) mesh.texcoords.push_back(Vec2f(float(st[i]), float(st[i + 1])));
     if (mesh.texcoords.size() != mesh.positions.size())
         src.fail(where + "/attributes/TEXCOORD_0", "expected as many texture coordinates as positions");
@@ -429,7 +212,7 @@ bool append_primitive(const Source& src, const tg::Primitive& prim, const std::s
 // Materials (with GltfOptions::materials)
 
 template <class T>
-const T& element(const Source& src, const std::vector<T>& array, int index, const char* name,
+const T& element(const GltfFile& src, const std::vector<T>& array, int index, const char* name,
                  const std::string& used_at) {
     if (index < 0 || size_t(index) >= array.size())
         src.fail(used_at, std::string(name) + " " + std::to_string(index) + " does not exist (the file has " +
@@ -438,10 +221,10 @@ const T& element(const Source& src, const std::vector<T>& array, int index, cons
 }
 
 // Image `index` with its bytes, which must be there: a missing external file is named.
-GltfImage read_image(const Source& src, const KeptImages& kept, int index, const std::string& used_at) {
+GltfImage read_image(const GltfFile& src, const GltfImageBytes& kept, int index, const std::string& used_at) {
     const tg::Image& image = element(src, src.model.images, index, "image", used_at);
     GltfImage out;
-    out.where = pointer("images", size_t(index));
+    out.where = gltf_pointer("images", size_t(index));
     out.mime_type = image.mimeType;
     if (!image.uri.empty())
         out.file = (std::filesystem::path(src.path).parent_path() / image.uri).lexically_normal().string();
@@ -455,27 +238,27 @@ GltfImage read_image(const Source& src, const KeptImages& kept, int index, const
     src.fail(out.where, "the image has no data");
 }
 
-int checked_wrap(const Source& src, int wrap, const std::string& where) {
+int checked_wrap(const GltfFile& src, int wrap, const std::string& where) {
     if (wrap != kGltfRepeat && wrap != kGltfClampToEdge && wrap != kGltfMirroredRepeat)
         src.fail(where, "expected 10497 (REPEAT), 33071 (CLAMP_TO_EDGE) or 33648 (MIRRORED_REPEAT), got " +
                             std::to_string(wrap));
     return wrap;
 }
 
-GltfTexture read_texture(const Source& src, const KeptImages& kept, const tg::TextureInfo& info,
+GltfTexture read_texture(const GltfFile& src, const GltfImageBytes& kept, const tg::TextureInfo& info,
                          const std::string& where) {
     if (info.texCoord != 0)
         src.fail(where + "/texCoord", "expected 0: kao reads the base-colour texture through TEXCOORD_0 only, got " +
                                           std::to_string(info.texCoord));
     const tg::Texture& texture = element(src, src.model.textures, info.index, "texture", where + "/index");
-    const std::string at = pointer("textures", size_t(info.index));
+    const std::string at = gltf_pointer("textures", size_t(info.index));
     if (texture.source < 0) src.fail(at, "the texture has no source image (kao reads PNG/JPEG images, no texture extensions)");
     GltfTexture out;
     out.where = where;
     out.image = read_image(src, kept, texture.source, at + "/source");
     if (texture.sampler >= 0) {
         const tg::Sampler& s = element(src, src.model.samplers, texture.sampler, "sampler", at + "/sampler");
-        const std::string sw = pointer("samplers", size_t(texture.sampler));
+        const std::string sw = gltf_pointer("samplers", size_t(texture.sampler));
         out.wrap_s = checked_wrap(src, s.wrapS, sw + "/wrapS");
         out.wrap_t = checked_wrap(src, s.wrapT, sw + "/wrapT");
         out.mag_filter = s.magFilter == kGltfNearest ? kGltfNearest : kGltfLinear;
@@ -484,13 +267,13 @@ GltfTexture read_texture(const Source& src, const KeptImages& kept, const tg::Te
 }
 
 // Material `index` (-1: none, glTF's default material) as the primitive at `used_at` uses it.
-GltfMaterial read_material(const Source& src, const KeptImages& kept, int index, const std::string& used_at) {
+GltfMaterial read_material(const GltfFile& src, const GltfImageBytes& kept, int index, const std::string& used_at) {
     GltfMaterial out;
     if (index < 0) return out;
     const tg::Material& m = element(src, src.model.materials, index, "material", used_at);
     out.index = index;
     out.name = m.name;
-    out.where = pointer("materials", size_t(index));
+    out.where = gltf_pointer("materials", size_t(index));
     const tg::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
     if (pbr.baseColorFactor.size() != 4)
         src.fail(out.where + "/pbrMetallicRoughness/baseColorFactor", "expected 4 numbers (linear RGBA)");
@@ -504,7 +287,7 @@ GltfMaterial read_material(const Source& src, const KeptImages& kept, int index,
 }
 
 // The mesh's compact index of the primitive's material, read on its first use.
-uint32_t material_of(const Source& src, const KeptImages& kept, const tg::Primitive& prim, const std::string& where,
+uint32_t material_of(const GltfFile& src, const GltfImageBytes& kept, const tg::Primitive& prim, const std::string& where,
                      TexturedMesh& mesh) {
     for (size_t k = 0; k < mesh.materials.size(); ++k)
         if (mesh.materials[k].index == std::max(prim.material, -1)) return uint32_t(k);
@@ -515,16 +298,16 @@ uint32_t material_of(const Source& src, const KeptImages& kept, const tg::Primit
 }  // namespace
 
 TexturedMesh load_gltf_mesh(const std::string& path, const GltfOptions& options) {
-    KeptImages kept;
-    const tg::Model model = parse_model(path, options.materials ? &kept : nullptr);
-    const Source src{path, model};
+    GltfImageBytes kept;
+    const tg::Model model = load_gltf_model(path, options.materials ? &kept : nullptr);
+    const GltfFile src{path, model};
     check_required_extensions(src);
     TexturedMesh mesh;
     std::string with_uv, without_uv;  // a primitive of each kind, for the message
     for (const Instance& inst : scene_instances(src, options.placement)) {
         const tg::Mesh& m = model.meshes[size_t(inst.mesh)];
         for (size_t p = 0; p < m.primitives.size(); ++p) {
-            const std::string where = pointer("meshes", size_t(inst.mesh)) + "/primitives/" + std::to_string(p);
+            const std::string where = gltf_pointer("meshes", size_t(inst.mesh)) + "/primitives/" + std::to_string(p);
             (append_primitive(src, m.primitives[p], where, inst.world, mesh) ? with_uv : without_uv) = where;
             if (!options.materials) continue;
             const uint32_t material = material_of(src, kept, m.primitives[p], where, mesh);

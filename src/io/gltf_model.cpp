@@ -1,5 +1,5 @@
-// glTF 2.0 parsing and accessor reading (Debian ships tinygltf as a shared library, so there is no
-// TINYGLTF_IMPLEMENTATION here).
+// glTF 2.0 parsing, image bytes and accessor reading for every glTF reader in kao (Debian ships
+// tinygltf as a shared library, so there is no TINYGLTF_IMPLEMENTATION here).
 #include "io/gltf_model.h"
 #include "base/error.h"
 #include <algorithm>
@@ -47,7 +47,37 @@ void check_glb_length(const std::string& path, const std::vector<unsigned char>&
                                        " bytes, the file has " + std::to_string(bytes.size()));
 }
 
+// Without GltfImageBytes, images are not needed: skip loading them.
 bool skip_image(tg::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+// With GltfImageBytes, each image's bytes are kept as tinygltf hands them over. It hands a buffer
+// view's bytes over without checking the view against its buffer, so that is checked here first.
+struct ImageKeeper {
+    const tg::Model* model;  // being loaded: its buffers and views come before its images
+    GltfImageBytes* kept;
+};
+
+bool keep_image(tg::Image* image, const int index, std::string*, std::string*, int, int, const unsigned char* data,
+                int size, void* user) {
+    const ImageKeeper& keeper = *static_cast<const ImageKeeper*>(user);
+    GltfImageBytes& kept = *keeper.kept;
+    const size_t i = size_t(index);
+    if (kept.bytes.size() <= i) {
+        kept.bytes.resize(i + 1);
+        kept.problems.resize(i + 1);
+    }
+    if (image->bufferView >= 0) {
+        const tg::BufferView& view = keeper.model->bufferViews[size_t(image->bufferView)];  // tinygltf checked the index
+        const size_t have = keeper.model->buffers[size_t(view.buffer)].data.size();
+        if (view.byteOffset > have || view.byteLength > have - view.byteOffset) {
+            kept.problems[i] = "its buffer view " + std::to_string(image->bufferView) + " reaches past the end of buffer " +
+                               std::to_string(view.buffer) + " (" + std::to_string(have) + " bytes)";
+            return true;
+        }
+    }
+    if (size > 0) kept.bytes[i] = std::make_shared<const std::vector<unsigned char>>(data, data + size);
     return true;
 }
 
@@ -101,12 +131,16 @@ const char* type_name(int components) {
 
 std::string gltf_pointer(const std::string& array, size_t index) { return "/" + array + "/" + std::to_string(index); }
 
-tg::Model load_gltf_model(const std::string& path) {
+tg::Model load_gltf_model(const std::string& path, GltfImageBytes* images) {
     const std::vector<unsigned char> bytes = file_bytes(path);
-    tg::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
-    const std::string folder = std::filesystem::path(path).parent_path().string();
     tg::Model model;
+    ImageKeeper keeper{&model, images};
+    tg::TinyGLTF loader;
+    if (images)
+        loader.SetImageLoader(keep_image, &keeper);
+    else
+        loader.SetImageLoader(skip_image, nullptr);
+    const std::string folder = std::filesystem::path(path).parent_path().string();
     std::string err, warn;
     const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (glb) check_glb_length(path, bytes);

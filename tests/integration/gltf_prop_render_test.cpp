@@ -1,6 +1,6 @@
-// A glTF prop in a shot renders with the prop shader: the quad written with tinygltf, lit head-on
-// by a distant light (no noise), covers its pixels (alpha 1, partId prop), its left half shows the
-// red texel and its right half the green one at Lambert's brightness; a shadow_catcher override
+// A glTF prop in a shot renders with the prop shader: the glTF quad, lit head-on by a distant
+// light (no noise), covers its pixels (alpha 1, partId prop), its left half shows the red texel
+// and its right half the green one at Lambert's brightness; a shadow_catcher override
 // turns a glTF ground into the plate's matte under a shot surface's shadow; the CLI renders the
 // shot to an EXR with the same colours and stops with exit code 2 at a bad prop.
 #include "io/color_config.h"
@@ -45,7 +45,7 @@ std::string write_textured_quad(const std::string& name) {
     q.child_scale = 1.5;
     q.mag_filter = 9728;
     const std::string file = name + ".glb";
-    test::write_glb(test::quad_model(q), (test::shot_test_folder() / file).string());
+    test::quad_gltf(q).write_glb((test::shot_test_folder() / file).string());
     return file;
 }
 

@@ -1,9 +1,8 @@
 // Nuke .chan cameras in shots: a known move (its pan crossing +-180° as trackers write it) comes
 // back at every frame to 1e-9 with ZXY rotations, its vfov as the rendered vertical field of
 // view, no spin between the frames around the wrap; mistakes name the file and the line.
-#include "base/error.h"
 #include "io/shot_file.h"
-#include "render/film_camera.h"
+#include "support/camera_checks.h"
 #include "support/shot_json.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -55,19 +54,6 @@ std::string shot_with(const std::string& name, const std::string& text, json cam
     return test::write_shot(name, shot);
 }
 
-// The error loading the shot gives; checked to name `file` and `where`.
-std::string chan_error(const std::string& shot, const std::string& file, const std::string& where) {
-    try {
-        load_shot(shot);
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), file);
-        EXPECT_EQ(e.where(), where);
-        return e.what();
-    }
-    ADD_FAILURE() << shot << " loaded without an error";
-    return "";
-}
-
 // Roll about Z, then tilt about X, then pan about Y (world axes): Nuke's ZXY.
 Vec3d zxy(const Vec3d& r_deg, Vec3d v) {
     v = rotate_about(v, Vec3d(0, 0, 1), radians(r_deg.z));
@@ -76,14 +62,6 @@ Vec3d zxy(const Vec3d& r_deg, Vec3d v) {
 }
 
 Vec3d forward_of(const CameraState& s) { return transform_direction(s.camera_to_world, Vec3d(0, 0, -1)); }
-
-double rendered_vertical_fov_deg(const CameraState& state, const Format& format) {
-    const FilmCamera camera(state, format);
-    Vec3f o, top, bottom;
-    camera.generate_ray(0.5 * format.width, 0, o, top);
-    camera.generate_ray(0.5 * format.width, format.height, o, bottom);
-    return std::acos(double(top.dot(bottom))) * 180.0 / kPi;
-}
 
 TEST(ChanCamera, AKnownMoveComesBackAtEveryFrame) {
     const Shot shot = load_shot(shot_with("move", chan_text(1, 30), json::object()));
@@ -97,7 +75,7 @@ TEST(ChanCamera, AKnownMoveComesBackAtEveryFrame) {
         EXPECT_LT((transform_direction(m, Vec3d(0, 1, 0)) - zxy(p.r, Vec3d(0, 1, 0))).length(), 1e-9) << "frame " << f;
         // No filmback given: a 36 mm back of the format's aspect, so vfov is the picture's.
         EXPECT_NEAR(s.focal_mm, (36 / aspect) / (2 * std::tan(radians(p.vfov / 2))), 1e-9) << "frame " << f;
-        EXPECT_NEAR(rendered_vertical_fov_deg(s, shot.format), p.vfov, 1e-4) << "frame " << f;
+        EXPECT_NEAR(test::rendered_vertical_fov_deg(s, shot.format), p.vfov, 1e-4) << "frame " << f;
     }
     // Frame 10 pans 180°, frame 11 183° (written -177°): in between the camera turns 1.5°, not 178.5°.
     const double step = std::acos(forward_of(shot.camera.at(10)).dot(forward_of(shot.camera.at(11))));
@@ -133,22 +111,22 @@ TEST(ChanCamera, BadLinesNameTheFileAndTheLine) {
     std::string text = chan_text(1, 30);
     const size_t third = text.find('\n', text.find('\n') + 1) + 1;
     text.replace(third, text.find('\n', third) - third, "3 0.3 1.15 4.4 1.1 159");
-    std::string m = chan_error(shot_with("columns", text, json::object()), chan_path("columns"), "line 3");
+    std::string m = test::load_error_in(shot_with("columns", text, json::object()), chan_path("columns"), "line 3");
     EXPECT_NE(m.find("6 columns: expected 8 (frame tx ty tz rx ry rz vfov_deg) or 7 (without vfov_deg)"),
               std::string::npos) << m;
 
-    m = chan_error(shot_with("mixed", "# frame tx ty tz rx ry rz vfov\n\n" + chan_text(1, 2) + chan_text(3, 30, false),
-                             json::object()),
-                   chan_path("mixed"), "line 5");
+    const std::string mixed = "# frame tx ty tz rx ry rz vfov\n\n" + chan_text(1, 2) + chan_text(3, 30, false);
+    m = test::load_error_in(shot_with("mixed", mixed, json::object()), chan_path("mixed"), "line 5");
     EXPECT_NE(m.find("7 columns: expected 8 (frame tx ty tz rx ry rz vfov_deg) like line 3"), std::string::npos) << m;
 
-    m = chan_error(shot_with("word", "1 0 0 five 0 0 0 30\n", json::object()), chan_path("word"), "line 1");
+    m = test::load_error_in(shot_with("word", "1 0 0 five 0 0 0 30\n", json::object()), chan_path("word"), "line 1");
     EXPECT_NE(m.find("column 4 is \"five\": expected a finite number"), std::string::npos) << m;
 
-    m = chan_error(shot_with("order", chan_text(1, 3) + chan_text(3, 30), json::object()), chan_path("order"), "line 4");
+    m = test::load_error_in(shot_with("order", chan_text(1, 3) + chan_text(3, 30), json::object()), chan_path("order"),
+                            "line 4");
     EXPECT_NE(m.find("frame 3 after frame 3 on line 3"), std::string::npos) << m;
 
-    m = chan_error(shot_with("short", chan_text(1, 20), json::object()), chan_path("short"), "");
+    m = test::load_error_in(shot_with("short", chan_text(1, 20), json::object()), chan_path("short"), "");
     EXPECT_NE(m.find("its lines run from frame 1 to 20 (frame_offset 0), the shot's frames from 1 to 30"),
               std::string::npos) << m;
 }

@@ -2,9 +2,8 @@
 // the file's yfov; an animated node chain (CUBICSPLINE, LINEAR and STEP channels on the camera and
 // its parent) gives the expected camera at key, in-between and fractional frames; each kind of
 // bad file is one InputError naming the glTF file and the place in it.
-#include "base/error.h"
 #include "io/shot_file.h"
-#include "render/film_camera.h"
+#include "support/camera_checks.h"
 #include "support/gltf_builder.h"
 #include "support/shot_json.h"
 #include <gtest/gtest.h>
@@ -65,28 +64,6 @@ std::string shot_with(const std::string& name, const test::GltfBuilder& b, json 
 
 std::string glb_path(const std::string& name) { return (test::shot_test_folder() / (name + ".glb")).string(); }
 
-// The error loading the shot gives; checked to name the glTF file and `pointer`.
-std::string gltf_error(const std::string& shot, const std::string& glb, const std::string& pointer) {
-    try {
-        load_shot(shot);
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), glb);
-        EXPECT_EQ(e.where(), pointer);
-        return e.what();
-    }
-    ADD_FAILURE() << shot << " loaded without an error";
-    return "";
-}
-
-// The angle between the rays through the middles of the frame's top and bottom edges.
-double rendered_vertical_fov_deg(const CameraState& state, const Format& format) {
-    const FilmCamera camera(state, format);
-    Vec3f o, top, bottom;
-    camera.generate_ray(0.5 * format.width, 0, o, top);
-    camera.generate_ray(0.5 * format.width, format.height, o, bottom);
-    return std::acos(double(top.dot(bottom))) * 180.0 / kPi;
-}
-
 TEST(GltfCamera, YfovBecomesAFocalLengthWithTheSameVerticalFieldOfView) {
     const double aspect = 320.0 / 180.0;
     const Shot plain = load_shot(shot_with("lens", rig(40), json::object()));
@@ -95,7 +72,7 @@ TEST(GltfCamera, YfovBecomesAFocalLengthWithTheSameVerticalFieldOfView) {
     EXPECT_NEAR(s.filmback_h_mm, 36 / aspect, 1e-12);  // a 36 mm back of the format's aspect
     EXPECT_NEAR(s.focal_mm, (36 / aspect) / (2 * std::tan(radians(20))), 1e-9);
     EXPECT_NEAR(s.focal_mm, 27.8182, 1e-4);
-    EXPECT_NEAR(rendered_vertical_fov_deg(s, plain.format), 40, 1e-4);
+    EXPECT_NEAR(test::rendered_vertical_fov_deg(s, plain.format), 40, 1e-4);
 
     // A given filmback keeps its width as the fit axis; the vertical field of view stays yfov.
     const Shot given = load_shot(shot_with("lens_back", rig(40), {{"filmback_mm", {24.576, 18.672}}}));
@@ -103,7 +80,7 @@ TEST(GltfCamera, YfovBecomesAFocalLengthWithTheSameVerticalFieldOfView) {
     EXPECT_DOUBLE_EQ(g.filmback_w_mm, 24.576);
     EXPECT_DOUBLE_EQ(g.filmback_h_mm, 18.672);
     EXPECT_NEAR(g.focal_mm, (24.576 / aspect) / (2 * std::tan(radians(20))), 1e-9);
-    EXPECT_NEAR(rendered_vertical_fov_deg(g, given.format), 40, 1e-4);
+    EXPECT_NEAR(test::rendered_vertical_fov_deg(g, given.format), 40, 1e-4);
 }
 
 TEST(GltfCamera, TheAnimatedChainGivesTheCameraAtEveryShotTime) {
@@ -126,28 +103,29 @@ TEST(GltfCamera, TheAnimatedChainGivesTheCameraAtEveryShotTime) {
 }
 
 TEST(GltfCamera, AMissingOrWrongCameraNodeNamesTheFileAndTheNode) {
-    std::string m = gltf_error(shot_with("no_node", rig(), {{"node", "Camra"}}), glb_path("no_node"), "/nodes");
+    std::string m = test::load_error_in(shot_with("no_node", rig(), {{"node", "Camra"}}), glb_path("no_node"), "/nodes");
     EXPECT_NE(m.find("no node named \"Camra\""), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean \"Camera\"?"), std::string::npos) << m;
 
-    m = gltf_error(shot_with("not_camera", rig(), {{"node", "Rig"}}), glb_path("not_camera"), "/nodes/0");
+    m = test::load_error_in(shot_with("not_camera", rig(), {{"node", "Rig"}}), glb_path("not_camera"), "/nodes/0");
     EXPECT_NE(m.find("node \"Rig\" (/nodes/0) has no camera"), std::string::npos) << m;
 
     test::GltfBuilder two = rig();
     two.doc["nodes"][0]["camera"] = 0;
-    m = gltf_error(shot_with("two_cameras", two, json::object()), glb_path("two_cameras"), "/nodes");
+    m = test::load_error_in(shot_with("two_cameras", two, json::object()), glb_path("two_cameras"), "/nodes");
     EXPECT_NE(m.find("2 camera nodes (\"Rig\", \"Camera\"): name one"), std::string::npos) << m;
 
     test::GltfBuilder ortho = rig();
     ortho.doc["cameras"][0] = {{"type", "orthographic"},
                                {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 100}}}};
-    m = gltf_error(shot_with("ortho", ortho, json::object()), glb_path("ortho"), "/cameras/0/type");
+    m = test::load_error_in(shot_with("ortho", ortho, json::object()), glb_path("ortho"), "/cameras/0/type");
     EXPECT_NE(m.find("expected \"perspective\" for the camera of node \"Camera\" (/nodes/1), got \"orthographic\""),
               std::string::npos) << m;
 
     test::GltfBuilder square = rig();
     square.doc["cameras"][0]["perspective"]["aspectRatio"] = 4.0 / 3.0;
-    m = gltf_error(shot_with("aspect", square, json::object()), glb_path("aspect"), "/cameras/0/perspective/aspectRatio");
+    m = test::load_error_in(shot_with("aspect", square, json::object()), glb_path("aspect"),
+                            "/cameras/0/perspective/aspectRatio");
     EXPECT_NE(m.find("aspect ratio is 1.33333, the shot's format (320x180, pixel aspect 1) is 1.77778"),
               std::string::npos) << m;
 }
@@ -156,31 +134,31 @@ TEST(GltfCamera, BadAnimationDataNamesTheFileAndThePlace) {
     test::GltfBuilder matrix = animated_rig();
     matrix.doc["nodes"][1].erase("translation");
     matrix.doc["nodes"][1]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1};
-    std::string m = gltf_error(shot_with("matrix", matrix, json::object()), glb_path("matrix"), "/nodes/1/matrix");
+    std::string m = test::load_error_in(shot_with("matrix", matrix, json::object()), glb_path("matrix"), "/nodes/1/matrix");
     EXPECT_NE(m.find("node \"Camera\" (/nodes/1) is given by a \"matrix\", but /animations/0/channels/1 animates its rotation"),
               std::string::npos) << m;
 
     test::GltfBuilder no_sampler = animated_rig();
     no_sampler.doc["animations"][0]["channels"][1]["sampler"] = 7;
-    m = gltf_error(shot_with("no_sampler", no_sampler, json::object()), glb_path("no_sampler"),
-                   "/animations/0/channels/1/sampler");
+    m = test::load_error_in(shot_with("no_sampler", no_sampler, json::object()), glb_path("no_sampler"),
+                            "/animations/0/channels/1/sampler");
     EXPECT_NE(m.find("missing sampler: sampler 7 does not exist (the animation has 3)"), std::string::npos) << m;
 
     test::GltfBuilder no_accessor = animated_rig();
     no_accessor.doc["animations"][0]["samplers"][1]["output"] = 42;
-    m = gltf_error(shot_with("no_accessor", no_accessor, json::object()), glb_path("no_accessor"),
-                   "/animations/0/samplers/1/output");
+    m = test::load_error_in(shot_with("no_accessor", no_accessor, json::object()), glb_path("no_accessor"),
+                            "/animations/0/samplers/1/output");
     EXPECT_NE(m.find("missing accessor: accessor 42 does not exist"), std::string::npos) << m;
 
     test::GltfBuilder short_output = animated_rig();
     short_output.doc["accessors"][3]["count"] = 1;  // the pan's quaternions: one for two times
-    m = gltf_error(shot_with("short_output", short_output, json::object()), glb_path("short_output"), "/accessors/3");
+    m = test::load_error_in(shot_with("short_output", short_output, json::object()), glb_path("short_output"), "/accessors/3");
     EXPECT_NE(m.find("1 value for 2 key times: expected 2"), std::string::npos) << m;
 
     test::GltfBuilder meshopt = animated_rig();
     meshopt.doc["extensionsUsed"] = {"EXT_meshopt_compression"};
     meshopt.doc["extensionsRequired"] = {"EXT_meshopt_compression"};
-    m = gltf_error(shot_with("meshopt", meshopt, json::object()), glb_path("meshopt"), "/extensionsRequired/0");
+    m = test::load_error_in(shot_with("meshopt", meshopt, json::object()), glb_path("meshopt"), "/extensionsRequired/0");
     EXPECT_NE(m.find("requires the extension \"EXT_meshopt_compression\""), std::string::npos) << m;
 }
 
@@ -189,7 +167,7 @@ TEST(GltfCamera, ATruncatedGlbSaysSo) {
     std::vector<unsigned char> bytes = animated_rig().glb();
     bytes.resize(bytes.size() * 2 / 3);
     test::write_bytes(glb_path("truncated"), bytes);
-    const std::string m = gltf_error(shot, glb_path("truncated"), "");
+    const std::string m = test::load_error_in(shot, glb_path("truncated"), "");
     EXPECT_NE(m.find("truncated GLB: the header declares " + std::to_string(animated_rig().glb().size()) + " bytes"),
               std::string::npos) << m;
 }

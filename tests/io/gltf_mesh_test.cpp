@@ -3,72 +3,26 @@
 // own InputError.
 #include "io/gltf_mesh.h"
 #include "base/error.h"
+#include "support/gltf_builder.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace kao {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr int kUByte = 5121, kUShort = 5123, kUInt = 5125, kFloat = 5126;
-
-// A glTF document and its binary buffer, built up accessor by accessor.
-struct GltfBuilder {
-    json doc = {{"asset", {{"version", "2.0"}}}};
-    std::vector<unsigned char> bin;
-
-    template <class T>
-    int accessor(const std::vector<T>& values, int component_type, const char* type, size_t count) {
-        while (bin.size() % 4) bin.push_back(0);
-        const size_t offset = bin.size(), bytes = values.size() * sizeof(T);
-        bin.resize(offset + bytes);
-        std::memcpy(bin.data() + offset, values.data(), bytes);
-        doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
-        doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
-                                    {"componentType", component_type},
-                                    {"count", count},
-                                    {"type", type}});
-        return int(doc["accessors"].size() - 1);
-    }
-    int positions(const std::vector<float>& xyz) { return accessor(xyz, kFloat, "VEC3", xyz.size() / 3); }
-    int texcoords(const std::vector<float>& uv) { return accessor(uv, kFloat, "VEC2", uv.size() / 2); }
-
-    std::vector<unsigned char> glb() const {
-        json d = doc;
-        d["buffers"] = json::array({{{"byteLength", bin.size()}}});
-        std::string text = d.dump();
-        while (text.size() % 4) text += ' ';
-        std::vector<unsigned char> body = bin;
-        while (body.size() % 4) body.push_back(0);
-        std::vector<unsigned char> out = {'g', 'l', 'T', 'F'};
-        auto u32 = [&out](uint32_t v) {
-            for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
-        };
-        u32(2);
-        u32(uint32_t(12 + 8 + text.size() + 8 + body.size()));
-        u32(uint32_t(text.size()));
-        u32(0x4E4F534Au);  // JSON
-        out.insert(out.end(), text.begin(), text.end());
-        u32(uint32_t(body.size()));
-        u32(0x004E4942u);  // BIN
-        out.insert(out.end(), body.begin(), body.end());
-        return out;
-    }
-};
+using test::GltfBuilder;
 
 // A unit quad in the XY plane (normal +Z) with texture coordinates (x, y) and a uint8 index list.
 GltfBuilder quad() {
     GltfBuilder b;
-    const int p = b.positions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
-    const int t = b.texcoords({0, 0, 1, 0, 1, 1, 0, 1});
-    const int i = b.accessor(std::vector<uint8_t>{0, 1, 2, 0, 2, 3}, kUByte, "SCALAR", 6);
+    const int p = b.floats({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, "VEC3");
+    const int t = b.floats({0, 0, 1, 0, 1, 1, 0, 1}, "VEC2");
+    const int i = b.accessor(std::vector<uint8_t>{0, 1, 2, 0, 2, 3}, "SCALAR");
     b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", p}, {"TEXCOORD_0", t}}},
                                                                   {"indices", i}}})}}});
     b.doc["nodes"] = json::array({{{"mesh", 0}}});
@@ -90,9 +44,7 @@ struct ScratchDir {
         fs::remove_all(path, ignored);
     }
     std::string write(const std::string& name, const std::vector<unsigned char>& bytes) const {
-        std::ofstream(path / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                           std::streamsize(bytes.size()));
-        return (path / name).string();
+        return test::write_bytes((path / name).string(), bytes);
     }
     std::string write(const std::string& name, const std::string& text) const {
         return write(name, std::vector<unsigned char>(text.begin(), text.end()));
@@ -139,10 +91,10 @@ TEST(GltfMesh, AppliesTheNodeHierarchyAndKeepsTexcoordsAndIndices) {
 TEST(GltfMesh, ReadsEveryIndexTypeMatrixNodesAndTheDefaultScene) {
     const ScratchDir dir("indices");
     GltfBuilder b;
-    const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-    const int n = b.accessor(std::vector<float>{1, 0, 0, 1, 0, 0, 1, 0, 0}, kFloat, "VEC3", 3);
-    const int i16 = b.accessor(std::vector<uint16_t>{2, 1, 0}, kUShort, "SCALAR", 3);
-    const int i32 = b.accessor(std::vector<uint32_t>{0, 2, 1}, kUInt, "SCALAR", 3);
+    const int p = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int n = b.floats({1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC3");
+    const int i16 = b.accessor(std::vector<uint16_t>{2, 1, 0}, "SCALAR");
+    const int i32 = b.accessor(std::vector<uint32_t>{0, 2, 1}, "SCALAR");
     const json attrs = {{"POSITION", p}, {"NORMAL", n}};
     b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", attrs}, {"indices", i16}},
                                                                  {{"attributes", attrs}, {"indices", i32}},
@@ -172,10 +124,8 @@ TEST(GltfMesh, AMirroringTransformKeepsTrianglesFacingOut) {
 
 TEST(GltfMesh, ReadsTextGltfWithAnExternalBuffer) {
     const ScratchDir dir("text");
-    GltfBuilder b = quad();
-    dir.write("quad.bin", b.bin);
-    b.doc["buffers"] = json::array({{{"byteLength", b.bin.size()}, {"uri", "quad.bin"}}});
-    const TexturedMesh m = load_gltf_mesh(dir.write("quad.gltf", b.doc.dump()));
+    quad().write_gltf((dir.path / "quad.gltf").string(), "quad.bin");
+    const TexturedMesh m = load_gltf_mesh((dir.path / "quad.gltf").string());
     EXPECT_EQ(m.triangle_count(), 2u);
     expect_near(m.positions[2], Vec3f(1, 1, 0));
 }
@@ -224,6 +174,13 @@ TEST(GltfMesh, PrimitivesMustBeTrianglesWithPositions) {
     const InputError e = load_error(dir.write("nopos.glb", b.glb()));
     EXPECT_EQ(e.where(), "/meshes/0/primitives/0/attributes");
     EXPECT_NE(std::string(e.what()).find("missing POSITION"), std::string::npos);
+
+    GltfBuilder dangling = quad();
+    dangling.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;
+    const InputError d = load_error(dir.write("dangling.glb", dangling.glb()));
+    EXPECT_EQ(d.where(), "/meshes/0/primitives/0/attributes/POSITION");
+    EXPECT_NE(std::string(d.what()).find("missing accessor: accessor 42 does not exist (the file has 3)"), std::string::npos)
+        << d.what();
 
     GltfBuilder lines = quad();
     lines.doc["meshes"][0]["primitives"][0]["mode"] = 1;

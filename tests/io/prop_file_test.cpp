@@ -1,8 +1,8 @@
-// glTF props in shot files: a quad written with tinygltf (a parent node turning and moving a
-// scaled child) loads with the world positions, normals and UVs of its node chain followed by the
-// shot's transform; its material maps onto the prop material and its embedded texture decodes
-// through the colour config; overrides replace the mapping; every kind of bad glTF is one
-// InputError at the prop's JSON pointer naming the glTF and the place in it.
+// glTF props in shot files: a glTF quad (a parent node turning and moving a scaled child) loads
+// with the world positions, normals and UVs of its node chain followed by the shot's transform;
+// its material maps onto the prop material and its embedded texture decodes through the colour
+// config; overrides replace the mapping; every kind of bad glTF is one InputError at the prop's
+// JSON pointer naming the glTF and the place in it.
 #include "base/error.h"
 #include "io/color_config.h"
 #include "io/shot_file.h"
@@ -33,7 +33,7 @@ json prop_shot(const json& prop) {
 // The quad written into the shot folder as `name`.glb; its file name.
 std::string write_quad(const std::string& name, const test::QuadScene& q) {
     const std::string file = name + ".glb";
-    test::write_glb(test::quad_model(q), (test::shot_test_folder() / file).string());
+    test::quad_gltf(q).write_glb((test::shot_test_folder() / file).string());
     return file;
 }
 
@@ -195,7 +195,7 @@ std::string gltf_error(const std::string& name, const std::string& file) {
 TEST(GltfPropErrors, ATruncatedGlb) {
     test::QuadScene q;
     q.png = test::two_column_png(kDarkRed, kGreen);
-    test::write_glb(test::quad_model(q), (test::shot_test_folder() / "whole.glb").string());
+    test::quad_gltf(q).write_glb((test::shot_test_folder() / "whole.glb").string());
     std::ifstream in(test::shot_test_folder() / "whole.glb", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(test::shot_test_folder() / "cut.glb", std::ios::binary) << bytes.substr(0, bytes.size() - 40);
@@ -208,7 +208,7 @@ TEST(GltfPropErrors, ATruncatedGlb) {
 
 TEST(GltfPropErrors, AMissingExternalBuffer) {
     const fs::path folder = test::shot_test_folder();
-    test::write_gltf(test::quad_model(test::QuadScene{}), (folder / "nobin.gltf").string(), "nobin.bin");
+    test::quad_gltf(test::QuadScene{}).write_gltf((folder / "nobin.gltf").string(), "nobin.bin");
     ASSERT_TRUE(fs::remove(folder / "nobin.bin"));
     const std::string e = gltf_error("nobin", "nobin.gltf");
     EXPECT_NE(e.find("nobin.bin"), std::string::npos) << e;
@@ -217,7 +217,7 @@ TEST(GltfPropErrors, AMissingExternalBuffer) {
 TEST(GltfPropErrors, AMissingTextureImage) {
     test::QuadScene q;
     q.image_uri = "gone.png";
-    test::write_gltf(test::quad_model(q), (test::shot_test_folder() / "notex.gltf").string(), "notex.bin");
+    test::quad_gltf(q).write_gltf((test::shot_test_folder() / "notex.gltf").string(), "notex.bin");
     const std::string e = gltf_error("notex", "notex.gltf");
     EXPECT_NE(e.find("/images/0/uri: missing texture image: cannot read " + (test::shot_test_folder() / "gone.png").string() +
                      " (no such file)"),
@@ -231,7 +231,7 @@ TEST(GltfPropErrors, AnExternalTextureImageLoads) {
     std::ofstream(folder / "beside.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
     test::QuadScene q;
     q.image_uri = "beside.png";
-    test::write_gltf(test::quad_model(q), (folder / "beside.gltf").string(), "beside.bin");
+    test::quad_gltf(q).write_gltf((folder / "beside.gltf").string(), "beside.bin");
     const Shot shot = load_shot(test::write_shot("beside", prop_shot({{"gltf", "beside.gltf"}, {"color_space", "raw"}})));
     ASSERT_TRUE(shot.props[0].materials[0].base_color);
     EXPECT_NEAR(shot.props[0].materials[0].base_color->rgb[4], 180 / 255.0f, 1e-6f);
@@ -246,10 +246,10 @@ TEST(GltfPropErrors, ACorruptEmbeddedImage) {
 }
 
 TEST(GltfPropErrors, AnUnsupportedRequiredExtension) {
-    tinygltf::Model m = test::quad_model(test::QuadScene{});
-    m.extensionsUsed = {"KHR_draco_mesh_compression"};
-    m.extensionsRequired = {"KHR_draco_mesh_compression"};
-    test::write_glb(m, (test::shot_test_folder() / "draco.glb").string());
+    test::GltfBuilder b = test::quad_gltf(test::QuadScene{});
+    b.doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    b.write_glb((test::shot_test_folder() / "draco.glb").string());
     const std::string e = gltf_error("draco", "draco.glb");
     EXPECT_NE(e.find("/extensionsRequired/0: the file requires the extension \"KHR_draco_mesh_compression\", which kao "
                      "does not support"),
@@ -258,9 +258,9 @@ TEST(GltfPropErrors, AnUnsupportedRequiredExtension) {
 }
 
 TEST(GltfPropErrors, ANonTrianglePrimitive) {
-    tinygltf::Model m = test::quad_model(test::QuadScene{});
-    m.meshes[0].primitives[0].mode = TINYGLTF_MODE_LINE;
-    test::write_glb(m, (test::shot_test_folder() / "lines.glb").string());
+    test::GltfBuilder b = test::quad_gltf(test::QuadScene{});
+    b.doc["meshes"][0]["primitives"][0]["mode"] = 1;  // LINES
+    b.write_glb((test::shot_test_folder() / "lines.glb").string());
     const std::string e = gltf_error("lines", "lines.glb");
     EXPECT_NE(e.find("/meshes/0/primitives/0/mode: expected 4 (TRIANGLES), got 1 (LINES): kao reads triangle lists only"),
               std::string::npos)

@@ -6,6 +6,7 @@
 #include "render/integrator.h"
 #include "render/shutter.h"
 #include "tessellate/dice.h"
+#include "support/tiny_frame.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstring>
@@ -13,26 +14,12 @@
 namespace kao {
 namespace {
 
-constexpr int kWidth = 96, kHeight = 48;
-constexpr double kDepth = 4;  // of the moving things, in front of the camera
-
-Format tiny_format() {
-    Format f;
-    f.width = kWidth;
-    f.height = kHeight;
-    return f;
-}
-
-// Pixels per world unit at kDepth (35 mm lens on a 36 mm filmback, horizontal fit).
-double px_per_unit() { return 35.0 / 36.0 * kWidth / kDepth; }
-
-// A flat square of side `side` facing +z, centred on `c`.
-BiquarticPatch square(const Vec3d& c, double side) {
-    BiquarticPatch p;
-    for (int j = 0; j < 5; ++j)
-        for (int i = 0; i < 5; ++i) p.cp(i, j) = c + Vec3d((i / 4.0 - 0.5) * side, (j / 4.0 - 0.5) * side, 0);
-    return p;
-}
+constexpr int kWidth = test::kFrameWidth;
+constexpr double kDepth = test::kFrameDepth;  // of the moving things, in front of the camera
+using test::camera_at;
+using test::flat_square;
+using test::px_per_unit;
+using test::tiny_format;
 
 // Unlit white: a pixel's value is how much of it the surface covers.
 class Glow : public SurfaceShader {
@@ -41,14 +28,6 @@ public:
     Vec3f albedo(const ShadingPoint&) const override { return Vec3f(1.0f); }
     Vec3f emission(const ShadingPoint&, const Vec3f&) const override { return Vec3f(1.0f); }
 };
-
-CameraState camera_at(const Vec3d& eye) {
-    CameraState c;
-    c.camera_to_world = look_at_matrix(eye, eye - Vec3d(0, 0, 1), 0);
-    c.focal_mm = 35;
-    c.filmback_w_mm = 36;
-    return c;
-}
 
 double total(const Film& f) {
     double sum = 0;
@@ -98,11 +77,8 @@ TEST(Shutter, CentredOrOpeningOnTheFrame) {
 
 // --- objects moving in front of a still camera (the scene's time steps) ----------------------
 
-// A square (left) and a sphere (right), both at kDepth, shifted right by `shift_px` screen
-// pixels (at kDepth).
-PatchNetwork squares_at(double shift_px) {
-    return PatchNetwork({square(Vec3d(-1.0 + shift_px / px_per_unit(), 0, -kDepth), 0.8)});
-}
+// A square (left, test::left_square_at) and a sphere (right), both at kDepth, shifted right by
+// `shift_px` screen pixels (at kDepth).
 RaySphere sphere_at(double shift_px) {
     return {Vec3f(float(1.0 + shift_px / px_per_unit()), 0.0f, float(-kDepth)), 0.4f, Vec3f(0, 0, 1), 0};
 }
@@ -113,25 +89,18 @@ Film render_moving(double px_per_frame, double shutter) {
     const FilmCamera camera(camera_at(Vec3d(0.0)), tiny_format());
     DicingRate rate;
     rate.pixels = 2;
-    TriangleMesh mesh = dice(squares_at(0), camera.dicing_camera(), rate);
+    TriangleMesh mesh = dice(test::left_square_at(0), camera.dicing_camera(), rate);
     const double open = -0.5 * shutter * px_per_frame, close = 0.5 * shutter * px_per_frame;
     SceneMotion motion;
     if (shutter > 0) {
-        motion.vertices = {vertices_on(mesh, squares_at(open)), vertices_on(mesh, squares_at(close))};
+        motion.vertices = {vertices_on(mesh, test::left_square_at(open)), vertices_on(mesh, test::left_square_at(close))};
         motion.spheres = {{sphere_at(open)}, {sphere_at(close)}};
     }
     RayDevice device;
     const RayScene scene(device, std::move(mesh), {0}, {sphere_at(0)}, std::move(motion));
     const MotionSpan span = MotionSpan::over_steps(scene, camera, camera, shutter);
-    IntegratorSettings settings;
-    settings.samples = 32;
-    settings.frame_time = 0.5f;
-    AovSelection aovs;
-    aovs.motion = true;
-    Film film = make_film(tiny_format(), 0, aovs);
     const Glow glow;
-    render_image(scene, ShutterCamera(camera), {&glow}, {}, settings, film, nullptr, shutter > 0 ? &span : nullptr);
-    return film;
+    return test::render_with_motion_aov(scene, camera, {&glow}, 32, shutter > 0 ? &span : nullptr);
 }
 
 TEST(MotionBlur, MovingPatchAndSphereMeasureTheirSpeed) {
@@ -174,21 +143,10 @@ TEST(MotionBlur, BlurKeepsTheMeanIntensity) {
 // A square at the origin seen from kDepth by a camera that slides right `px_per_frame` screen
 // pixels per frame (at the square's depth), frames 0..20, over the square's centre at frame 10.
 Shot sliding_camera_shot(double px_per_frame) {
-    Shot shot;
-    shot.format = tiny_format();
-    shot.frame_start = 0;
-    shot.frame_end = 20;
+    Shot shot = test::sliding_camera_shot(px_per_frame);
     Surface s;
-    s.patches = {square(Vec3d(0.0), 1.2)};
+    s.patches = {flat_square(Vec3d(0.0), 1.2)};
     shot.surfaces = {s};
-    const double step = px_per_frame / px_per_unit();
-    std::vector<CameraKey> keys(2);
-    for (int k = 0; k < 2; ++k) {
-        keys[k].frame = 20 * k;
-        keys[k].position = Vec3d((20 * k - 10) * step, 0, kDepth);
-        keys[k].look_at = Vec3d((20 * k - 10) * step, 0, 0);
-    }
-    shot.camera = CameraPath(keys, CameraPath::Aim::LookAt, 36, 24);
     shot.settings.samples = 32;
     shot.settings.dicing_rate_px = 2;
     return shot;

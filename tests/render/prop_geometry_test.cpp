@@ -5,31 +5,18 @@
 #include "render/frame_renderer.h"
 #include "render/integrator.h"
 #include "tessellate/dice.h"
+#include "support/tiny_frame.h"
 #include <gtest/gtest.h>
 #include <cmath>
 
 namespace kao {
 namespace {
 
-constexpr int kWidth = 96, kHeight = 48;
-constexpr double kDepth = 4;
-
-Format tiny_format() {
-    Format f;
-    f.width = kWidth;
-    f.height = kHeight;
-    return f;
-}
-
-double px_per_unit() { return 35.0 / 36.0 * kWidth / kDepth; }
-
-CameraState camera_at(const Vec3d& eye) {
-    CameraState c;
-    c.camera_to_world = look_at_matrix(eye, eye - Vec3d(0, 0, 1), 0);
-    c.focal_mm = 35;
-    c.filmback_w_mm = 36;
-    return c;
-}
+constexpr int kWidth = test::kFrameWidth, kHeight = test::kFrameHeight;
+constexpr double kDepth = test::kFrameDepth;
+using test::camera_at;
+using test::px_per_unit;
+using test::tiny_format;
 
 // A square prop of side `side` centred on `c`, facing +z, with glTF texture coordinates (the
 // image's top-left at the square's top-left), its two triangles of material `material`.
@@ -42,13 +29,6 @@ PropMesh prop_square(const Vec3f& c, float side, uint32_t material) {
     m.indices = {0, 1, 2, 0, 2, 3};
     m.triangle_material = {material, material};
     return m;
-}
-
-BiquarticPatch square(const Vec3d& c, double side) {
-    BiquarticPatch p;
-    for (int j = 0; j < 5; ++j)
-        for (int i = 0; i < 5; ++i) p.cp(i, j) = c + Vec3d((i / 4.0 - 0.5) * side, (j / 4.0 - 0.5) * side, 0);
-    return p;
 }
 
 // Unlit: the hit's texture coordinates as red and green, and blue 1 (0.5 for slot 0), so a pixel
@@ -110,25 +90,16 @@ Film render_moving_mesh_and_prop(double px_per_frame) {
     const FilmCamera camera(camera_at(Vec3d(0.0)), tiny_format());
     DicingRate rate;
     rate.pixels = 2;
-    const auto network_at = [](double shift_px) {
-        return PatchNetwork({square(Vec3d(-1.0 + shift_px / px_per_unit(), 0, -kDepth), 0.8)});
-    };
-    TriangleMesh mesh = dice(network_at(0), camera.dicing_camera(), rate);
+    TriangleMesh mesh = dice(test::left_square_at(0), camera.dicing_camera(), rate);
     SceneMotion motion;
-    motion.vertices = {vertices_on(mesh, network_at(-0.25 * px_per_frame)), vertices_on(mesh, network_at(0.25 * px_per_frame))};
+    motion.vertices = {vertices_on(mesh, test::left_square_at(-0.25 * px_per_frame)),
+                       vertices_on(mesh, test::left_square_at(0.25 * px_per_frame))};
     RayDevice device;
     auto props = std::make_shared<const PropMesh>(prop_square(Vec3f(1, 0, -kDepth), 0.8f, 1));
     const RayScene scene(device, std::move(mesh), {0}, {}, std::move(motion), props);
     const MotionSpan span = MotionSpan::over_steps(scene, camera, camera, 0.5);
-    IntegratorSettings settings;
-    settings.samples = 16;
-    settings.frame_time = 0.5f;
-    AovSelection aovs;
-    aovs.motion = true;
-    Film film = make_film(tiny_format(), 0, aovs);
     const UvGlow slot0(0.5f), slot1(1.0f);
-    render_image(scene, ShutterCamera(camera), {&slot0, &slot1}, {}, settings, film, nullptr, &span);
-    return film;
+    return test::render_with_motion_aov(scene, camera, {&slot0, &slot1}, 16, &span);
 }
 
 TEST(PropGeometry, PropsStandStillWhileTheMeshMoves) {
@@ -160,22 +131,11 @@ TEST(PropGeometry, PropsStandStillWhileTheMeshMoves) {
 
 // Frames 0..20 of a camera sliding right `px_per_frame` over a prop-only shot.
 Shot sliding_camera_over_a_prop(double px_per_frame) {
-    Shot shot;
-    shot.format = tiny_format();
-    shot.frame_start = 0;
-    shot.frame_end = 20;
+    Shot shot = test::sliding_camera_shot(px_per_frame);
     Prop prop;
     prop.mesh = prop_square(Vec3f(0.0f), 1.2f, 0);
     prop.materials.resize(1);
     shot.props = {prop};
-    const double step = px_per_frame / px_per_unit();
-    std::vector<CameraKey> keys(2);
-    for (int k = 0; k < 2; ++k) {
-        keys[k].frame = 20 * k;
-        keys[k].position = Vec3d((20 * k - 10) * step, 0, kDepth);
-        keys[k].look_at = Vec3d((20 * k - 10) * step, 0, 0);
-    }
-    shot.camera = CameraPath(keys, CameraPath::Aim::LookAt, 36, 24);
     shot.settings.samples = 8;
     shot.settings.aovs.motion = true;
     shot.settings.aovs.part = true;

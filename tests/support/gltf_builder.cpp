@@ -1,27 +1,30 @@
 // glTF test support: see gltf_builder.h.
 #include "support/gltf_builder.h"
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace kao::test {
 
 namespace {
 
-constexpr int kFloat = 5126;
-
 size_t components_of(const std::string& type) { return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4; }
 
 }  // namespace
 
-int GltfBuilder::floats(const std::vector<float>& values, const char* type) {
+int GltfBuilder::view(const void* bytes, size_t size) {
     while (bin.size() % 4) bin.push_back(0);
-    const size_t offset = bin.size(), bytes = values.size() * sizeof(float);
-    bin.resize(offset + bytes);
-    std::memcpy(bin.data() + offset, values.data(), bytes);
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
-    doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
-                                {"componentType", kFloat},
-                                {"count", values.size() / components_of(type)},
+    const size_t offset = bin.size();
+    bin.resize(offset + size);
+    if (size > 0) std::memcpy(bin.data() + offset, bytes, size);
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
+    return int(doc["bufferViews"].size() - 1);
+}
+
+int GltfBuilder::accessor_over(int view, int component_type, const char* type, size_t values) {
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", component_type},
+                                {"count", values / components_of(type)},
                                 {"type", type}});
     return int(doc["accessors"].size() - 1);
 }
@@ -47,6 +50,17 @@ std::vector<unsigned char> GltfBuilder::glb() const {
     u32(0x004E4942u);  // "BIN\0"
     out.insert(out.end(), body.begin(), body.end());
     return out;
+}
+
+std::string GltfBuilder::write_glb(const std::string& path) const { return write_bytes(path, glb()); }
+
+void GltfBuilder::write_gltf(const std::string& path, const std::string& bin_name) const {
+    nlohmann::json d = doc;
+    if (!bin.empty()) {
+        d["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}, {"uri", bin_name}}});
+        write_bytes((std::filesystem::path(path).parent_path() / bin_name).string(), bin);
+    }
+    std::ofstream(path) << d.dump(2);
 }
 
 std::string write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {

@@ -1,8 +1,8 @@
-// Test support: small glTF scenes written with tinygltf (as an exporter would write them): a
-// textured unit quad under a two-node hierarchy, its base-colour image a PNG embedded in the
-// GLB's buffer or an external file; and PNGs encoded by OpenImageIO.
+// Test support: a small glTF scene built with GltfBuilder, as an exporter writes one: a textured
+// unit quad under a two-node hierarchy, its base-colour image a PNG embedded in the buffer or an
+// external file; and PNGs encoded by OpenImageIO.
 #pragma once
-#include <tiny_gltf.h>
+#include "support/gltf_builder.h"
 #include <array>
 #include <cstdint>
 #include <string>
@@ -25,12 +25,8 @@ struct QuadScene {
     double metallic = 0.0, roughness = 1.0;
     int mag_filter = -1;  // the sampler's (-1: unset)
 };
-tinygltf::Model quad_model(const QuadScene& scene);
-
-// Writes `model` as a GLB (buffer 0 in its BIN chunk) or as .gltf JSON with buffer 0 in
-// `bin_name` beside it; images are never written (an external one is the caller's file).
-void write_glb(const tinygltf::Model& model, const std::string& path);
-void write_gltf(tinygltf::Model model, const std::string& path, const std::string& bin_name);
+// The quad's glTF (write it with write_glb or write_gltf; an external image is the caller's file).
+GltfBuilder quad_gltf(const QuadScene& scene);
 
 // An 8-bit RGB image file's bytes (`extension` "png" or "jpg") of `width` x `height` texels
 // (rows top to bottom).

@@ -51,13 +51,15 @@ std::string write_shot_text(const std::string& name, const std::string& text) {
 
 std::string write_shot(const std::string& name, const json& shot) { return write_shot_text(name, shot.dump(2)); }
 
-std::string load_error(const std::string& path, const std::string& pointer) {
+std::string load_error(const std::string& path, const std::string& pointer) { return load_error_in(path, path, pointer); }
+
+std::string load_error_in(const std::string& path, const std::string& file, const std::string& where) {
     try {
         load_shot(path);
     } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), path);
-        EXPECT_EQ(e.where(), pointer);
-        const std::string prefix = path + ": " + (pointer.empty() ? "" : pointer + ": ");
+        EXPECT_EQ(e.file(), file);
+        EXPECT_EQ(e.where(), where);
+        const std::string prefix = file + ": " + (where.empty() ? "" : where + ": ");
         const std::string what = e.what();
         EXPECT_EQ(what.substr(0, prefix.size()), prefix);
         return what.substr(std::min(prefix.size(), what.size()));

@@ -1,6 +1,6 @@
 // Test support for shot files: a minimal valid shot as JSON, written to a scratch folder, and the
 // error a broken one gives (checked to name the file and the JSON pointer). Shared by the shot
-// file and light file tests.
+// file tests and those of what shots read (lights, props, cameras).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <filesystem>
@@ -24,5 +24,8 @@ std::string write_shot(const std::string& name, const nlohmann::json& shot);
 // EXPECTs) that it names the file and exactly `pointer`, and fails the test if it loads.
 std::string load_error(const std::string& path, const std::string& pointer);
 std::string load_error(const std::string& name, const nlohmann::json& shot, const std::string& pointer);
+// The same for a mistake in a file the shot at `path` reads (a glTF, a .chan): the message after
+// "<file>: <where>: ", checked to name `file` and exactly `where` (a pointer, a line).
+std::string load_error_in(const std::string& path, const std::string& file, const std::string& where);
 
 }  // namespace kao::test
