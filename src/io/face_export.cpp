@@ -255,7 +255,7 @@ int add_eye_mesh(GltfBuilder& b, const WorldSphere& s, int rings, int material, 
             const double phi = 2 * M_PI * j / segments - M_PI;
             const Vec3f n = e.forward * float(std::cos(theta)) +
                             (e.side * float(std::cos(phi)) + e.up * float(std::sin(phi))) * float(std::sin(theta));
-            m.positions.push_back(Vec3f(s.center) + n * float(s.radius));
+            m.positions.push_back(n * float(s.radius));  // about the eye's node, at its centre
             m.normals.push_back(n);
             m.uv.push_back(Vec2f(float(j) / float(segments), float(i) / float(rings)));
         }
@@ -372,6 +372,26 @@ void add_lights(GltfBuilder& b, const ShotLights& lights, std::vector<int>& root
     }
 }
 
+// Each eyeball's turn at every frame, as glTF rotations [x, y, z, w] of its node: the shortest arc
+// from its neutral gaze to the frame's (the face rebuilt at the frame, gaze and expression eye
+// angles included); the iris is round about the gaze axis, so the arc is all the texture needs.
+std::vector<std::vector<float>> eye_turns(const Shot& shot, const std::vector<WorldSphere>& neutral,
+                                          const std::vector<int>& frames) {
+    std::vector<std::vector<float>> turns(neutral.size());
+    Shot animated = shot;
+    animated.surfaces.clear();
+    animated.props.clear();
+    for (int f : frames) {
+        const std::vector<WorldSphere> now = build_world_surfaces(animated, f).spheres;
+        for (size_t e = 0; e < neutral.size(); ++e) {
+            Imath::Quatd q;
+            q.setRotation(neutral[e].forward.normalized(), now[e].forward.normalized());
+            turns[e].insert(turns[e].end(), {float(q.v.x), float(q.v.y), float(q.v.z), float(q.r)});
+        }
+    }
+    return turns;
+}
+
 void add_channel(tg::Animation& a, int node, const std::string& path, int input, int output) {
     tg::AnimationSampler s;
     s.input = input;
@@ -435,7 +455,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
             b, png_bytes(rgb, options.texture_px, options.texture_px, *color), shot.faces[f].id + " skin", 0.55));
     }
 
-    std::vector<int> roots, morph_nodes;
+    std::vector<int> roots, morph_nodes, eye_nodes;
     static const char* part_names[] = {"skin", "cavity", "teeth"};
     for (const auto& [slot, part] : split_by_slot(g.mesh, patch_slot, patch_tile, atlases, patch_face)) {
         const size_t face = slot / kFacePartCount;
@@ -455,7 +475,9 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
         tg::Node node;
         node.name = name;
         node.mesh = add_eye_mesh(b, s, options.eye_rings, mat, name);
+        node.translation = {s.center.x, s.center.y, s.center.z};
         roots.push_back(add_node(b, node));
+        eye_nodes.push_back(roots.back());
     }
 
     // The camera node, posed at the first frame, and the animation over the frames.
@@ -487,6 +509,10 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
         if (!g.targets.empty()) {
             const int output = b.add_scalars(weights, false);
             for (int node : morph_nodes) add_channel(a, node, "weights", input, output);
+        }
+        if (has_animation(shot)) {
+            const std::vector<std::vector<float>> turns = eye_turns(shot, g.neutral.spheres, frames);
+            for (size_t e = 0; e < eye_nodes.size(); ++e) add_channel(a, eye_nodes[e], "rotation", input, b.add_vec4(turns[e]));
         }
         b.model().animations.push_back(a);
     }

@@ -12,8 +12,9 @@
 //   first frame's also as the meshes' default weights, so a single frame shows its pose); glTF
 //   blends targets linearly, kao rebuilds (jaw and lid rotations are not linear), so in-between
 //   poses are close, not equal;
-// - the eyeballs as UV spheres with their iris baked (the gaze at the neutral pose: eye turns are
-//   not animated), the camera as an animated perspective camera node, distant and sphere lights
+// - the eyeballs as UV spheres with their iris baked, each on a node at its centre turned by a
+//   `rotation` animation as the shot's gaze and eye angles turn it, the camera as an animated
+//   perspective camera node, distant and sphere lights
 //   as KHR_lights_punctual (rect and environment lights have no glTF form and are left out).
 // glTF is metres, +Y up, right-handed: kao's world units and axes as they are.
 #pragma once

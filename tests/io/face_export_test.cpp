@@ -8,6 +8,8 @@
 #include <Imath/ImathQuat.h>
 #include <tiny_gltf.h>
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -30,7 +32,7 @@ const Exported& exported() {
     static const Exported e = [] {
         Exported x;
         x.shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json");
-        x.options.frames = {1, 2, 3, 13, 14, 40};
+        x.options.frames = {1, 2, 3, 13, 14, 40, 60, 75, 90, 100};
         x.options.dicing_rate_px = 12;
         x.options.texture_px = 1024;
         x.options.eye_rings = 8;
@@ -141,6 +143,39 @@ TEST(FaceExport, WeightsAnimationFollowsTheShotsKeys) {
             EXPECT_NEAR(w[f * n + k], it == want.end() ? 0.0 : it->second, 1e-6) << e.geometry.targets[k] << " frame " << frames[f];
         }
     }
+}
+
+// The eyes follow the shot's gaze: each eye node's rotation at a frame turns its neutral gaze onto
+// the gaze of the face rebuilt at that frame (the demo face looks at the moving camera).
+TEST(FaceExport, EyeNodesTurnAsTheShotsGazeTurnsThem) {
+    const Exported& e = exported();
+    const tg::Animation& a = e.model.animations.at(0);
+    Shot animated = e.shot;
+    animated.surfaces.clear();
+    double largest_turn = 0;
+    for (size_t k = 0; k < 2; ++k) {
+        int node = -1;
+        for (size_t n = 0; n < e.model.nodes.size(); ++n)
+            if (e.model.nodes[n].name == "eye " + std::to_string(k)) node = int(n);
+        ASSERT_GE(node, 0);
+        const tg::AnimationChannel* turn = nullptr;
+        for (const auto& c : a.channels)
+            if (c.target_node == node && c.target_path == "rotation") turn = &c;
+        ASSERT_NE(turn, nullptr) << "eye " << k;
+        const std::vector<std::array<float, 4>> xyzw =
+            read_accessor<std::array<float, 4>>(e.model, a.samplers[size_t(turn->sampler)].output);
+        ASSERT_EQ(xyzw.size(), e.options.frames.size());
+        const Vec3d neutral = e.geometry.neutral.spheres[k].forward.normalized();
+        for (size_t f = 0; f < e.options.frames.size(); f += 5) {
+            const std::array<float, 4>& q = xyzw[f];
+            const Imath::Quatd r(q[3], q[0], q[1], q[2]);
+            const Vec3d want = build_world_surfaces(animated, e.options.frames[f]).spheres[k].forward.normalized();
+            const Vec3d got = neutral * r.toMatrix44();
+            EXPECT_LE((got - want).length(), 1e-6) << "eye " << k << " frame " << e.options.frames[f];
+            largest_turn = std::max(largest_turn, std::acos(std::clamp(neutral.dot(want), -1.0, 1.0)));
+        }
+    }
+    EXPECT_GT(largest_turn, 0.05);  // the gaze does turn: the test can see it
 }
 
 TEST(FaceExport, TheCameraNodeAndItsFieldOfViewAreTheShotCameras) {
