@@ -34,11 +34,16 @@ PatchNetwork ring_at(double t) {
     return PatchNetwork(std::move(patches));
 }
 
+// `net` diced for the ring camera at `pixels` per edge.
+TriangleMesh ring_mesh(const PatchNetwork& net, double pixels) {
+    DicingRate rate;
+    rate.pixels = pixels;
+    return dice(net, ring_camera(), rate);
+}
+
 TEST(MeshVertices, OnItsOwnNetworkTheDicedVerticesComeBack) {
     const PatchNetwork net = ring_at(0.3);
-    DicingRate rate;
-    rate.pixels = 4;
-    const TriangleMesh mesh = dice(net, ring_camera(), rate);
+    const TriangleMesh mesh = ring_mesh(net, 4);
     const MeshVertices v = vertices_on(mesh, net);
     ASSERT_EQ(v.positions.size(), mesh.positions.size());
     // The inner grids are evaluated as the dicing did: exactly; the border and corner vertices
@@ -60,9 +65,7 @@ TEST(MeshVertices, OnItsOwnNetworkTheDicedVerticesComeBack) {
 }
 
 TEST(MeshVerticesDeforming, VerticesAtEachTimeLieOnThatTimesSurface) {
-    DicingRate rate;
-    rate.pixels = 4;
-    const TriangleMesh mesh = dice(ring_at(0.5), ring_camera(), rate);  // diced once, at the frame
+    const TriangleMesh mesh = ring_mesh(ring_at(0.5), 4);  // diced once, at the frame
     for (double t : {0.0, 0.25, 1.0}) {
         const PatchNetwork net = ring_at(t);
         const MeshVertices v = vertices_on(mesh, net);
@@ -92,9 +95,7 @@ PatchNetwork two_tiles(double gap) {
 
 TEST(MeshVertices, AnotherTopologyIsRefused) {
     const PatchNetwork net = ring_at(0);
-    DicingRate rate;
-    rate.pixels = 8;
-    const TriangleMesh mesh = dice(net, ring_camera(), rate);
+    const TriangleMesh mesh = ring_mesh(net, 8);
     std::vector<BiquarticPatch> fewer(net.patches().begin(), net.patches().end() - 6);
     EXPECT_THROW(vertices_on(mesh, PatchNetwork(fewer)), std::invalid_argument);
     EXPECT_FALSE(same_topology(net, PatchNetwork(fewer)));
