@@ -5,6 +5,7 @@
 #include "cycles_scene.h"
 #include "face/face_surface.h"
 #include "expression/expression.h"
+#include "io/head_model_file.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
 #include "io/light_binding.h"
@@ -33,14 +34,19 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const kao::FaceDescription face = kao::load_face_file(face_path);
     const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
     const auto t1 = clock::now();
+    kao::shared_head_model();  // loaded once per process: timed apart from the fit
+    const auto t1m = clock::now();
     kao::FaceBuildInput first(rec.points);
     first.params = face.params;
+    first.head_net = kao::face_head_net(face, rec);
+    const auto t1f = clock::now();
     kao::FaceSurface s = kao::build_face_surface(first);
     const auto t2 = clock::now();
     std::vector<double> times;
     for (int k = 0; k < rebuilds; ++k) {
         kao::FaceBuildInput in(rec.points);
         in.params = face.params;
+        in.head_net = first.head_net;  // fitted once per face: a moved point does not refit
         in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
         const auto a = clock::now();
         s = kao::build_face_surface(in);
@@ -49,7 +55,10 @@ int bench_face(const std::string& face_path, int rebuilds) {
     std::sort(times.begin(), times.end());
     nlohmann::json j = {{"face", face_path},
                 {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                {"first_build_seconds", std::chrono::duration<double>(t2 - t1).count()},
+                {"head_model_load_seconds", std::chrono::duration<double>(t1m - t1).count()},
+                {"head_fit_seconds", std::chrono::duration<double>(t1f - t1m).count()},
+                {"first_build_seconds", std::chrono::duration<double>(t2 - t1f).count()},
+                {"fit_and_build_seconds", std::chrono::duration<double>(t2 - t1m).count()},
                 {"rebuild_seconds_median", times[times.size() / 2]},
                 {"rebuild_seconds_max", times.back()},
                 {"patches", s.patches().patches.size()}};

@@ -55,8 +55,9 @@ nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>
 }
 
 // --reference-mesh: distances from the reference's points to the built surface, over the part of
-// the reference that the face region covers (its hits on patches of the face region: from the
-// hairline to the chin, 70 degrees either side of the midline).
+// the reference's outer skin that the face region covers (its hits on patches of the face region:
+// from the hairline to the chin, 70 degrees either side of the midline), against the skin as
+// photographed.
 struct ReferenceFigures {
     double mean = 0, p95 = 0;
     size_t points = 0;
@@ -74,13 +75,17 @@ ReferenceFigures reference_distances(const std::string& mesh_path, const SplineS
     const RayDevice device;
     const RayScene scene(device, dice(net, cam, DicingRate{2.0, 1.0, 256}), std::vector<uint32_t>(net.size(), 0));
     const std::vector<PointDistance> d = distances_along_normals(scene, ref.positions, ref.normals, float(0.25 * face_width));
+    // Only the reference's outer skin counts: a scan's inner sheets (behind closed lids, a mouth
+    // bag) are no surface a face build has.
+    const std::vector<char> outer = outer_vertices(device, ref.positions, ref.normals, ref.indices);
     const FaceLayout& layout = face_layout();
     const double w0 = layout.node.at("tr").y, w1 = layout.node.at("me").y;
     const auto& bu = s.u().breaks();
     const auto& bw = s.w().breaks();
     std::vector<double> inside;
-    for (const PointDistance& p : d) {
-        if (p.distance < 0) continue;
+    for (size_t k = 0; k < d.size(); ++k) {
+        const PointDistance& p = d[k];
+        if (p.distance < 0 || !outer[k]) continue;
         const int ku = int(p.patch) % s.u().spans(), kw = int(p.patch) / s.u().spans();
         const double u = 0.5 * (bu[size_t(ku)] + bu[size_t(ku + 1)]), w = 0.5 * (bw[size_t(kw)] + bw[size_t(kw + 1)]);
         if (std::abs(u - 0.5) <= 70.0 / 360.0 && w >= w0 && w <= w1) inside.push_back(p.distance / face_width);
@@ -103,6 +108,8 @@ void add_build_options(CLI::App& cmd, BuildRequest& r) {
     cmd.add_option("--patches-out", r.patches_out, "Write the built patch network (JSON) here");
     cmd.add_option("--reference-mesh", r.reference_mesh, "A mesh (glTF/GLB) to measure the surface against");
     cmd.add_option("--inspect", r.inspect_dir, "Write inspection images into this folder");
+    cmd.add_flag("--analytic-shape", r.analytic_shape,
+                 "Build the global shape from S3.1's analytic profiles (the paper's method) instead of the fitted head model, for comparison");
     cmd.add_flag("--snap-outline", r.snap_outline,
                  "Pull the surface's outline onto the photos' silhouettes (plain backgrounds) [S4.2]");
 }
@@ -161,7 +168,7 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 }  // namespace
 
 int build_command(const BuildRequest& r) {
-    const BuiltFace b = build_face(r.face_path, r.snap_outline);
+    const BuiltFace b = build_face(r.face_path, r.snap_outline, !r.analytic_shape);
     for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
     const FacePatches fp = b.surface.patches();
     const PatchNetwork net(fp.patches);
@@ -169,7 +176,9 @@ int build_command(const BuildRequest& r) {
     nlohmann::json report = build_report(b, net, width);
     if (!r.reference_mesh.empty()) {
         const size_t skin = b.surface.skin_patch_count();
-        const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.patches.begin(), fp.patches.begin() + long(skin)));
+        // The skin as the photos show it (before the face file's lids and lips pose it): what
+        // the photographed head, and so the reference, is.
+        const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.reference.begin(), fp.reference.begin() + long(skin)));
         const ReferenceFigures rf = reference_distances(r.reference_mesh, b.surface.fine, skin_net, width);
         report["reference_mean_distance"] = rf.mean;
         report["reference_p95_distance"] = rf.p95;

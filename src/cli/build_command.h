@@ -13,6 +13,7 @@ struct BuildRequest {
     std::string reference_mesh;
     std::string inspect_dir;
     bool snap_outline = false;
+    bool analytic_shape = false;  // S3.1's analytic profiles instead of the head model
 };
 
 void add_build_options(CLI::App& cmd, BuildRequest& r);

@@ -1,18 +1,23 @@
 // BuiltFace: the face file's path to a neutral surface.
 #include "cli/built_face.h"
 #include "io/face_file.h"
+#include "io/head_model_file.h"
 #include "io/image_input.h"
 #include "io/photo_silhouette.h"
 #include <chrono>
 
 namespace kao {
 
-BuiltFace build_face(const std::string& face_path, bool snap_outline) {
+BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_model) {
     const auto t0 = std::chrono::steady_clock::now();
     BuiltFace b;
     b.face = load_face_file(face_path);
     b.rec = reconstruct_points(b.face.photos, b.face.path);
     b.input = FaceBuildInput(b.rec.points);
+    if (head_model) {
+        b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit);
+        b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());
+    }
     b.input.params = b.face.params;
     if (snap_outline) {
         const FacePhotos& ph = b.face.photos;
@@ -33,6 +38,7 @@ FaceInstance face_instance(const BuiltFace& b) {
     f.id = b.face.name;
     f.description = b.face;
     f.reconstruction = b.rec;
+    f.head_net = b.input.head_net;
     return f;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include "face/face_description.h"
 #include "face/face_surface.h"
+#include "face/head_fit.h"
 #include "face/outline.h"
 #include "face/photo_reconstruction.h"
 #include "scene/shot.h"
@@ -16,13 +17,15 @@ struct BuiltFace {
     FaceDescription face;
     PhotoReconstruction rec;
     std::shared_ptr<PhotoSilhouette> front_silhouette, side_silhouette;  // --snap-outline
+    FittedHead head_fit;  // the head model fitted to the feature points
     FaceBuildInput input;
     FaceSurface surface;
     double seconds = 0;
 };
 
-// Loads, reconstructs and builds; `snap_outline` pulls the outline onto the photos' silhouettes.
-BuiltFace build_face(const std::string& face_path, bool snap_outline = false);
+// Loads, reconstructs, fits the head model (unless `head_model` is false: S3.1's analytic
+// profiles) and builds; `snap_outline` pulls the outline onto the photos' silhouettes.
+BuiltFace build_face(const std::string& face_path, bool snap_outline = false, bool head_model = true);
 
 // The face placed at the origin of a shot, as the inspection renders need it.
 FaceInstance face_instance(const BuiltFace& b);

@@ -58,6 +58,9 @@ struct FaceParameters {
     MouthParameters mouth;
     TeethParameters teeth;
     PhotoBlend photo_blend = PhotoBlend::Normal;
+    // The head model's fit also follows the photos' silhouettes (plain backgrounds; rows that
+    // reach the image border are left out). Off for photos whose background is not plain.
+    bool head_outline = true;
 };
 
 }  // namespace kao

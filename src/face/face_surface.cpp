@@ -160,11 +160,7 @@ NodeSupport node_support(const SplineSurface& s, const Vec2d& uw) {
 // its support for the share of its residual that the least change would give it; each control
 // point moves by the weighted mean of what it is asked. Local (a point reaches its support's
 // support) and smooth; it leaves small residuals for the exact solve.
-void approximate_points(SplineSurface& s, const FaceBuildInput& in, const std::vector<OutlinePoint>& outline) {
-    const FaceLayout& layout = face_layout();
-    std::vector<OutlinePoint> targets = outline;
-    for (const FeaturePoint& p : in.points)
-        if (p.name != "v") targets.push_back({layout.node.at(p.name), p.position, p.known});
+void approximate_points(SplineSurface& s, const std::vector<OutlinePoint>& targets) {
     std::map<std::pair<int, int>, std::pair<Vec3d, Vec3d>> pull;  // control -> (sum w^2 phi, sum w^2) per axis
     for (const OutlinePoint& p : targets) {
         const Vec2d uw = p.uw;
@@ -344,18 +340,54 @@ namespace {
 
 // S3.1 and S3.2 on the shared spline: profiles, the coarse surface, the smoothing levels, the
 // exact solve and the local corrections.
-SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
-    const HeadProfiles profiles = make_profiles(in);
+// The smoothing levels' targets: every feature point but the pole's, and the outline's points.
+std::vector<OutlinePoint> point_targets(const FaceBuildInput& in, std::vector<OutlinePoint> targets) {
+    const FaceLayout& layout = face_layout();
+    for (const FeaturePoint& p : in.points)
+        if (p.name != "v") targets.push_back({layout.node.at(p.name), p.position, p.known});
+    return targets;
+}
+
+// Refines `s` from the coarse grid through the smoothing levels (approximating `targets` on each)
+// to the fine grid.
+SplineSurface smoothed_to_fine(SplineSurface s, const std::vector<OutlinePoint>& targets) {
     const LevelChain& chain = level_chain();
-    SplineSurface coarse = coarse_surface(profiles, in);
-    std::vector<OutlinePoint> outline;
-    if (in.front_silhouette && in.side_silhouette)
-        outline = outline_points(coarse, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
-    SplineSurface level = coarse;
     for (size_t k = 0; k + 1 < chain.u.size(); ++k) {
-        level = level.refined(chain.u[k + 1], chain.w[k + 1], chain.ru[k], chain.rw[k]);
-        if (k + 2 < chain.u.size())  // the smoothing levels, a few passes each
-            for (int pass = 0; pass < kSmoothingPasses; ++pass) approximate_points(level, in, outline);
+        s = s.refined(chain.u[k + 1], chain.w[k + 1], chain.ru[k], chain.rw[k]);
+        if (k + 2 < chain.u.size())  // the smoothing levels
+            for (int pass = 0; pass < kSmoothingPasses; ++pass) approximate_points(s, targets);
+    }
+    return s;
+}
+
+// The global shape from the fitted head [FACE-PRIOR]: its net, plus a displacement carried
+// smoothly through the smoothing levels from each feature point's residual on that net, so the
+// exact solve that follows is left with small local corrections.
+SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in) {
+    std::vector<OutlinePoint> outline, residuals;
+    if (in.front_silhouette && in.side_silhouette)
+        outline = outline_points(head_net, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
+    for (const OutlinePoint& t : point_targets(in, outline))
+        residuals.push_back({t.uw, t.position - head_net.evaluate(t.uw.x, t.uw.y), t.known});
+    const FaceLayout& layout = face_layout();
+    const SplineSurface zero(QuarticSpline(layout.coarse_u, true), QuarticSpline(layout.coarse_w, false));
+    SplineSurface s = smoothed_to_fine(zero, residuals);
+    for (int j = 0; j < s.nw(); ++j)
+        for (int i = 0; i < s.nu(); ++i) s.control(i, j) += head_net.control(i, j);
+    return s;
+}
+
+SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
+    SplineSurface level;
+    if (in.head_net) {
+        level = head_shape(*in.head_net, in);
+    } else {  // S3.1's analytic profiles, where no head model is given
+        const HeadProfiles profiles = make_profiles(in);
+        const SplineSurface coarse = coarse_surface(profiles, in);
+        std::vector<OutlinePoint> outline;
+        if (in.front_silhouette && in.side_silhouette)
+            outline = outline_points(coarse, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
+        level = smoothed_to_fine(coarse, point_targets(in, outline));
     }
     frozen = solve_points(level, in);
     apply_corrections(level, in);

@@ -16,6 +16,7 @@
 #include "face/photo_reconstruction.h"
 #include "surface/spline_surface.h"
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct FaceBuildInput {
     std::vector<FeaturePoint> points;  // from reconstruct_points
     FaceParameters params;             // global offsets, corrections, eyes, lids, mouth, teeth
     FacePose pose;                     // [S5.1] jaw, lids and gaze on top of the parameters
+    // The fitted head's net on the fine grid (face/head_net), the global shape in place of S3.1's
+    // analytic profiles; fitted once per face, so a rebuild (a moved point, a pose) reuses it.
+    std::shared_ptr<const SplineSurface> head_net;
 
     // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
     const PhotoSilhouette* front_silhouette = nullptr;

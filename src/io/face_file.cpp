@@ -181,6 +181,11 @@ void read_parameters(const JsonField& root, FaceParameters& p) {
     if (root.has("eyes")) read_eyes(root.at("eyes"), p);
     read_mouth_and_teeth(root, p);
     if (root.has("texture")) read_texture(root.at("texture"), p);
+    if (root.has("head_model")) {
+        const JsonField h = root.at("head_model");
+        h.expect_object({"outline"}, "the head model's choices {outline}");
+        if (h.has("outline")) p.head_outline = h.at("outline").boolean("true (fit the photos' outlines) or false");
+    }
     read_control_list(root, "global_offsets", "offset_xz", "{control: [i, j], offset_xz: [dx, dz]}",
                       [&](std::pair<int, int> ij, const JsonField& o) {
                           o.expect_array("an offset [dx, dz]", 2);
@@ -197,8 +202,8 @@ void read_parameters(const JsonField& root, FaceParameters& p) {
 FaceDescription load_face_file(const std::string& path) {
     const JsonDocument doc = load_json_file(path, "face file");
     const JsonField root = doc.root();
-    root.expect_object({"kao_face", "name", "photos", "eyes", "mouth", "teeth", "texture", "global_offsets",
-                        "local_corrections"},
+    root.expect_object({"kao_face", "name", "photos", "eyes", "mouth", "teeth", "texture", "head_model",
+                        "global_offsets", "local_corrections"},
                        "a face file object");
     const JsonField version = root.required("kao_face", "the face file version");
     if (version.integer("the face file version 1") != 1) version.expected("the face file version 1");

@@ -2,6 +2,7 @@
 #include "render/surface_distance.h"
 #include <tbb/parallel_for.h>
 #include <cmath>
+#include <limits>
 
 namespace kao {
 
@@ -24,6 +25,40 @@ bool nearest_hit(const RayScene& scene, const Vec3f& o, const Vec3f& d, float tf
     return true;
 }
 }  // namespace
+
+std::vector<char> outer_vertices(const RayDevice& device, const std::vector<Vec3f>& positions,
+                                 const std::vector<Vec3f>& normals, const std::vector<uint32_t>& indices) {
+    RTCScene scene = rtcNewScene(device.get());
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, positions.data(), 0, sizeof(Vec3f),
+                               positions.size());
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0, 3 * sizeof(uint32_t),
+                               indices.size() / 3);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene);
+    Box3d box;
+    for (const Vec3f& p : positions) box.extendBy(Vec3d(p.x, p.y, p.z));
+    const float offset = 1e-4f * float((box.max - box.min).length());  // off the vertex's own triangles
+    std::vector<char> outer(positions.size(), 0);
+    tbb::parallel_for(size_t(0), positions.size(), [&](size_t i) {
+        if (normals[i].length() == 0) return;
+        const Vec3f n = normals[i].normalized(), o = positions[i] + n * offset;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRay ray{};
+        ray.org_x = o.x; ray.org_y = o.y; ray.org_z = o.z;
+        ray.dir_x = n.x; ray.dir_y = n.y; ray.dir_z = n.z;
+        ray.tnear = 0;
+        ray.tfar = std::numeric_limits<float>::infinity();
+        ray.mask = ~0u;
+        rtcOccluded1(scene, &ctx, &ray);
+        outer[i] = ray.tfar >= 0;  // Embree sets tfar to -inf when the ray is blocked
+    });
+    rtcReleaseScene(scene);
+    return outer;
+}
 
 std::vector<PointDistance> distances_along_normals(const RayScene& scene, const std::vector<Vec3f>& points,
                                                    const std::vector<Vec3f>& normals, float max_distance) {

@@ -12,6 +12,12 @@ struct PointDistance {
     uint32_t patch = 0;   // the patch that was hit
 };
 
+// Which vertices of a triangle mesh lie on its outer skin: the ray from each along its normal
+// escapes the mesh. A scan's inner sheets (the pockets behind closed lids, a mouth bag) do not:
+// their normal rays meet the lids or the bag's other side.
+std::vector<char> outer_vertices(const RayDevice& device, const std::vector<Vec3f>& positions,
+                                 const std::vector<Vec3f>& normals, const std::vector<uint32_t>& indices);
+
 std::vector<PointDistance> distances_along_normals(const RayScene& surface, const std::vector<Vec3f>& points,
                                                    const std::vector<Vec3f>& normals, float max_distance);
 

@@ -1,6 +1,6 @@
 // `kao build` on the demo face (scenes/faces/lee, photographed from the CC BY 3.0 scan): the
 // report's contract fields, interpolation and continuity, and the distance to the scan held at the
-// level reached (a regression test: the targets are 0.02 mean and 0.05 p95).
+// issue's targets (0.020 mean, 0.060 p95 of the face width), against the paper's analytic shape.
 #include "io/image_input.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -37,8 +37,11 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LE(r["max_feature_residual"].get<double>(), 1e-9);
     EXPECT_LE(r["max_position_gap"].get<double>(), 1e-9);
     EXPECT_LE(r["max_tangent_gap"].get<double>(), 1e-3);  // the crown pole's normals aside, C2
-    EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.07);
-    EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.25);
+    // The targets for the demo face against its scan (the head model fitted to the
+    // feature points and both photos' silhouettes).
+    EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.020);
+    EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.060);
+    EXPECT_GT(r["reference_points"].get<int>(), 1500);
     // The demo face's eyes are opened (its face file), its lips closed: the eye seams are open,
     // the lips' seam meets itself again [S3.4].
     EXPECT_GE(r["open_borders"].get<int>(), 6);
@@ -163,6 +166,45 @@ TEST(BuildCli, SnapOutlineStillPassesThroughEveryPoint) {
     EXPECT_LE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>() + 1e-6);
     EXPECT_NE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>());
     fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// The fitted head model against the paper's S3.1 analytic profiles, on the same face and scan.
+TEST(BuildCli, TheHeadModelComesCloserToTheScanThanTheAnalyticShape) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_shape_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string src = KAO_SOURCE_DIR;
+    auto report = [&](const std::string& extra) {
+        const std::string cmd = std::string(KAO_BINARY) + " build " + src + "/scenes/faces/lee/face.json " + extra +
+                                " --reference-mesh " + src + "/scenes/faces/lee/scan/LeePerrySmith.glb --report " +
+                                (dir / "r.json").string() + " >/dev/null 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+        nlohmann::json r;
+        std::ifstream(dir / "r.json") >> r;
+        return r;
+    };
+    const nlohmann::json model = report(""), analytic = report("--analytic-shape");
+    EXPECT_LE(analytic["max_feature_residual"].get<double>(), 1e-9);
+    EXPECT_LT(model["reference_mean_distance"].get<double>(), 0.6 * analytic["reference_mean_distance"].get<double>());
+    EXPECT_LT(model["reference_p95_distance"].get<double>(), 0.6 * analytic["reference_p95_distance"].get<double>());
+    fs::remove_all(dir);
+}
+
+TEST(BuildCli, AMissingHeadModelIsExitTwoNamingIt) {
+    const std::string src = KAO_SOURCE_DIR;
+    const fs::path out = fs::temp_directory_path() / ("kao_nomodel_" + std::to_string(::getpid()) + ".txt");
+    const std::string cmd = "KAO_HEAD_MODEL=/nonexistent/model " + std::string(KAO_BINARY) + " build " + src +
+                            "/scenes/faces/lee/face.json >" + out.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    std::stringstream text;
+    text << std::ifstream(out).rdbuf();
+    EXPECT_NE(text.str().find("/nonexistent/model/ict-face-light.glb"), std::string::npos) << text.str();
+    fs::remove(out);
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+// HeadNetFitter: the sparse normal equations of the fitted head's net, factored once.
+#include "face/head_net.h"
+#include "base/error.h"
+#include "face/face_layout.h"
+#include "face/head_model.h"
+
+namespace kao {
+
+namespace {
+
+SplineSurface fine_grid() {
+    const FaceLayout& l = face_layout();
+    return SplineSurface(QuarticSpline(l.fine_u, true), QuarticSpline(l.fine_w, false));
+}
+
+}  // namespace
+
+HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending)
+    : grid_(fine_grid()) {
+    const int nu = grid_.nu(), nw = grid_.nw();
+    unknowns_ = nu * (nw - 1);  // row 0 is the pole
+    auto index = [nu](int i, int j) { return i + nu * (j - 1); };
+    std::vector<Eigen::Triplet<double>> normal;
+    for (size_t v = 0; v < chart.size(); ++v) {
+        if (!charted[v]) continue;
+        const SplineSurface::Support s = grid_.support(chart[v].x, chart[v].y);
+        Row r{int(v), {}, 0};
+        for (int b = 0; b < 5; ++b)
+            for (int a = 0; a < 5; ++a) {
+                const double wgt = s.wu[a] * s.ww[b];
+                if (wgt == 0) continue;
+                if (s.j[b] == 0) r.pole += wgt;
+                else r.unknowns.push_back({index(s.i[a], s.j[b]), wgt});
+            }
+        for (const auto& [p, wp] : r.unknowns)
+            for (const auto& [q, wq] : r.unknowns) normal.emplace_back(p, q, wp * wq);
+        rows_.push_back(std::move(r));
+    }
+    // Bending: (c[k-1] - 2 c[k] + c[k+1]) around each row (periodic) and down each column (the
+    // pole standing in for row 0).
+    std::vector<Eigen::Triplet<double>> pole_terms;
+    auto add_stencil = [&](const std::array<int, 3>& k, bool first_is_pole) {
+        const double c[3] = {1, -2, 1};
+        for (int a = 0; a < 3; ++a) {
+            if (a == 0 && first_is_pole) continue;
+            for (int b = 0; b < 3; ++b) {
+                if (b == 0 && first_is_pole) pole_terms.emplace_back(k[size_t(a)], 0, bending * c[a] * c[b]);
+                else normal.emplace_back(k[size_t(a)], k[size_t(b)], bending * c[a] * c[b]);
+            }
+        }
+    };
+    for (int j = 1; j < nw; ++j)
+        for (int i = 0; i < nu; ++i) add_stencil({index((i + nu - 1) % nu, j), index(i, j), index((i + 1) % nu, j)}, false);
+    for (int j = 1; j + 1 < nw; ++j)
+        for (int i = 0; i < nu; ++i) add_stencil({j == 1 ? -1 : index(i, j - 1), index(i, j), index(i, j + 1)}, j == 1);
+    Eigen::SparseMatrix<double> n(unknowns_, unknowns_);
+    n.setFromTriplets(normal.begin(), normal.end());
+    bending_pole_.resize(unknowns_, 1);
+    bending_pole_.setFromTriplets(pole_terms.begin(), pole_terms.end());
+    solver_.compute(n);
+    if (solver_.info() != Eigen::Success) throw RenderError("the head net's normal equations could not be factored");
+}
+
+SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d& pole) const {
+    SplineSurface out = grid_;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns_, 3);
+    for (const Row& r : rows_) {
+        const Vec3d t = vertices[size_t(r.vertex)] - pole * r.pole;
+        for (const auto& [p, wp] : r.unknowns) {
+            rhs(p, 0) += wp * t.x;
+            rhs(p, 1) += wp * t.y;
+            rhs(p, 2) += wp * t.z;
+        }
+    }
+    for (int k = 0; k < bending_pole_.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(bending_pole_, k); it; ++it) {
+            rhs(it.row(), 0) -= it.value() * pole.x;
+            rhs(it.row(), 1) -= it.value() * pole.y;
+            rhs(it.row(), 2) -= it.value() * pole.z;
+        }
+    const Eigen::MatrixXd x = solver_.solve(rhs);
+    const int nu = out.nu();
+    for (int i = 0; i < nu; ++i) out.control(i, 0) = pole;
+    for (int j = 1; j < out.nw(); ++j)
+        for (int i = 0; i < nu; ++i) {
+            const long k = i + nu * (j - 1);
+            out.control(i, j) = Vec3d(x(k, 0), x(k, 1), x(k, 2));
+        }
+    return out;
+}
+
+std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, const std::vector<FeaturePoint>& points,
+                                                     const std::vector<OutlineSample>& outline, FittedHead* fit_out) {
+    if (!model.net_fitter) throw RenderError("the head model was loaded without its chart");
+    FittedHead fit = fit_head(model, points, outline);
+    Vec3d pole = fit.to_world(model.landmark(model.shape(fit.identity, fit.expression), "v"));
+    for (const FeaturePoint& p : points)
+        if (p.name == "v" && p.known == kKnownAll) pole = p.position;
+    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole));
+    if (fit_out) *fit_out = std::move(fit);
+    return net;
+}
+
+}  // namespace kao

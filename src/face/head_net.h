@@ -1,0 +1,48 @@
+// The fitted head as the face's global shape [S3.1, FACE-PRIOR]: the fine control net of the face
+// layout whose surface comes closest, in least squares, to a fitted head's vertices at their chart
+// (u, w), with a bending term (second differences of the control net around the head and down it)
+// that carries the shape over what the model does not cover: the openings, the ears' place, the
+// crown around its pole. The crown's pole is held at the vertex landmark. The chart and the knots
+// are the same for every face, so the normal equations are factored once per fitter and a face
+// costs three back-substitutions.
+#pragma once
+#include "face/head_fit.h"
+#include "surface/spline_surface.h"
+#include <Eigen/Sparse>
+#include <memory>
+#include <vector>
+
+namespace kao {
+
+class HeadNetFitter {
+public:
+    // `chart[v]` is vertex v's (u, w) where `charted[v]`; `bending` weighs the smoothness term
+    // against one vertex's squared distance.
+    HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending = kDefaultBending);
+
+    // The net through `vertices` (indexed like the chart), its pole at `pole`.
+    SplineSurface fit(const std::vector<Vec3d>& vertices, const Vec3d& pole) const;
+
+    static constexpr double kDefaultBending = 0.02;
+
+private:
+    struct Row {
+        int vertex;
+        std::vector<std::pair<int, double>> unknowns;  // (unknown index, basis weight)
+        double pole = 0;                                // the pole's share of the row
+    };
+    SplineSurface grid_;  // the fine knots (all control points at the origin)
+    std::vector<Row> rows_;
+    Eigen::SparseMatrix<double> bending_pole_;  // the bending term's column of the pole
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+    int unknowns_ = 0;
+};
+
+// A face's head net: the model fitted to its feature points (`fit` receives the fit when given),
+// then its net from the model's fitter, the pole at the vertex landmark "v". The model must have
+// its chart (and fitter).
+std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, const std::vector<FeaturePoint>& points,
+                                                     const std::vector<OutlineSample>& outline = {},
+                                                     FittedHead* fit = nullptr);
+
+}  // namespace kao

@@ -1,0 +1,23 @@
+// The photos' outlines as the head-model fit reads them [S4.2, FACE-PRIOR 1.3]: sampled rows of
+// each photo's silhouette turned into world terms: at height y, the head's extreme coordinate on
+// one axis (the front photo: its two sides in X; the side photo: the profile's front and back in
+// Z, the back carrying the skull, the nape and the neck that no feature point does).
+#pragma once
+#include "face/outline.h"
+#include "face/photo_reconstruction.h"
+#include <vector>
+
+namespace kao {
+
+struct OutlineSample {
+    double y = 0;       // world height
+    int axis = 0;       // 0: X (front photo), 2: Z (side photo)
+    int direction = 1;  // +1: the largest coordinate there, -1: the smallest
+    double value = 0;   // the silhouette's edge, world units
+};
+
+// Rows every `spacing` world units from the top of each silhouette down.
+std::vector<OutlineSample> outline_samples(const PhotoSilhouette& front, const PhotoSilhouette& side,
+                                           const PhotoMapping& mapping, double spacing);
+
+}  // namespace kao

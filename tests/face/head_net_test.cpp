@@ -1,0 +1,74 @@
+// The fitted head as the global shape [FACE-PRIOR]: the net of the model's own neutral head lies
+// on its charted vertices; a build on a head net still passes through every feature point, and a
+// moved point changes only the patches near it (the head net fixed per face, not refitted).
+#include "face/face_layout.h"
+#include "face/face_surface.h"
+#include "face/head_net.h"
+#include "face/landmarks.h"
+#include "io/head_model_file.h"
+#include <gtest/gtest.h>
+
+namespace kao {
+namespace {
+
+const HeadModel& model() { return *shared_head_model(); }
+
+std::vector<FeaturePoint> neutral_points() {
+    std::vector<FeaturePoint> points;
+    for (const Landmark& l : landmark_table())
+        points.push_back({l.name, model().landmark(model().neutral, l.name), kKnownAll, 0, false});
+    return points;
+}
+
+TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
+    const HeadModel& m = model();
+    std::vector<Vec3d> vertices(size_t(m.vertex_count));
+    for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
+    const SplineSurface net = m.net_fitter->fit(vertices, m.landmark(m.neutral, "v"));
+    double sum = 0;
+    int n = 0;
+    for (int v = 0; v < m.vertex_count; ++v) {
+        if (!m.charted[size_t(v)]) continue;
+        sum += (net.evaluate(m.chart[size_t(v)].x, m.chart[size_t(v)].y) - vertices[size_t(v)]).length();
+        ++n;
+    }
+    EXPECT_LT(sum / n, 0.1);  // cm, on a head about 25 cm tall
+    EXPECT_EQ(net.control(3, 0), m.landmark(m.neutral, "v"));  // the pole
+}
+
+// The same locality as the analytic build's (tests/face/face_surface_test.cpp), on a head net.
+TEST(HeadNet, ABuildOnTheHeadNetPassesThroughEveryPointAndStaysLocal) {
+    FaceBuildInput in(neutral_points());
+    in.head_net = fitted_head_net(model(), in.points);
+    const FaceSurface base = build_face_surface(in);
+    for (const FeatureFit& f : base.fits) EXPECT_LE(f.residual, 1e-9) << f.name;
+    // Patches whose w span lies inside [w0, w1].
+    auto between = [&](double w0, double w1) {
+        std::vector<size_t> out;
+        const auto& bw = base.fine_photographed.w().breaks();
+        const size_t su = size_t(base.fine_photographed.u().spans());
+        for (size_t kw = 0; kw + 1 < bw.size(); ++kw)
+            if (bw[kw] >= w0 && bw[kw + 1] <= w1)
+                for (size_t ku = 0; ku < su; ++ku) out.push_back(ku + su * kw);
+        return out;
+    };
+    auto moved = [&](const std::string& name, const Vec3d& d) {
+        FaceBuildInput m = in;  // the same head net: no refit
+        for (FeaturePoint& p : m.points)
+            if (p.name == name) p.position += d;
+        const FaceSurface f = build_face_surface(m);
+        for (const FeatureFit& fit : f.fits) EXPECT_LE(fit.residual, 1e-9) << fit.name;
+        return f.fine_photographed.patches();
+    };
+    const std::vector<BiquarticPatch> before = base.fine_photographed.patches();
+    const std::vector<BiquarticPatch> chin = moved("gn", Vec3d(0.3, -0.4, 0.6)), eye = moved("ex_l", Vec3d(-0.2, 0.15, -0.3));
+    size_t changed = 0;
+    for (size_t k = 0; k < before.size(); ++k) changed += before[k].net() != chin[k].net();
+    EXPECT_GT(changed, 0u);
+    const FaceLayout& l = face_layout();
+    for (size_t k : between(0.0, l.node.at("g").y)) EXPECT_EQ(before[k].net(), chin[k].net()) << "forehead patch " << k;
+    for (size_t k : between(l.node.at("gn").y, 1.0)) EXPECT_EQ(before[k].net(), eye[k].net()) << "chin patch " << k;
+}
+
+}  // namespace
+}  // namespace kao

@@ -1,0 +1,88 @@
+// The vendored head model (scenes/head-model, ICT Face Model Light, MIT): it loads whole, its
+// landmark table covers every kao landmark, its chart leaves the ears out, it is the GLB of the
+// shared data unchanged, and a missing or damaged file is an InputError naming it.
+#include "base/error.h"
+#include "face/landmarks.h"
+#include "io/head_model_file.h"
+#include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace kao {
+namespace {
+
+namespace fs = std::filesystem;
+
+const HeadModel& model() { return *shared_head_model(); }
+
+TEST(HeadModelFile, LoadsTheModelWithItsModesShapesLandmarksAndChart) {
+    const HeadModel& m = model();
+    EXPECT_EQ(m.vertex_count, 11248);
+    EXPECT_EQ(m.identity.cols(), 100);
+    EXPECT_EQ(m.expression.cols(), 53);
+    EXPECT_GE(m.expression_index("eyeBlink_L"), 0);
+    EXPECT_GE(m.expression_index("mouthSmile_R"), 0);
+    EXPECT_EQ(m.triangles.size(), 22288u);
+    for (const Landmark& l : landmark_table()) EXPECT_TRUE(m.landmarks.count(l.name)) << l.name;
+    // eyeBlink_L moves the subject's left (+X) lid: the model's frame is kao's.
+    const int blink = m.expression_index("eyeBlink_L");
+    double left = 0, right = 0;
+    for (int v = 0; v < m.vertex_count; ++v) {
+        const double d = std::abs(double(m.expression(3 * v + 1, blink)));
+        (m.neutral[3 * v] > 0 ? left : right) += d;
+    }
+    EXPECT_GT(left, 10 * right);
+    size_t charted = 0;
+    for (int v = 0; v < m.vertex_count; ++v) charted += m.charted[size_t(v)] != 0;
+    EXPECT_GT(charted, 9000u);
+    for (int v = 6706; v < 8168; ++v) EXPECT_FALSE(m.charted[size_t(v)]) << "ear vertex " << v;
+}
+
+// The vendored GLB is the shared data's, byte for byte (so the loaded shapes are the GLB's).
+TEST(HeadModelFile, IsTheSharedModelUnchanged) {
+    const fs::path shared = fs::path(KAO_SOURCE_DIR) / "../shared/data/ict-face-model/ict-face-light.glb";
+    if (!fs::exists(shared)) GTEST_SKIP() << "no shared data beside the checkout";
+    auto bytes = [](const fs::path& p) {
+        std::ifstream f(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    EXPECT_TRUE(bytes(shared) == bytes(fs::path(KAO_SOURCE_DIR) / "scenes/head-model/ict-face-light.glb"));
+}
+
+// The identity modes are at one standard deviation: mode 0 carries the most, and they shrink.
+TEST(HeadModelFile, IdentityModesShrinkWithTheirIndex) {
+    const HeadModel& m = model();
+    EXPECT_GT(m.identity.col(0).norm(), m.identity.col(10).norm());
+    EXPECT_GT(m.identity.col(10).norm(), m.identity.col(99).norm());
+}
+
+TEST(HeadModelFile, AMissingModelIsAnInputErrorNamingIt) {
+    try {
+        load_head_model("/nonexistent/head-model");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/head-model/ict-face-light.glb"), std::string::npos) << e.what();
+    }
+}
+
+TEST(HeadModelFile, ADamagedChartNamesTheFileAndThePlace) {
+    const fs::path dir = fs::temp_directory_path() / ("kao_head_model_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path src = fs::path(KAO_SOURCE_DIR) / "scenes/head-model";
+    fs::create_symlink(src / "ict-face-light.glb", dir / "ict-face-light.glb");
+    fs::copy_file(src / "kao-landmarks.json", dir / "kao-landmarks.json");
+    std::ofstream(dir / "kao-chart.json") << "{\"kao_head_chart\": 1, \"uw\": [[0.5, 2.0]]}";
+    try {
+        load_head_model(dir.string());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("kao-chart.json"), std::string::npos) << what;
+        EXPECT_NE(what.find("/uw"), std::string::npos) << what;
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kao
