@@ -6,6 +6,7 @@
 #include "face/landmarks.h"
 #include "face/photo_reconstruction.h"
 #include "face/face_surface.h"
+#include "face/opening_corners.h"
 #include "io/face_file.h"
 #include "io/face_inspection.h"
 #include "io/image_input.h"
@@ -27,17 +28,22 @@ namespace {
 
 nlohmann::json vec(const Vec3d& v) { return {v.x, v.y, v.z}; }
 
-// The patch network as other tools read it: nets, neighbours, joins.
-nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>& parts) {
+// The patch network as other tools read it: nets, neighbours, joins (`g1_edges`: the borders
+// joined G1, the openings' corners [S3.4]; every other shared border is C2).
+nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>& parts,
+                            const std::vector<EdgeRef>& g1_edges) {
     static const char* const kPartNames[] = {"skin", "cavity", "teeth"};
+    std::vector<char> g1(net.borders().size(), 0);
+    for (const EdgeRef& e : g1_edges) g1[net.border_of(e.patch, e.edge)] = 1;
     nlohmann::json patches = nlohmann::json::array();
     for (uint32_t p = 0; p < net.size(); ++p) {
         nlohmann::json cps = nlohmann::json::array();
         for (const Vec3d& c : net.patch(p).net()) cps.push_back(vec(c));
         nlohmann::json edges = nlohmann::json::array();
         for (int e = 0; e < 4; ++e) {
-            const Border& b = net.borders()[net.border_of(p, PatchEdge(e))];
-            nlohmann::json edge = {{"join", b.collapsed ? "pole" : b.shared ? "C2" : "open"}};
+            const uint32_t bi = net.border_of(p, PatchEdge(e));
+            const Border& b = net.borders()[bi];
+            nlohmann::json edge = {{"join", b.collapsed ? "pole" : !b.shared ? "open" : g1[bi] ? "G1" : "C2"}};
             if (b.shared) {
                 const EdgeRef& other = b.sides[0].patch == p && int(b.sides[0].edge) == e ? b.sides[1] : b.sides[0];
                 edge["neighbour"] = other.patch;
@@ -125,7 +131,7 @@ std::pair<int, int> seam_borders(const FaceSurface& s, const PatchNetwork& net) 
 }
 
 nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double width) {
-    const ContinuityMeasure cont = measure_continuity(net, width);
+    const ContinuityMeasure cont = measure_continuity(net, width, g1_corner_edges(b.surface.openings, b.surface.fine));
     const auto [seams, open_seams] = seam_borders(b.surface, net);
     double max_residual = 0;
     nlohmann::json points = nlohmann::json::object();
@@ -142,7 +148,8 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
         {"patches", net.size()},
         {"max_feature_residual", max_residual},
         {"c2_borders", cont.shared_borders},
-        {"g1_borders", 0},
+        {"g1_borders", cont.g1_borders},
+        {"max_g1_tangent_gap", cont.max_g1_tangent_gap},
         {"max_position_gap", cont.max_position_gap / width},
         {"max_tangent_gap", cont.max_tangent_gap},
         {"max_curvature_gap", cont.max_curvature_gap},
@@ -186,7 +193,8 @@ int build_command(const BuildRequest& r) {
         write_face_inspection(r.inspect_dir, face_instance(b), b.surface);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
-    if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net, fp.part));
+    if (!r.patches_out.empty())
+        write_json(r.patches_out, patches_json(net, fp.part, g1_corner_edges(b.surface.openings, b.surface.fine)));
     return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "face/face_layout.h"
 #include "face/landmarks.h"
+#include "face/opening_corners.h"
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -251,7 +252,7 @@ std::vector<OpeningSides> open_seams(const SplineSurface& fine, const FaceBuildI
     const FaceLayout& layout = face_layout();
     std::vector<OpeningSides> out;
     for (const OpeningRegion& r : regions) {
-        OpeningSides o{&r, fine, fine};
+        OpeningSides o{&r, fine, fine, {}};
         const std::set<int> is(r.seam_i.begin(), r.seam_i.end()), js(r.j.begin(), r.j.end());
         auto movable = [&](const std::pair<int, int>& cp) {
             return is.count(cp.first) && js.count(cp.second) && !frozen.count(cp);
@@ -414,6 +415,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     FaceSurface f;
     f.fine_photographed = build_shared_spline(in, frozen);
     f.photographed = open_seams(f.fine_photographed, in, frozen, regions_of(f.fine_photographed));
+    join_corners_g1(f.photographed, f.fine_photographed);  // S3.4: the corners' G1 joins
     for (const FeaturePoint& p : in.points) {
         FeatureFit fit{p.name, p.position, f.landmark_point(p.name, true), p.known, 0};
         const Vec3d d = fit.on_surface - fit.target;
@@ -444,6 +446,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
         turn_jaw(o.lower, f.jaw, jaw);
     }
     pose_openings(f, in.params, in.pose);
+    join_corners_g1(f.openings, f.fine);  // again on the posed sides
     turn_eyes(f, in.pose);
     const SkinFunction posed = [&](double u, double w) { return f.evaluate(u, w); };
     for (const Eyeball& e : f.eyes)

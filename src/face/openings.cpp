@@ -1,6 +1,7 @@
 // Openings: the regions from the face layout, the sides' copies posed, the skin assembled.
 #include "face/openings.h"
 #include "face/face_layout.h"
+#include "face/opening_corners.h"
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -166,6 +167,7 @@ std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::
     std::vector<BiquarticPatch> out(owner.size());
     for (size_t k = 0; k < out.size(); ++k) out[k] = owner_surface(openings, fine, owner[k]).patch(int(k) % su, int(k) / su);
     share_grid_borders(out, su, sw, fine.u().periodic(), [&](int ku, int kw) { return seam[size_t(ku + su * kw)] != 0; });
+    apply_corner_turns(openings, out, su);  // interior control points only: the shared borders stay shared
     return out;
 }
 
@@ -174,9 +176,9 @@ Vec3d evaluate_skin(const SplineSurface& fine, const std::vector<OpeningSides>& 
     for (const OpeningSides& o : openings) {
         const OpeningRegion& r = *o.region;
         if (u < r.u0 || u > r.u1) continue;
-        if (w == r.seam_w) return lower ? o.lower.evaluate(u, w) : o.upper.evaluate(u, w);
-        if (w >= r.top_w && w <= r.seam_w) return o.upper.evaluate(u, w);
-        if (w > r.seam_w && w <= r.bottom_w) return o.lower.evaluate(u, w);
+        const bool below = w == r.seam_w ? lower : w > r.seam_w;
+        if (w < r.top_w || w > r.bottom_w) continue;
+        return (below ? o.lower : o.upper).evaluate(u, w) + corner_turn_offset(o, fine, below, u, w);
     }
     return fine.evaluate(u, w);
 }

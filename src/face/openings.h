@@ -43,10 +43,21 @@ struct SeamLandmark {
 };
 bool seam_landmark(const std::string& name, SeamLandmark& out);
 
-// One opening as built: the shared spline's two copies.
+// A margin's turn at one of its opening's corners [S3.4] (face/opening_corners): two control
+// points of the margin patch next to the corner, on one side, moved along the corner's line.
+struct CornerTurn {
+    int ku = 0, kw = 0;     // the patch's span
+    bool lower = false;     // whose patch: the lower side's, or the upper side's
+    int index[2] = {0, 0};  // the control points (i + 5 j) that move
+    Vec3d delta{0.0};
+};
+
+// One opening as built: the shared spline's two copies, and the turns of their margins at the
+// corners (patches that no spline of the grid holds: the corners' borders are G1).
 struct OpeningSides {
     const OpeningRegion* region = nullptr;
     SplineSurface upper, lower;
+    std::vector<CornerTurn> turns;
 };
 
 // A pose of an opening's sides: rotations of the sides' movable control points about an axis
@@ -70,16 +81,16 @@ struct OpeningPose {
 
 void pose_opening(OpeningSides& sides, const OpeningPose& pose);
 
-// The posed skin's patches: the shared spline's, with each opening's region taken from its sides;
-// borders shared bit-for-bit except along the seams. `open_border(ku, kw)` says whether the border
+// The posed skin's patches: the shared spline's, with each opening's region taken from its sides
+// and its margins turned at the corners; borders shared bit-for-bit except along the seams. `open_border(ku, kw)` says whether the border
 // above span (ku, kw) is a seam.
 std::vector<BiquarticPatch> assemble_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings);
 bool is_seam_border(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw);
 // The spline whose patch is the skin over span (ku, kw): an opening's side, or `fine`.
 const SplineSurface& span_surface(const std::vector<OpeningSides>& openings, const SplineSurface& fine, int ku, int kw);
 
-// The skin at (u, w): the side's copy inside an opening's region; on a seam itself, the upper
-// side's margin unless `lower` asks for the lower one.
+// The skin at (u, w): the side's copy (with its corner turns) inside an opening's region; on a
+// seam itself, the upper side's margin unless `lower` asks for the lower one.
 Vec3d evaluate_skin(const SplineSurface& fine, const std::vector<OpeningSides>& openings, double u, double w,
                     bool lower = false);
 

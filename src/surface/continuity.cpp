@@ -21,11 +21,15 @@ Vec3d cross_curvature(const BiquarticPatch& p, PatchEdge e, const Vec2d& uw) {
 
 }  // namespace
 
-ContinuityMeasure measure_continuity(const PatchNetwork& net, double length_scale, int samples) {
+ContinuityMeasure measure_continuity(const PatchNetwork& net, double length_scale, const std::vector<EdgeRef>& g1_edges,
+                                     int samples) {
     ContinuityMeasure m;
-    for (const Border& b : net.borders()) {
+    std::vector<char> g1(net.borders().size(), 0);
+    for (const EdgeRef& e : g1_edges) g1[net.border_of(e.patch, e.edge)] = 1;
+    for (size_t bi = 0; bi < net.borders().size(); ++bi) {
+        const Border& b = net.borders()[bi];
         if (!b.shared) continue;
-        ++m.shared_borders;
+        ++(g1[bi] ? m.g1_borders : m.shared_borders);
         const BiquarticPatch &pa = net.patch(b.sides[0].patch), &pb = net.patch(b.sides[1].patch);
         for (int k = 0; k < samples; ++k) {
             const double t = (k + 0.5) / samples;
@@ -33,7 +37,9 @@ ContinuityMeasure measure_continuity(const PatchNetwork& net, double length_scal
             const Vec2d ub = edge_parameter(b.sides[1].edge, b.reversed ? 1 - t : t);
             m.max_position_gap = std::max(m.max_position_gap, (pa.evaluate(ua.x, ua.y) - pb.evaluate(ub.x, ub.y)).length());
             const double c = std::clamp(std::abs(pa.normal(ua.x, ua.y).dot(pb.normal(ub.x, ub.y))), -1.0, 1.0);
-            m.max_tangent_gap = std::max(m.max_tangent_gap, std::acos(c));
+            double& tangent_gap = g1[bi] ? m.max_g1_tangent_gap : m.max_tangent_gap;
+            tangent_gap = std::max(tangent_gap, std::acos(c));
+            if (g1[bi]) continue;  // curvature free
             const Vec3d ka = cross_curvature(pa, b.sides[0].edge, ua), kb = cross_curvature(pb, b.sides[1].edge, ub);
             const double scale = std::max({ka.length(), kb.length(), 1.0 / length_scale});
             m.max_curvature_gap = std::max(m.max_curvature_gap, (ka - kb).length() / scale);

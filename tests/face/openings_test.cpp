@@ -1,8 +1,9 @@
-// Openings [S3.4]: the eyes and the mouth are open seams joined at their corners; everything else
-// stays C2; posing a lid moves its margin and nothing outside its own region; the lids rest on
+// Openings [S3.4]: the eyes and the mouth are open seams joined at their corners; the corners'
+// borders are G1 (OpeningCorners tests), everything else stays C2; posing a lid moves its margin and nothing outside its own region; the lids rest on
 // the eyeball.
 #include "face/face_layout.h"
 #include "face/face_surface.h"
+#include "face/opening_corners.h"
 #include "support/synthetic_face.h"
 #include "surface/continuity.h"
 #include "surface/patch_network.h"
@@ -35,7 +36,7 @@ int seam_count(const FaceSurface& f) {
     return n;
 }
 
-TEST(Openings, SeamsOpenEverythingElseJoinsC2AndTheHeadIsClosed) {
+TEST(Openings, SeamsOpenTheCornersJoinG1EverythingElseC2AndTheHeadIsClosed) {
     const FaceSurface f = build_face_surface(opened_input());
     const PatchNetwork net(skin_patches(f));
     int open = 0, collapsed = 0;
@@ -47,7 +48,9 @@ TEST(Openings, SeamsOpenEverythingElseJoinsC2AndTheHeadIsClosed) {
     EXPECT_GE(seam_count(f), 6);               // two eyes and a mouth, each a few spans long
     // Open: the neck's end, and both sides of every seam span.
     EXPECT_EQ(open, f.fine.u().spans() + 2 * seam_count(f));
-    const ContinuityMeasure c = measure_continuity(net, f.face_width);
+    const ContinuityMeasure c = measure_continuity(net, f.face_width, g1_corner_edges(f.openings, f.fine));
+    EXPECT_EQ(c.g1_borders, 12);  // OpeningCorners tests
+    EXPECT_LE(c.max_g1_tangent_gap, 1e-6);
     EXPECT_LE(c.max_position_gap, 1e-9 * f.face_width);
     // The sampled curvature jump of a C2 build is ~1e-5 (second differences on spans a thousandth
     // of the face wide); a broken C2 join measures 1e-2 and more (SplineSurface tests).

@@ -28,7 +28,7 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     nlohmann::json r;
     std::ifstream(dir / "r.json") >> r;
     for (const char* key : {"face_width", "feature_points", "patches", "max_feature_residual", "c2_borders", "g1_borders",
-                            "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
+                            "max_g1_tangent_gap", "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
                             "build_seconds", "reference_mean_distance", "reference_p95_distance", "open_borders",
                             "seam_borders", "mouth_interference_samples"})
         EXPECT_TRUE(r.contains(key)) << key;
@@ -37,6 +37,11 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LE(r["max_feature_residual"].get<double>(), 1e-9);
     EXPECT_LE(r["max_position_gap"].get<double>(), 1e-9);
     EXPECT_LE(r["max_tangent_gap"].get<double>(), 1e-3);  // the crown pole's normals aside, C2
+    // The openings' corners [S3.4]: two eyes and a mouth, two corners each, above and below the
+    // seam, joined G1 (tangent planes continuous) and not counted among the C2 borders.
+    EXPECT_EQ(r["g1_borders"].get<int>(), 12);
+    EXPECT_LE(r["max_g1_tangent_gap"].get<double>(), 1e-6);
+    EXPECT_LE(r["max_curvature_gap"].get<double>(), 1e-4);
     EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.07);
     EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.25);
     // The demo face's eyes are opened (its face file), its lips closed: the eye seams are open,
@@ -50,18 +55,23 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_EQ(p["patches"].size(), r["patches"].get<size_t>());
     EXPECT_EQ(p["patches"][0]["control_points"].size(), 25u);
     // The parts and the joins other tools read: open edges on the skin, a closed cavity.
-    int open_skin_edges = 0, cavity = 0, teeth = 0;
+    int open_skin_edges = 0, g1_skin_edges = 0, cavity = 0, teeth = 0;
     for (const auto& patch : p["patches"]) {
         const std::string part = patch["part"];
         cavity += part == "cavity";
         teeth += part == "teeth";
         for (const auto& e : patch["edges"]) {
             if (part == "skin") open_skin_edges += e["join"] == "open";
+            if (part == "skin") g1_skin_edges += e["join"] == "G1";
+            if (part != "skin") {
+                EXPECT_NE(e["join"], "G1");
+            }
             if (part == "cavity") {
                 EXPECT_NE(e["join"], "open");
             }
         }
     }
+    EXPECT_EQ(g1_skin_edges, 2 * r["g1_borders"].get<int>());  // each G1 border from both sides
     EXPECT_GT(cavity, 0);
     EXPECT_GT(teeth, 0);
     EXPECT_GE(open_skin_edges, 2 * r["open_borders"].get<int>());  // both sides of each seam span, and the neck
