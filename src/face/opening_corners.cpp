@@ -80,7 +80,7 @@ std::vector<std::pair<int, double>> straightening_columns(const QuarticSpline& u
 }
 
 // Makes the corner's line (u at break kb) straight over the two w-spans beside the seam, through
-// the corner and along its tangent there: the least change of the control rows acting there,
+// the corner along the two spans' chord: the least change of the control rows acting there,
 // spread over the columns around the corner (straightening_columns); the surface stays C2 and
 // the corner point stays put. The change is the same on the shared spline and both sides, so
 // they still agree wherever they did.
