@@ -6,7 +6,9 @@
 #include "base/math.h"
 #include "face/eyes.h"
 #include <map>
+#include <optional>
 #include <utility>
+#include <vector>
 
 namespace kao {
 
@@ -45,7 +47,33 @@ struct FacePose {
     double eye_pitch_deg[2] = {0, 0};          // positive up
 };
 
-enum class PhotoBlend { Normal, Front, Side };  // S4.8: blend by normal, or one photo only
+// S4.8: which photo colours the skin. `Normal` chooses per patch from its mean normal
+// (face/photo_choice.h), `Front` and `Side` put one photo everywhere; regions override either.
+enum class PhotoBlend { Normal, Front, Side };
+
+// One patch's photo [S4.8]: the front photo, the side photo, or a mix of both.
+enum class PhotoSource { Front, Side, Blend };
+
+// A box of the face layout's parameters (face_layout.h: u around the head, 0.5 the front
+// midline, 0.75 the subject's left; w from the crown, 0, to the neck, 1) whose skin patches take
+// `photo`; none: the patches' own choice by normal. A patch belongs when its centre is inside;
+// u0 > u1 is a box that wraps through the back of the head (u = 0 = 1).
+struct PhotoRegion {
+    double u0 = 0, u1 = 1, w0 = 0, w1 = 1;
+    std::optional<PhotoSource> photo;
+    bool contains(double u, double w) const {
+        const bool in_u = u0 <= u1 ? (u >= u0 && u <= u1) : (u >= u0 || u <= u1);
+        return in_u && w >= w0 && w <= w1;
+    }
+};
+
+// How the photos are projected back [S4.8].
+struct TextureParameters {
+    PhotoBlend blend = PhotoBlend::Normal;
+    std::vector<PhotoRegion> regions;  // in the face file's order: a later region wins
+    int band_patches = 3;              // the blend between choices spans about this many patches
+                                       // on each side of their seam
+};
 
 struct FaceParameters {
     // S3.1: X-Z offsets of coarse control points (i around the head, j down from the crown).
@@ -57,7 +85,7 @@ struct FaceParameters {
     LidParameters lids;
     MouthParameters mouth;
     TeethParameters teeth;
-    PhotoBlend photo_blend = PhotoBlend::Normal;
+    TextureParameters texture;
 };
 
 }  // namespace kao

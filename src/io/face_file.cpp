@@ -1,5 +1,6 @@
 // Face file reading and validation.
 #include "io/face_file.h"
+#include "io/face_texture.h"
 #include "io/image_input.h"
 #include "base/error.h"
 #include "face/landmarks.h"
@@ -150,18 +151,6 @@ void read_mouth_and_teeth(const JsonField& root, FaceParameters& p) {
     read_number(t, "thickness", 0.02, 0.5, p.teeth.thickness);
 }
 
-void read_texture(const JsonField& t, FaceParameters& p) {
-    t.expect_object({"blend"}, "the texture choices");
-    if (!t.has("blend")) return;
-    const JsonField b = t.at("blend");
-    const std::string expectation = "\"normal\", \"front\" or \"side\"";
-    const std::string v = b.string(expectation);
-    if (v == "normal") p.photo_blend = PhotoBlend::Normal;
-    else if (v == "front") p.photo_blend = PhotoBlend::Front;
-    else if (v == "side") p.photo_blend = PhotoBlend::Side;
-    else b.expected(expectation);
-}
-
 // A list of {control: [i, j], <value_key>: [...]} at `key`: each control point and its value.
 template <class Read>
 void read_control_list(const JsonField& root, const char* key, const char* value_key, const std::string& what,
@@ -180,7 +169,7 @@ void read_control_list(const JsonField& root, const char* key, const char* value
 void read_parameters(const JsonField& root, FaceParameters& p) {
     if (root.has("eyes")) read_eyes(root.at("eyes"), p);
     read_mouth_and_teeth(root, p);
-    if (root.has("texture")) read_texture(root.at("texture"), p);
+    if (root.has("texture")) p.texture = read_face_texture(root.at("texture"));
     read_control_list(root, "global_offsets", "offset_xz", "{control: [i, j], offset_xz: [dx, dz]}",
                       [&](std::pair<int, int> ij, const JsonField& o) {
                           o.expect_array("an offset [dx, dz]", 2);

@@ -19,7 +19,7 @@ namespace kao {
 //   eyes?:  {radius_per_eye_width, depth_per_radius, upper_lid_deg, lower_lid_deg, lid_tuck}
 //   mouth?: {lips_part_deg, lip_tuck}
 //   teeth?: {enabled, depth, arch_width, arch_depth, height, thickness}   (x the mouth's width)
-//   texture?: {blend: "normal" | "front" | "side"}
+//   texture?: {blend, band_patches, regions: [{region | u, w, photo}]}  S4.8, io/face_texture.h
 //   global_offsets?: [{control: [i, j], offset_xz: [dx, dz]}]       S3.1, coarse grid
 //   local_corrections?: [{control: [i, j], offset: [dx, dy, dz]}]   S3.3, fine grid
 // Every landmark the table puts on a photo (landmarks.h; on the side photo: medial ones and the

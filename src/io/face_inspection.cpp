@@ -6,6 +6,8 @@
 #include "io/light_binding.h"
 #include "io/shader_binding.h"
 #include "render/frame_renderer.h"
+#include "shaders/photo_projection.h"
+#include "shaders/skin.h"
 #include "shaders/zebra.h"
 #include "surface/bicubic_comparison.h"
 #include "surface/silhouette.h"
@@ -104,16 +106,33 @@ Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& cent
 
 const Vec3f kBackground(0.18f, 0.18f, 0.18f);
 
-// [Fig. 11/19] The face with its photos projected back, as a shot renders it.
-void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir) {
+// [Fig. 11/19] The face with its photos projected back, as a shot renders it; with `skin`, the
+// skin shows that projection instead.
+void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir,
+                 std::shared_ptr<const PhotoProjection> skin = nullptr) {
     Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
     shot.faces = {face};
     shot.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
     shot.faces[0].skin = SkinShading::Photo;                       // the photos as they are, to compare
-    const BoundShaders shaders = bind_shaders(shot);
+    BoundShaders shaders = bind_shaders(shot);
+    if (skin) shaders.owned[face_slot(shot, 0, FacePart::Skin)] = std::make_unique<SkinShader>(skin, SkinShader::Mode::Photo);
     const BoundLights lights = bind_lights(shot);
     const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
     write_png(path, renderer.render(1).film, kBackground);
+}
+
+// [S4.8] Which photo each part of the skin reads: the face's own photo choice over a red front
+// photo and a green side photo (a blend is their mix).
+std::shared_ptr<const PhotoProjection> photo_choice_colours(const FaceInstance& face, const FaceSurface& s) {
+    auto solid = [](const Vec3f& c) {
+        auto img = std::make_shared<Image>();
+        img->width = img->height = 1;
+        img->rgb = {c.x, c.y, c.z};
+        return ProjectedPhoto{img, {}};
+    };
+    auto choice = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(s), face.description.params.texture));
+    return std::make_shared<const PhotoProjection>(solid(Vec3f(0.8f, 0.05f, 0.02f)), solid(Vec3f(0.05f, 0.6f, 0.1f)),
+                                                   face.reconstruction.mapping, face.transform.inverse(), choice);
 }
 
 // [S3.5, Fig. 12] Patches in the face's place with reflection lines, unlit. Framed closer than the
@@ -159,6 +178,13 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001));
     render_view(out("model_three_quarter.png"), face, s, three_quarter);
     render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05));
+    // Where the side photo is stretched most [S4.8]: the back of the head and the neck, and the
+    // side the side photo does not show (its colours mirrored from the shown side).
+    render_view(out("model_back.png"), face, s, Vec3d(0, 0.15, -1));
+    render_view(out("model_far_side.png"), face, s, Vec3d(side > 0 ? 1 : -1, 0, 0.0001));
+    const auto choice = photo_choice_colours(face, s);
+    render_view(out("photo_choice.png"), face, s, three_quarter, choice);
+    render_view(out("photo_choice_back.png"), face, s, Vec3d(-0.7, 0.25, -0.7), choice);
 
     const std::vector<BiquarticPatch> c2 = skin_patches(s, false);
     std::vector<BiquarticPatch> g1;

@@ -2,7 +2,10 @@
 // [S4.7]. Over both photos, the feature points and the built surface's outline as each photo's
 // parallel camera sees it (front_points.png, side_points.png; the paper's Fig. 15/16); the patch
 // layout over the front photo (front_patches.png; Fig. 6/9); the model rendered with its photos
-// from the front, the side, a three-quarter view and the top (model_*.png; Fig. 11/19); and
+// from the front, the side, a three-quarter view, the top, the back and the side the side photo
+// does not show (model_*.png; Fig. 11/19; the last two where S4.8's side photo is stretched);
+// which photo each part of the skin reads, red the front, green the side (photo_choice.png from
+// the three-quarter view, photo_choice_back.png from behind the other side; S4.8); and
 // reflection lines (zebra) on the bi-quartic C2 surface beside the same build with bicubic G1
 // patches (zebra_c2.png, zebra_g1_bicubic.png; S3.5, Fig. 12), from one three-quarter camera.
 #pragma once

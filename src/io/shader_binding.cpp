@@ -1,10 +1,12 @@
 // Shader binding: props get the basic prop material (or the shadow catcher); a face's skin is
-// its photos projected back [S4.8], lit or as photographed, its oral cavity dark Lambert, its
+// its photos projected back [S4.8] by its photo choice (made here, once per face, from the face
+// as photographed), lit or as photographed, its oral cavity dark Lambert, its
 // teeth the teeth shader; eyeballs the eye shader; each glTF prop material the prop material with
 // its base-colour texture (or the shadow catcher).
 #include "io/shader_binding.h"
 #include "io/color_config.h"
 #include "io/image_input.h"
+#include "io/photo_silhouette.h"
 #include "shaders/eye.h"
 #include "shaders/lambert.h"
 #include "shaders/photo_projection.h"
@@ -16,6 +18,14 @@
 namespace kao {
 
 namespace {
+
+// The face as photographed: the surface the shot already carries, else its neutral build.
+FaceSurface photographed_face(const FaceInstance& f) {
+    if (f.built) return *f.built;
+    if (f.neutral) return *f.neutral;
+    return build_face_surface(neutral_input(f));
+}
+
 std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m, std::shared_ptr<const PropTexture> base_color = nullptr) {
     if (m.shadow_catcher) return std::make_unique<ShadowCatcherShader>();
     return std::make_unique<PropShader>(to_float(m.albedo), SpecularLobe{float(m.specular), float(m.roughness)},
@@ -26,13 +36,24 @@ std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m, std::shared
 BoundShaders bind_shaders(const Shot& shot) {
     BoundShaders b;
     const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
-    for (const Surface& s : shot.surfaces) b.owned.push_back(prop_shader(s.material));
+    // The world network's patches (build_world_surfaces): the surfaces', then each face's.
+    size_t first_patch = 0;
+    for (const Surface& s : shot.surfaces) {
+        b.owned.push_back(prop_shader(s.material));
+        first_patch += s.patches.size();
+    }
     for (const FaceInstance& f : shot.faces) {
         const FacePhotos& ph = f.description.photos;
-        auto front = std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space, *color));
-        auto side = std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space, *color));
-        auto photo = std::make_shared<PhotoProjection>(front, side, f.reconstruction.mapping, f.transform.inverse(),
-                                                       f.description.params.photo_blend);
+        ProjectedPhoto front{std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space, *color)), {}};
+        ProjectedPhoto side{std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space, *color)), {}};
+        front.silhouette = photo_silhouette(*front.image);
+        side.silhouette = photo_silhouette(*side.image);
+        const FaceSurface photographed = photographed_face(f);
+        auto choice = std::make_shared<const PhotoChoice>(
+            choose_photos(photographed_skin(photographed), f.description.params.texture));
+        auto photo = std::make_shared<PhotoProjection>(std::move(front), std::move(side), f.reconstruction.mapping, f.transform.inverse(),
+                                                       std::move(choice), uint32_t(first_patch));
+        first_patch += photographed.patches(false).patches.size();
         // In slot order (face_slot): skin, cavity, teeth.
         b.owned.push_back(std::make_unique<SkinShader>(
             photo, f.skin == SkinShading::Photo ? SkinShader::Mode::Photo : SkinShader::Mode::Lit));

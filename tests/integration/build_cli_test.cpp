@@ -98,7 +98,8 @@ TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
     const std::string cmd = std::string(KAO_BINARY) + " build " + lee + "face.json --inspect " + dir.string() + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     for (const char* f : {"front_points.png", "side_points.png", "front_patches.png", "model_front.png", "model_side.png",
-                          "model_three_quarter.png", "model_top.png", "zebra_c2.png", "zebra_g1_bicubic.png"})
+                          "model_three_quarter.png", "model_top.png", "model_back.png", "model_far_side.png",
+                          "photo_choice.png", "photo_choice_back.png", "zebra_c2.png", "zebra_g1_bicubic.png"})
         EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0, 1000u) << f;
     // The outline is drawn over both photos: its colour (face_inspection.cpp) along the head's
     // sides, hundreds of pixels of it where the photos themselves have next to none.
@@ -118,6 +119,16 @@ TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
         EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.9f)), 10000u);
         EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.02f)), 10000u);
     }
+    // [S4.8] The photo choice: from the front three-quarter view the face reads the front photo
+    // (red) and the side of the head the side photo (green); from behind, the side photo (the
+    // throat's front at the edge of the view takes the front photo).
+    const kao::Vec3f front_red(0.8f, 0.05f, 0.02f), side_green(0.05f, 0.6f, 0.1f);
+    const kao::Image choice = kao::load_image((dir / "photo_choice.png").string(), "sRGB");
+    const kao::Image back = kao::load_image((dir / "photo_choice_back.png").string(), "sRGB");
+    EXPECT_GT(pixels_of_colour(choice, front_red), 10000u);
+    EXPECT_GT(pixels_of_colour(choice, side_green), 10000u);
+    EXPECT_GT(pixels_of_colour(back, side_green), 30000u);
+    EXPECT_LT(pixels_of_colour(back, front_red), pixels_of_colour(back, side_green) / 20);
     fs::remove_all(dir);
 }
 
@@ -137,6 +148,17 @@ TEST(BuildCli, BadFaceFileIsExitTwoNamingThePoint) {
     std::stringstream err;
     err << std::ifstream(dir / "err.txt").rdbuf();
     EXPECT_NE(err.str().find("missing landmark \"ch_l\""), std::string::npos) << err.str();
+    // A bad texture region [S4.8]: exit code 2, the file and the JSON pointer.
+    std::ifstream(std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/face.json") >> face;
+    for (const char* p : {"front", "side"})
+        face["photos"][p]["image"] = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/" + p + ".png";
+    face["texture"] = {{"regions", {{{"region", "neck"}, {"photo", "sid"}}}}};
+    std::ofstream(dir / "face.json") << face.dump();
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+    std::stringstream region_err;
+    region_err << std::ifstream(dir / "err.txt").rdbuf();
+    EXPECT_NE(region_err.str().find("face.json: /texture/regions/0/photo: "), std::string::npos) << region_err.str();
+    EXPECT_NE(region_err.str().find("did you mean \"side\""), std::string::npos) << region_err.str();
     fs::remove_all(dir);
 }
 

@@ -144,7 +144,7 @@ TEST_F(FaceFileTest, BuildParametersLoad) {
     EXPECT_EQ(d.params.mouth.lips_part_deg, 4);
     EXPECT_FALSE(d.params.teeth.enabled);
     EXPECT_EQ(d.params.teeth.height, 0.25);
-    EXPECT_EQ(d.params.photo_blend, PhotoBlend::Front);
+    EXPECT_EQ(d.params.texture.blend, PhotoBlend::Front);
     EXPECT_EQ(d.params.global_offsets.at({3, 2}).y, -0.02);
     EXPECT_EQ(d.params.local_corrections.at({40, 12}).z, 0.002);
 }

@@ -11,7 +11,8 @@ std::shared_ptr<const PhotoProjection> flat_photo(const Vec3f& colour) {
     img->width = img->height = 4;
     for (int k = 0; k < 16; ++k) img->rgb.insert(img->rgb.end(), {colour.x, colour.y, colour.z});
     PhotoMapping mapping;
-    return std::make_shared<PhotoProjection>(img, img, mapping, Mat4d(), PhotoBlend::Front);
+    return std::make_shared<PhotoProjection>(ProjectedPhoto{img, {}}, ProjectedPhoto{img, {}}, mapping, Mat4d(),
+                                             std::make_shared<const PhotoChoice>(PhotoChoice::everywhere(PhotoSource::Front)));
 }
 
 ShadingPoint facing_point() {
