@@ -2,12 +2,14 @@
 #include "cli/build_command.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
+#include "cli/outline_figures.h"
 #include "base/error.h"
 #include "face/landmarks.h"
 #include "face/photo_reconstruction.h"
 #include "face/face_surface.h"
 #include "io/face_file.h"
 #include "io/face_inspection.h"
+#include "io/reference_heat.h"
 #include "io/image_input.h"
 #include "io/photo_silhouette.h"
 #include "io/gltf_mesh.h"
@@ -167,6 +169,9 @@ int build_command(const BuildRequest& r) {
     const PatchNetwork net(fp.patches);
     const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;
     nlohmann::json report = build_report(b, net, width);
+    const OutlineFigures outline = outline_figures(b);
+    report["front_outline_p95"] = outline.front.p95;
+    report["side_outline_p95"] = outline.side.p95;
     if (!r.reference_mesh.empty()) {
         const size_t skin = b.surface.skin_patch_count();
         const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.patches.begin(), fp.patches.begin() + long(skin)));
@@ -181,9 +186,12 @@ int build_command(const BuildRequest& r) {
               << " patches, face width " << b.surface.face_width << ", max residual "
               << report["max_feature_residual"].get<double>() << " of the face width, built in " << b.seconds << " s"
               << std::endl;
+    std::cout << "outline against the photos' silhouettes: front p95 " << outline.front.p95 << ", side p95 "
+              << outline.side.p95 << " of the face width" << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
         write_face_inspection(r.inspect_dir, face_instance(b), b.surface);
+        if (!r.reference_mesh.empty()) write_reference_heat(r.inspect_dir, face_instance(b), b.surface, r.reference_mesh);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
     if (!r.patches_out.empty()) write_json(r.patches_out, patches_json(net, fp.part));

@@ -2,6 +2,8 @@
 #include "io/face_inspection.h"
 #include "io/image_drawing.h"
 #include "io/image_input.h"
+#include "io/inspection_views.h"
+#include "io/turntable.h"
 #include "io/png_output.h"
 #include "io/light_binding.h"
 #include "io/shader_binding.h"
@@ -72,38 +74,6 @@ Image photo_of(const FaceInstance& face, bool front) {
     return load_image(photo.image, photo.color_space);
 }
 
-// The feature points' centre: where the head renders look.
-Vec3d points_centre(const FaceSurface& s) {
-    Vec3d centre(0.0);
-    for (const FeatureFit& f : s.fits) centre += f.on_surface / double(s.fits.size());
-    return centre;
-}
-
-// The middle of the face between the cheekbones and the nose tip: where the close views look.
-Vec3d face_centre(const FaceSurface& s) {
-    return (s.fit("zy_l")->on_surface + s.fit("zy_r")->on_surface + s.fit("prn")->on_surface * 2.0) / 4.0;
-}
-
-// A square 640 px shot looking at `centre` from direction `dir`, lit from about there, its frame
-// `height` times the head's height (vertex to chin).
-Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& centre, const Vec3d& dir, double height) {
-    Shot shot;
-    shot.path = face.description.path;
-    shot.format = Format{640, 640, 1.0};
-    shot.settings.samples = 4;
-    const double size = (s.fit("v")->on_surface - s.fit("me")->on_surface).length() * height;
-    CameraKey key;
-    key.position = centre + dir.normalized() * (size * 4.0);
-    key.look_at = centre;
-    key.focal_mm = 36.0 * 4.0;  // at 4 frame sizes away, `size` fills the frame
-    shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 36);
-    shot.lights.distant = {DistantLight{}};
-    shot.lights.distant[0].direction = dir.normalized() + Vec3d(0.2, 0.5, 0.0);
-    return shot;
-}
-
-const Vec3f kBackground(0.18f, 0.18f, 0.18f);
-
 // [Fig. 11/19] The face with its photos projected back, as a shot renders it.
 void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir) {
     Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
@@ -113,7 +83,7 @@ void render_view(const std::string& path, const FaceInstance& face, const FaceSu
     const BoundShaders shaders = bind_shaders(shot);
     const BoundLights lights = bind_lights(shot);
     const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
-    write_png(path, renderer.render(1).film, kBackground);
+    write_png(path, renderer.render(1).film, kInspectionBackground);
 }
 
 // [S3.5, Fig. 12] Patches in the face's place with reflection lines, unlit. Framed closer than the
@@ -126,7 +96,7 @@ void render_zebra(const std::string& path, const FaceInstance& face, const FaceS
     shot.surfaces = {Surface{"face", std::move(patches), face.transform, {}}};
     const ZebraShader zebra;
     const FrameRenderer renderer(shot, {&zebra}, {});
-    write_png(path, renderer.render(1).film, kBackground);
+    write_png(path, renderer.render(1).film, kInspectionBackground);
 }
 
 }  // namespace
@@ -165,6 +135,7 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
     render_zebra(out("zebra_c2.png"), face, s, c2, three_quarter);
     render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), three_quarter);
+    write_turntable(out("turntable.png"), face, s);
 }
 
 }  // namespace kao

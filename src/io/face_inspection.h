@@ -4,7 +4,8 @@
 // layout over the front photo (front_patches.png; Fig. 6/9); the model rendered with its photos
 // from the front, the side, a three-quarter view and the top (model_*.png; Fig. 11/19); and
 // reflection lines (zebra) on the bi-quartic C2 surface beside the same build with bicubic G1
-// patches (zebra_c2.png, zebra_g1_bicubic.png; S3.5, Fig. 12), from one three-quarter camera.
+// patches (zebra_c2.png, zebra_g1_bicubic.png; S3.5, Fig. 12), from one three-quarter camera; and
+// a turntable of the built, textured face (turntable.png, io/turntable) [S4.7: from any direction].
 #pragma once
 #include "face/face_surface.h"
 #include "scene/shot.h"

@@ -25,19 +25,25 @@ bool nearest_hit(const RayScene& scene, const Vec3f& o, const Vec3f& d, float tf
 }
 }  // namespace
 
+PointDistance distance_along_normal(const RayScene& scene, const Vec3f& point, const Vec3f& normal, float max_distance,
+                                    float* signed_distance) {
+    const Vec3f n = normal.length() > 0 ? normal.normalized() : Vec3f(0, 0, 1);
+    float t;
+    uint32_t patch;
+    PointDistance best;
+    for (float sign : {1.0f, -1.0f})
+        if (nearest_hit(scene, point, n * sign, max_distance, t, patch) && (best.distance < 0 || t < best.distance)) {
+            best = {t, patch};
+            if (signed_distance) *signed_distance = -sign * t;
+        }
+    return best;
+}
+
 std::vector<PointDistance> distances_along_normals(const RayScene& scene, const std::vector<Vec3f>& points,
                                                    const std::vector<Vec3f>& normals, float max_distance) {
     std::vector<PointDistance> out(points.size());
-    tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
-        const Vec3f n = normals[i].length() > 0 ? normals[i].normalized() : Vec3f(0, 0, 1);
-        float t;
-        uint32_t patch;
-        PointDistance best;
-        for (float sign : {1.0f, -1.0f})
-            if (nearest_hit(scene, points[i], n * sign, max_distance, t, patch) && (best.distance < 0 || t < best.distance))
-                best = {t, patch};
-        out[i] = best;
-    });
+    tbb::parallel_for(size_t(0), points.size(),
+                      [&](size_t i) { out[i] = distance_along_normal(scene, points[i], normals[i], max_distance); });
     return out;
 }
 

@@ -12,6 +12,11 @@ struct PointDistance {
     uint32_t patch = 0;   // the patch that was hit
 };
 
+// One point: the nearer of the hits along +n and -n; `signed_distance` is +t for a hit along -n
+// (the surface lies behind the point) and -t along +n.
+PointDistance distance_along_normal(const RayScene& surface, const Vec3f& point, const Vec3f& normal, float max_distance,
+                                    float* signed_distance = nullptr);
+
 std::vector<PointDistance> distances_along_normals(const RayScene& surface, const std::vector<Vec3f>& points,
                                                    const std::vector<Vec3f>& normals, float max_distance);
 

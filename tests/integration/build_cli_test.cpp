@@ -2,6 +2,7 @@
 // report's contract fields, interpolation and continuity, and the distance to the scan held at the
 // level reached (a regression test: the targets are 0.02 mean and 0.05 p95).
 #include "io/image_input.h"
+#include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <algorithm>
@@ -15,6 +16,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using kao::test::slurp;
 
 TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     const fs::path dir = fs::temp_directory_path() / ("kao_build_" + std::to_string(::getpid()));
@@ -30,7 +32,7 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     for (const char* key : {"face_width", "feature_points", "patches", "max_feature_residual", "c2_borders", "g1_borders",
                             "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
                             "build_seconds", "reference_mean_distance", "reference_p95_distance", "open_borders",
-                            "seam_borders", "mouth_interference_samples"})
+                            "seam_borders", "mouth_interference_samples", "front_outline_p95", "side_outline_p95"})
         EXPECT_TRUE(r.contains(key)) << key;
     EXPECT_NEAR(r["face_width"].get<double>(), 2.80, 0.05);  // zy-zy of the scan, in its units
     EXPECT_EQ(r["feature_points"].get<int>(), 50);
@@ -39,6 +41,12 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LE(r["max_tangent_gap"].get<double>(), 1e-3);  // the crown pole's normals aside, C2
     EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.07);
     EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.25);
+    // The outline against the photos' silhouettes, held at the level reached (the target: 0.01).
+    EXPECT_GT(r["front_outline_p95"].get<double>(), 0.0);
+    EXPECT_LE(r["front_outline_p95"].get<double>(), 0.05);
+    EXPECT_GT(r["side_outline_p95"].get<double>(), 0.0);
+    EXPECT_LE(r["side_outline_p95"].get<double>(), 0.19);
+    EXPECT_NE(slurp(dir / "out.txt").find("outline against the photos' silhouettes: front p95 "), std::string::npos);
     // The demo face's eyes are opened (its face file), its lips closed: the eye seams are open,
     // the lips' seam meets itself again [S3.4].
     EXPECT_GE(r["open_borders"].get<int>(), 6);
@@ -95,10 +103,11 @@ size_t pixels_differing(const kao::Image& a, const kao::Image& b) {
 TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
     const fs::path dir = fs::temp_directory_path() / ("kao_inspect_" + std::to_string(::getpid()));
     const std::string lee = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/";
-    const std::string cmd = std::string(KAO_BINARY) + " build " + lee + "face.json --inspect " + dir.string() + " >/dev/null 2>&1";
+    const std::string cmd = std::string(KAO_BINARY) + " build " + lee + "face.json --inspect " + dir.string() +
+                            " --reference-mesh " + lee + "scan/LeePerrySmith.glb >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
-    for (const char* f : {"front_points.png", "side_points.png", "front_patches.png", "model_front.png", "model_side.png",
-                          "model_three_quarter.png", "model_top.png", "zebra_c2.png", "zebra_g1_bicubic.png"})
+    for (const char* f : {"reference_heat_front.png", "reference_heat_side.png", "front_points.png", "side_points.png", "front_patches.png", "model_front.png", "model_side.png",
+                          "model_three_quarter.png", "model_top.png", "zebra_c2.png", "zebra_g1_bicubic.png", "turntable.png"})
         EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0, 1000u) << f;
     // The outline is drawn over both photos: its colour (face_inspection.cpp) along the head's
     // sides, hundreds of pixels of it where the photos themselves have next to none.
@@ -118,6 +127,26 @@ TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
         EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.9f)), 10000u);
         EXPECT_GT(pixels_of_colour(*z, kao::Vec3f(0.02f)), 10000u);
     }
+    // The heat maps: the head in the scale's colours (not the background), and the scale's bar
+    // along the bottom, blue at its left end and red at its right.
+    for (const char* heat : {"reference_heat_front.png", "reference_heat_side.png"}) {
+        const kao::Image h = kao::load_image((dir / heat).string(), "sRGB");
+        EXPECT_LT(pixels_of_colour(h, kao::Vec3f(0.18f)), size_t(h.width) * size_t(h.height) * 9 / 10) << heat;
+        const kao::Vec3f left = h.texel(42, h.height - 10), right = h.texel(h.width - 42, h.height - 10);
+        EXPECT_GT(left.z, left.x + 0.3f) << heat;
+        EXPECT_GT(right.x, right.z + 0.3f) << heat;
+    }
+    // The turntable: four views side by side, each with the head in it, the front unlike the back.
+    const kao::Image turn = kao::load_image((dir / "turntable.png").string(), "sRGB");
+    ASSERT_EQ(turn.width, 4 * turn.height);
+    std::vector<kao::Image> views(4, kao::Image{turn.height, turn.height, {}});
+    for (int k = 0; k < 4; ++k)
+        for (int y = 0; y < turn.height; ++y)
+            views[size_t(k)].rgb.insert(views[size_t(k)].rgb.end(), &turn.rgb[3 * (size_t(y) * size_t(turn.width) + size_t(k * turn.height))],
+                                        &turn.rgb[3 * (size_t(y) * size_t(turn.width) + size_t((k + 1) * turn.height))]);
+    const size_t area = size_t(turn.height) * size_t(turn.height);
+    for (const kao::Image& v : views) EXPECT_LT(pixels_of_colour(v, kao::Vec3f(0.18f)), area * 9 / 10);  // not all background
+    EXPECT_GT(pixels_differing(views[0], views[2]), area / 20);
     fs::remove_all(dir);
 }
 
@@ -162,6 +191,9 @@ TEST(BuildCli, SnapOutlineStillPassesThroughEveryPoint) {
     // The outline pulls the surface toward the scan's silhouette: no farther from it on average.
     EXPECT_LE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>() + 1e-6);
     EXPECT_NE(snapped["reference_mean_distance"].get<double>(), plain["reference_mean_distance"].get<double>());
+    // It pulls the outline onto the photos' silhouettes: the outline figures fall.
+    for (const char* figure : {"front_outline_p95", "side_outline_p95"})
+        EXPECT_LT(snapped[figure].get<double>(), plain[figure].get<double>()) << figure;
     fs::remove_all(dir);
 }
 

@@ -1,0 +1,43 @@
+// Inspection views: a look-at camera four frame sizes away, one distant light.
+#include "io/inspection_views.h"
+#include "render/film_crop.h"
+
+namespace kao {
+
+Vec3d points_centre(const FaceSurface& s) {
+    Vec3d centre(0.0);
+    for (const FeatureFit& f : s.fits) centre += f.on_surface / double(s.fits.size());
+    return centre;
+}
+
+Vec3d face_centre(const FaceSurface& s) {
+    return (s.fit("zy_l")->on_surface + s.fit("zy_r")->on_surface + s.fit("prn")->on_surface * 2.0) / 4.0;
+}
+
+Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& centre, const Vec3d& dir, double height) {
+    Shot shot;
+    shot.path = face.description.path;
+    shot.format = Format{640, 640, 1.0};
+    shot.settings.samples = 4;
+    const double size = (s.fit("v")->on_surface - s.fit("me")->on_surface).length() * height;
+    CameraKey key;
+    key.position = centre + dir.normalized() * (size * 4.0);
+    key.look_at = centre;
+    key.focal_mm = 36.0 * 4.0;  // at 4 frame sizes away, `size` fills the frame
+    shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 36);
+    shot.lights.distant = {DistantLight{}};
+    shot.lights.distant[0].direction = dir.normalized() + Vec3d(0.2, 0.5, 0.0);
+    return shot;
+}
+
+Image film_image(const Film& frame, const Vec3f& bg) {
+    const Film film = crop_to_display(frame);
+    Image img{film.width, film.height, std::vector<float>(film.pixels() * 3)};
+    for (size_t i = 0; i < film.pixels(); ++i) {
+        const float* p = &film.rgba[4 * i];
+        for (int c = 0; c < 3; ++c) img.rgb[3 * i + size_t(c)] = p[c] + (1 - p[3]) * bg[c];
+    }
+    return img;
+}
+
+}  // namespace kao

@@ -1,0 +1,42 @@
+// Turntable: four renders through the frame pipeline, side by side.
+#include "io/turntable.h"
+#include "io/inspection_views.h"
+#include "io/light_binding.h"
+#include "io/png_output.h"
+#include "io/shader_binding.h"
+#include "render/frame_renderer.h"
+#include <algorithm>
+#include <cmath>
+
+namespace kao {
+
+namespace {
+
+Image render_turn(const FaceInstance& face, const FaceSurface& s, double degrees) {
+    const double a = degrees * kPi / 180.0;
+    Shot shot = view_shot(face, s, points_centre(s), Vec3d(std::sin(a), 0.0, std::cos(a)), 1.6);
+    shot.faces = {face};
+    shot.faces[0].built = std::make_shared<const FaceSurface>(s);
+    shot.faces[0].skin = SkinShading::Lit;  // as a shot renders it
+    const BoundShaders shaders = bind_shaders(shot);
+    const BoundLights lights = bind_lights(shot);
+    const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
+    return film_image(renderer.render(1).film);
+}
+
+}  // namespace
+
+void write_turntable(const std::string& path, const FaceInstance& face, const FaceSurface& s) {
+    Image strip;
+    for (int k = 0; k < 4; ++k) {
+        const Image view = render_turn(face, s, kTurntableDegrees[k]);
+        if (strip.rgb.empty()) strip = Image{view.width * 4, view.height, std::vector<float>(view.rgb.size() * 4)};
+        const int x0 = k * view.width;
+        for (int y = 0; y < view.height; ++y)
+            std::copy_n(&view.rgb[3 * size_t(y) * size_t(view.width)], 3 * size_t(view.width),
+                        &strip.rgb[3 * (size_t(y) * size_t(strip.width) + size_t(x0))]);
+    }
+    write_png(path, strip);
+}
+
+}  // namespace kao
