@@ -1,0 +1,95 @@
+// The test heads of scenes/faces/test-heads/ (issue 12): the CC BY 3.0 demo scan deformed by the
+// smooth fields their deformation.json files name. Each is regenerated here by
+// tools/make-test-head (its mesh is not committed), its committed landmarks compared with the
+// regenerated ones (so the committed photos are the tool's), then `kao build` of its committed
+// face file is measured against its regenerated mesh. Its figures must be at most 1.5 times the
+// demo face's measured in the same run: the ratio is the contract, not the numbers, which a
+// better head model will lower for every face alike.
+#include "support/run_tool.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using kao::test::run_tool;
+using kao::test::ScratchDir;
+
+const std::string kSource = KAO_SOURCE_DIR;
+const char* const kFigures[] = {"reference_mean_distance", "reference_p95_distance", "front_outline_p95",
+                                "side_outline_p95"};
+
+std::vector<fs::path> test_heads() {
+    std::vector<fs::path> heads;
+    for (const auto& e : fs::directory_iterator(kSource + "/scenes/faces/test-heads"))
+        if (fs::exists(e.path() / "deformation.json")) heads.push_back(e.path());
+    std::sort(heads.begin(), heads.end());
+    return heads;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+    nlohmann::json j;
+    std::ifstream(p) >> j;
+    return j;
+}
+
+// `kao build FACE --reference-mesh MESH --report`: the report.
+nlohmann::json build_report(const std::string& face, const fs::path& mesh, const ScratchDir& dir) {
+    const fs::path report = dir / "report.json";
+    const auto run = run_tool(KAO_BINARY, "build " + face + " --reference-mesh " + mesh.string() + " --report " + report.string(), dir);
+    EXPECT_EQ(run.code, 0) << face << "\n" << run.err;
+    return read_json(report);
+}
+
+TEST(TestHeads, EachIsWithinOneAndAHalfTimesTheDemoFacesFigures) {
+    ScratchDir dir("test_heads");
+    const nlohmann::json demo = build_report(kSource + "/scenes/faces/lee/face.json",
+                                             kSource + "/scenes/faces/lee/scan/LeePerrySmith.glb", dir);
+    const nlohmann::json scan_landmarks = read_json(kSource + "/scenes/faces/lee/landmarks-3d.json");
+    const std::vector<fs::path> heads = test_heads();
+    ASSERT_GE(heads.size(), 2u);
+    for (const fs::path& head : heads) {
+        const std::string name = head.filename().string();
+        const fs::path mesh = dir / (name + ".glb"), landmarks = dir / (name + "-landmarks.json");
+        const auto made = run_tool(kSource + "/tools/make-test-head",
+                                   head.string() + " --glb-out " + mesh.string() + " --landmarks-out " + landmarks.string(), dir);
+        ASSERT_EQ(made.code, 0) << name << "\n" << made.err;
+        // The committed landmarks (and so the committed photos) are what the tool makes today.
+        const nlohmann::json committed = read_json(head / "landmarks-3d.json"), regenerated = read_json(landmarks);
+        ASSERT_EQ(committed.size(), regenerated.size()) << name;
+        for (const auto& [point, xyz] : committed.items())
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(xyz[k].get<double>(), regenerated[point][k].get<double>(), 2e-5) << name << " " << point;
+        // A different head: some landmark is more than a hundredth of the head's height from the scan's.
+        double moved = 0;
+        for (const auto& [point, xyz] : scan_landmarks.items())
+            for (int k = 0; k < 3; ++k) moved = std::max(moved, std::abs(xyz[k].get<double>() - committed[point][k].get<double>()));
+        EXPECT_GT(moved, 0.045) << name;
+        const nlohmann::json r = build_report((head / "face.json").string(), mesh, dir);
+        for (const char* figure : kFigures) {
+            ASSERT_TRUE(r.contains(figure) && demo.contains(figure)) << figure;
+            EXPECT_GT(demo[figure].get<double>(), 0.0) << figure;
+            EXPECT_LE(r[figure].get<double>(), 1.5 * demo[figure].get<double>())
+                << name << " " << figure << ": " << r[figure] << " against the demo face's " << demo[figure];
+        }
+    }
+}
+
+TEST(TestHeads, ABadDeformationFileIsExitTwoNamingTheKey) {
+    ScratchDir dir("test_head_bad");
+    fs::create_directories(dir / "bad");
+    std::ofstream(dir / "bad" / "deformation.json") << R"({"name": "bad", "nose_sise": 1.2})";
+    const auto run = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.err.find("deformation.json: /nose_sise: unknown parameter"), std::string::npos) << run.err;
+    std::ofstream(dir / "bad" / "deformation.json") << R"({"face_length": 2})";
+    const auto range = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
+    EXPECT_EQ(range.code, 2);
+    EXPECT_NE(range.err.find("/face_length: expected a number in [0.8, 1.25], got 2"), std::string::npos) << range.err;
+    EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
+}
+
+}  // namespace
