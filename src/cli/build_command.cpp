@@ -1,5 +1,6 @@
 // `kao build`: face file -> S4.3 reconstruction -> S3 build -> measurements -> report.
 #include "cli/build_command.h"
+#include "io/head_model_file.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
 #include "cli/outline_figures.h"
@@ -206,7 +207,9 @@ int build_command(const BuildRequest& r) {
               << outline.side.p95 << " of the face width" << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
-        write_face_inspection(r.inspect_dir, face_instance(b), b.surface);
+        const std::shared_ptr<const HeadModel> model = b.head_fit.vertices.empty() ? nullptr : shared_head_model();
+        const FittedHeadMesh head{&b.head_fit.vertices, model ? &model->triangles : nullptr};
+        write_face_inspection(r.inspect_dir, face_instance(b), b.surface, head);
         if (!r.reference_mesh.empty()) write_reference_heat(r.inspect_dir, face_instance(b), b.surface, r.reference_mesh);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }

@@ -365,10 +365,10 @@ SplineSurface smoothed_to_fine(SplineSurface s, const std::vector<OutlinePoint>&
 // smoothly through the smoothing levels from each feature point's residual on that net, so the
 // exact solve that follows is left with small local corrections.
 SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in) {
-    std::vector<OutlinePoint> outline, residuals;
-    if (in.front_silhouette && in.side_silhouette)
-        outline = outline_points(head_net, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
-    for (const OutlinePoint& t : point_targets(in, outline))
+    // No outline snapping here: the head's fit has followed the photos' silhouettes already, and
+    // S4.2's rows at fixed u (tried on the head net) pulled the front outline away from them.
+    std::vector<OutlinePoint> residuals;
+    for (const OutlinePoint& t : point_targets(in, {}))
         residuals.push_back({t.uw, t.position - head_net.evaluate(t.uw.x, t.uw.y), t.known});
     const FaceLayout& layout = face_layout();
     const SplineSurface zero(QuarticSpline(layout.coarse_u, true), QuarticSpline(layout.coarse_w, false));

@@ -1,5 +1,7 @@
 // Face inspection: overlays drawn into the photos; renders through the normal frame pipeline.
 #include "io/face_inspection.h"
+#include <algorithm>
+#include <map>
 #include "io/image_drawing.h"
 #include "io/image_input.h"
 #include "io/inspection_views.h"
@@ -29,7 +31,8 @@ std::vector<BiquarticPatch> skin_patches(const FaceSurface& s, bool photographed
     return skin;
 }
 
-const Vec3f kBorderColour(0.1f, 0.6f, 1.0f), kPointColour(1.0f, 0.15f, 0.1f), kOutlineColour(1.0f, 0.85f, 0.0f);
+const Vec3f kBorderColour(0.1f, 0.6f, 1.0f), kPointColour(1.0f, 0.15f, 0.1f), kOutlineColour(1.0f, 0.85f, 0.0f),
+    kHeadOutlineColour(0.0f, 0.9f, 0.9f);
 
 // Where a surface point is on one photo.
 Vec2d photo_pixel(const PhotoMapping& m, bool front, const Vec3d& p) { return front ? m.front_pixel(p) : m.side_pixel(p); }
@@ -48,6 +51,26 @@ void draw_outline(Image& img, const FaceSurface& s, const FaceInstance& face, bo
     const PhotoMapping& m = face.reconstruction.mapping;
     for (const SilhouetteSegment& seg : silhouette_segments(skin_patches(s, true), photo_view(m, front)))
         draw_line(img, photo_pixel(m, front, seg.a), photo_pixel(m, front, seg.b), 2.0, kOutlineColour);
+}
+
+// The fitted head model's outline as the photo's camera sees it: its mesh edges between a
+// triangle facing the camera and one facing away.
+void draw_head_outline(Image& img, const FittedHeadMesh& head, const FaceInstance& face, bool front) {
+    if (!head.vertices || !head.triangles || head.vertices->empty()) return;
+    const PhotoMapping& m = face.reconstruction.mapping;
+    const Vec3d view = photo_view(m, front);
+    const std::vector<Vec3d>& v = *head.vertices;
+    std::map<std::pair<int, int>, bool> first_facing;  // edge -> whether its first triangle faces the camera
+    for (const auto& t : *head.triangles) {
+        const bool facing = (v[size_t(t[1])] - v[size_t(t[0])]).cross(v[size_t(t[2])] - v[size_t(t[0])]).dot(view) > 0;
+        for (int e = 0; e < 3; ++e) {
+            const int a = t[size_t(e)], b = t[size_t((e + 1) % 3)];
+            const auto key = std::minmax(a, b);
+            const auto [it, inserted] = first_facing.emplace(key, facing);
+            if (!inserted && it->second != facing)
+                draw_line(img, photo_pixel(m, front, v[size_t(a)]), photo_pixel(m, front, v[size_t(b)]), 1.5, kHeadOutlineColour);
+        }
+    }
 }
 
 // [Fig. 6/9] The patch borders of the part of the surface that faces the front photo's camera
@@ -127,12 +150,14 @@ void write_face_renders(const std::string& dir, const FaceInstance& face, const 
     render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7));
 }
 
-void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s) {
+void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s,
+                           const FittedHeadMesh& head) {
     namespace fs = std::filesystem;
     fs::create_directories(dir);
     auto out = [&](const char* name) { return (fs::path(dir) / name).string(); };
     for (bool front : {true, false}) {
         Image img = photo_of(face, front);
+        draw_head_outline(img, head, face, front);
         draw_outline(img, s, face, front);
         draw_points(img, face, front);
         write_png(out(front ? "front_points.png" : "side_points.png"), img);

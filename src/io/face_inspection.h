@@ -12,11 +12,22 @@
 #pragma once
 #include "face/face_surface.h"
 #include "scene/shot.h"
+#include <array>
 #include <string>
+#include <vector>
 
 namespace kao {
 
-void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& surface);
+// The fitted head model as a triangle mesh in the face's frame, for its outline over the photos.
+struct FittedHeadMesh {
+    const std::vector<Vec3d>* vertices = nullptr;
+    const std::vector<std::array<int, 3>>* triangles = nullptr;
+};
+
+// With `head`, front_points.png and side_points.png also show the fitted head model's outline
+// (cyan) under the surface's (yellow).
+void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& surface,
+                           const FittedHeadMesh& head = {});
 // The face rendered front and three-quarter (model_front.png, model_three_quarter.png): what
 // `kao expression apply --inspect` shows of a posed face.
 void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& surface);

@@ -13,14 +13,6 @@
 namespace kao {
 namespace {
 
-FaceBuildInput opened_input() {
-    FaceBuildInput in = test::synthetic_face_input();
-    in.params.lids.upper_deg = 20;
-    in.params.lids.lower_deg = 5;
-    in.params.mouth.lips_part_deg = 6;
-    return in;
-}
-
 std::vector<BiquarticPatch> skin_patches(const FaceSurface& f) {
     std::vector<BiquarticPatch> p = f.patches().patches;
     p.resize(size_t(f.fine.u().spans()) * size_t(f.fine.w().spans()));
@@ -33,7 +25,7 @@ int corner_column(const EdgeRef& e) { return e.edge == PatchEdge::U0 ? 0 : 4; }
 int next_column(const EdgeRef& e) { return e.edge == PatchEdge::U0 ? 1 : 3; }
 
 TEST(OpeningCorners, TheCornersBordersAreG1AndEveryOtherBorderStaysC2) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const PatchNetwork net(skin_patches(f));
     const std::vector<EdgeRef> g1 = g1_corner_edges(f.openings, f.fine);
     ASSERT_EQ(g1.size(), 12u);  // two eyes and a mouth, two corners each, above and below the seam
@@ -49,7 +41,7 @@ TEST(OpeningCorners, TheCornersBordersAreG1AndEveryOtherBorderStaysC2) {
 }
 
 TEST(OpeningCorners, OpenMarginsLeaveEachCornerAtAnAngle) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const std::vector<BiquarticPatch> p = skin_patches(f);
     const std::vector<EdgeRef> g1 = g1_corner_edges(f.openings, f.fine);
     for (size_t k = 0; k < g1.size(); k += 2) {
@@ -67,7 +59,7 @@ TEST(OpeningCorners, OpenMarginsLeaveEachCornerAtAnAngle) {
 }
 
 TEST(OpeningCorners, EachCornersLineIsStraightBesideTheSeam) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const std::vector<BiquarticPatch> p = skin_patches(f);
     const std::vector<EdgeRef> g1 = g1_corner_edges(f.openings, f.fine);
     for (size_t k = 0; k < g1.size(); k += 2) {
@@ -83,7 +75,7 @@ TEST(OpeningCorners, EachCornersLineIsStraightBesideTheSeam) {
 }
 
 TEST(OpeningCorners, TheSkinEvaluatesAsItsPatchesOnTheTurnedMargins) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const std::vector<BiquarticPatch> p = skin_patches(f);
     const std::vector<double>&bu = f.fine.u().breaks(), &bw = f.fine.w().breaks();
     const int su = f.fine.u().spans();

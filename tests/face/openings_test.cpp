@@ -13,14 +13,6 @@
 namespace kao {
 namespace {
 
-FaceBuildInput opened_input() {
-    FaceBuildInput in = test::synthetic_face_input();
-    in.params.lids.upper_deg = 20;
-    in.params.lids.lower_deg = 5;
-    in.params.mouth.lips_part_deg = 6;
-    return in;
-}
-
 size_t skin_count(const FaceSurface& f) { return size_t(f.fine.u().spans()) * size_t(f.fine.w().spans()); }
 
 std::vector<BiquarticPatch> skin_patches(const FaceSurface& f) {
@@ -37,7 +29,7 @@ int seam_count(const FaceSurface& f) {
 }
 
 TEST(Openings, SeamsOpenTheCornersJoinG1EverythingElseC2AndTheHeadIsClosed) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const PatchNetwork net(skin_patches(f));
     int open = 0, collapsed = 0;
     for (const Border& b : net.borders()) {
@@ -59,7 +51,7 @@ TEST(Openings, SeamsOpenTheCornersJoinG1EverythingElseC2AndTheHeadIsClosed) {
 }
 
 TEST(Openings, TheSeamsCornersAreOneVertexOnBothSides) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const PatchNetwork net(skin_patches(f));
     const int su = f.fine.u().spans();
     int corners = 0;
@@ -83,7 +75,7 @@ TEST(Openings, TheSeamsCornersAreOneVertexOnBothSides) {
 
 TEST(Openings, OpeningTheLidsLiftsTheUpperMarginAndLowersTheLowerOne) {
     const FaceSurface closed = build_face_surface(test::synthetic_face_input());
-    const FaceSurface open = build_face_surface(opened_input());
+    const FaceSurface open = build_face_surface(test::opened_synthetic_face_input());
     for (const std::string side : {"l", "r"}) {
         const double up = open.landmark_point("ps_" + side).y - closed.landmark_point("ps_" + side).y;
         const double down = open.landmark_point("pi_" + side).y - closed.landmark_point("pi_" + side).y;
@@ -117,13 +109,13 @@ TEST(Openings, AnOpeningsPoseChangesOnlyItsOwnRegion) {
 }
 
 TEST(Openings, LidsRestOnTheEyeballAndTheFeaturePointsStayOnThePhotographedSkin) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     EXPECT_EQ(f.eye_interference_samples, 0);
     for (const FeatureFit& fit : f.fits) EXPECT_LE(fit.residual, 1e-9 * f.face_width) << fit.name;
 }
 
 TEST(Openings, TheReferenceSkinIsThePhotographedOne) {
-    const FaceSurface f = build_face_surface(opened_input());
+    const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const FacePatches p = f.patches();
     ASSERT_EQ(p.patches.size(), p.reference.size());
     // The reference (Pref) of the skin is the skin before posing: the photographed seam points lie

@@ -37,4 +37,12 @@ FaceBuildInput synthetic_face_input() {
     return FaceBuildInput(reconstruct_points(photos_of(synthetic_landmarks()), "face.json").points);
 }
 
+FaceBuildInput opened_synthetic_face_input() {
+    FaceBuildInput in = synthetic_face_input();
+    in.params.lids.upper_deg = 20;
+    in.params.lids.lower_deg = 5;
+    in.params.mouth.lips_part_deg = 6;
+    return in;
+}
+
 }  // namespace kao::test

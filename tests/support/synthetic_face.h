@@ -13,5 +13,7 @@ std::map<std::string, Vec3d> synthetic_landmarks();
 FacePhotos photos_of(const std::map<std::string, Vec3d>& world);
 // The build input of the synthetic head (default parameters).
 FaceBuildInput synthetic_face_input();
+// The same with its lids opened (20 degrees up, 5 down) and its lips parted (6 degrees) [S3.4].
+FaceBuildInput opened_synthetic_face_input();
 
 }  // namespace kao::test
