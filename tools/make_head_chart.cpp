@@ -109,7 +109,7 @@ Chart project(const SplineSurface& skin, const std::vector<Vec3d>& vertices, dou
     return c;
 }
 
-int run(const std::string& dir, int rounds, double drop_cm) {
+int run(const std::string& dir, int rounds, double drop_cm, double bending) {
     const HeadModel m = load_head_model(dir, false);
     std::vector<Vec3d> vertices(size_t(m.vertex_count));
     for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
@@ -120,8 +120,10 @@ int run(const std::string& dir, int rounds, double drop_cm) {
     FaceSurface face = build_face_surface(in);
     Chart chart = project(face.fine_photographed, vertices, 4.0);
     for (int r = 1; r <= rounds; ++r) {
-        const HeadNetFitter fitter(chart.uw, chart.charted);
-        in.head_net = std::make_shared<const SplineSurface>(fitter.fit(vertices, m.landmark(m.neutral, "v")));
+        const HeadNetFitter fitter(chart.uw, chart.charted, bending);
+        std::vector<Vec3d> targets;
+        for (const std::string& name : fitter.landmarks()) targets.push_back(m.landmark(m.neutral, name));
+        in.head_net = std::make_shared<const SplineSurface>(fitter.fit(vertices, m.landmark(m.neutral, "v"), targets));
         face = build_face_surface(in);
         chart = project(face.fine_photographed, vertices, r == rounds ? drop_cm : 4.0 / r);
         double sum = 0;
@@ -143,9 +145,13 @@ int main(int argc, char** argv) {
     std::string dir = kao::default_head_model_dir();
     int rounds = 4;
     double drop_cm = 0.5;
+    // The chart's rounds want the net close to the vertices (a light bending term), so that each
+    // projection lands where the vertex is; a face's build bends more (HeadNetFitter's default).
+    double bending = 0.02;
     app.add_option("--model", dir, "The head model's folder (default: scenes/head-model)");
     app.add_option("--rounds", rounds, "Rounds of fit and re-projection")->check(CLI::Range(1, 20));
+    app.add_option("--bending", bending, "The bending weight of the rounds' net fits")->check(CLI::PositiveNumber);
     app.add_option("--drop-cm", drop_cm, "Vertices farther than this from the surface stay uncharted")->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
-    return kao::run_with_exit_codes("make-head-chart", [&] { return run(dir, rounds, drop_cm); });
+    return kao::run_with_exit_codes("make-head-chart", [&] { return run(dir, rounds, drop_cm, bending); });
 }

@@ -3,6 +3,8 @@
 #include "base/error.h"
 #include "face/face_layout.h"
 #include "face/head_model.h"
+#include "face/openings.h"
+#include <cmath>
 
 namespace kao {
 
@@ -15,19 +17,19 @@ SplineSurface fine_grid() {
 
 }  // namespace
 
-HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending)
+HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending,
+                             double landmark_weight)
     : grid_(fine_grid()) {
     const int nu = grid_.nu(), nw = grid_.nw();
     unknowns_ = nu * (nw - 1);  // row 0 is the pole
     auto index = [nu](int i, int j) { return i + nu * (j - 1); };
     std::vector<Eigen::Triplet<double>> normal;
-    for (size_t v = 0; v < chart.size(); ++v) {
-        if (!charted[v]) continue;
-        const SplineSurface::Support s = grid_.support(chart[v].x, chart[v].y);
-        Row r{int(v), {}, 0};
+    auto add_row = [&](int id, const Vec2d& uw, double weight) {
+        const SplineSurface::Support s = grid_.support(uw.x, uw.y);
+        Row r{id, {}, 0, std::sqrt(weight)};
         for (int b = 0; b < 5; ++b)
             for (int a = 0; a < 5; ++a) {
-                const double wgt = s.wu[a] * s.ww[b];
+                const double wgt = s.wu[a] * s.ww[b] * r.root_weight;
                 if (wgt == 0) continue;
                 if (s.j[b] == 0) r.pole += wgt;
                 else r.unknowns.push_back({index(s.i[a], s.j[b]), wgt});
@@ -35,6 +37,14 @@ HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<
         for (const auto& [p, wp] : r.unknowns)
             for (const auto& [q, wq] : r.unknowns) normal.emplace_back(p, q, wp * wq);
         rows_.push_back(std::move(r));
+    };
+    for (size_t v = 0; v < chart.size(); ++v)
+        if (charted[v]) add_row(int(v), chart[v], 1.0);
+    SeamLandmark seam;
+    for (const auto& [name, uw] : face_layout().node) {
+        if (name == "v" || seam_landmark(name, seam)) continue;  // the pole; the seams' own sides
+        add_row(-1 - int(landmark_names_.size()), uw, landmark_weight);
+        landmark_names_.push_back(name);
     }
     // Bending: (c[k-1] - 2 c[k] + c[k+1]) around each row (periodic) and down each column (the
     // pole standing in for row 0).
@@ -61,11 +71,15 @@ HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<
     if (solver_.info() != Eigen::Success) throw RenderError("the head net's normal equations could not be factored");
 }
 
-SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d& pole) const {
+SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d& pole,
+                                 const std::vector<Vec3d>& landmark_targets) const {
+    if (landmark_targets.size() != landmark_names_.size())
+        throw RenderError("the head net needs a target for each of its " + std::to_string(landmark_names_.size()) + " landmarks");
     SplineSurface out = grid_;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns_, 3);
     for (const Row& r : rows_) {
-        const Vec3d t = vertices[size_t(r.vertex)] - pole * r.pole;
+        const Vec3d target = r.vertex >= 0 ? vertices[size_t(r.vertex)] : landmark_targets[size_t(-1 - r.vertex)];
+        const Vec3d t = target * r.root_weight - pole * r.pole;
         for (const auto& [p, wp] : r.unknowns) {
             rhs(p, 0) += wp * t.x;
             rhs(p, 1) += wp * t.y;
@@ -93,10 +107,21 @@ std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, con
                                                      const std::vector<OutlineSample>& outline, FittedHead* fit_out) {
     if (!model.net_fitter) throw RenderError("the head model was loaded without its chart");
     FittedHead fit = fit_head(model, points, outline);
-    Vec3d pole = fit.to_world(model.landmark(model.shape(fit.identity, fit.expression), "v"));
+    Vec3d pole = fit.to_world(model.landmark(model.shape(fit.identity, fit.expression), "v"));  // unless "v" is given
     for (const FeaturePoint& p : points)
         if (p.name == "v" && p.known == kKnownAll) pole = p.position;
-    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole));
+    // Each landmark's target: the feature point on its known axes, the fitted head on the rest.
+    const Eigen::VectorXd shape = model.shape(fit.identity, fit.expression);
+    std::vector<Vec3d> targets;
+    for (const std::string& name : model.net_fitter->landmarks()) {
+        Vec3d t = fit.to_world(model.landmark(shape, name));
+        for (const FeaturePoint& p : points)
+            if (p.name == name)
+                for (int a = 0; a < 3; ++a)
+                    if (p.known & (1u << a)) t[a] = p.position[a];
+        targets.push_back(t);
+    }
+    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole, targets));
     if (fit_out) *fit_out = std::move(fit);
     return net;
 }

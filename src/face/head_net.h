@@ -10,6 +10,7 @@
 #include "surface/spline_surface.h"
 #include <Eigen/Sparse>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace kao {
@@ -17,25 +18,34 @@ namespace kao {
 class HeadNetFitter {
 public:
     // `chart[v]` is vertex v's (u, w) where `charted[v]`; `bending` weighs the smoothness term
-    // against one vertex's squared distance.
-    HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending = kDefaultBending);
+    // against one vertex's squared distance. The layout's landmarks off the seams (`landmarks`)
+    // are rows too, each weighing `landmark_weight` vertices: the net then comes close to the
+    // feature points itself, smoothly, and S3.2's exact local solves are left with little.
+    HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending = kDefaultBending,
+                  double landmark_weight = kDefaultLandmarkWeight);
 
-    // The net through `vertices` (indexed like the chart), its pole at `pole`.
-    SplineSurface fit(const std::vector<Vec3d>& vertices, const Vec3d& pole) const;
+    // The landmarks the fit takes targets for, in the order `fit` wants them.
+    const std::vector<std::string>& landmarks() const { return landmark_names_; }
+    // The net through `vertices` (indexed like the chart) and `landmark_targets` (one per
+    // landmarks()), its pole at `pole`.
+    SplineSurface fit(const std::vector<Vec3d>& vertices, const Vec3d& pole, const std::vector<Vec3d>& landmark_targets) const;
 
-    static constexpr double kDefaultBending = 0.02;
+    static constexpr double kDefaultBending = 5.0;
+    static constexpr double kDefaultLandmarkWeight = 20.0;
 
 private:
     struct Row {
-        int vertex;
+        int vertex;  // a model vertex, or -1 - k for landmark k
         std::vector<std::pair<int, double>> unknowns;  // (unknown index, basis weight)
         double pole = 0;                                // the pole's share of the row
+        double root_weight = 1;                         // the row's weight's square root
     };
     SplineSurface grid_;  // the fine knots (all control points at the origin)
     std::vector<Row> rows_;
     Eigen::SparseMatrix<double> bending_pole_;  // the bending term's column of the pole
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
     int unknowns_ = 0;
+    std::vector<std::string> landmark_names_;
 };
 
 // A face's head net: the model fitted to its feature points (`fit` receives the fit when given),

@@ -20,20 +20,30 @@ std::vector<FeaturePoint> neutral_points() {
     return points;
 }
 
+// The net of the neutral head lies on its charted vertices: within 0.25 cm on average with the
+// build's bending term, closer with the light one the chart's rounds use (tools/make-head-chart).
 TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
     const HeadModel& m = model();
     std::vector<Vec3d> vertices(size_t(m.vertex_count));
     for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
-    const SplineSurface net = m.net_fitter->fit(vertices, m.landmark(m.neutral, "v"));
-    double sum = 0;
-    int n = 0;
-    for (int v = 0; v < m.vertex_count; ++v) {
-        if (!m.charted[size_t(v)]) continue;
-        sum += (net.evaluate(m.chart[size_t(v)].x, m.chart[size_t(v)].y) - vertices[size_t(v)]).length();
-        ++n;
-    }
-    EXPECT_LT(sum / n, 0.1);  // cm, on a head about 25 cm tall
-    EXPECT_EQ(net.control(3, 0), m.landmark(m.neutral, "v"));  // the pole
+    auto mean_distance = [&](const HeadNetFitter& fitter) {
+        std::vector<Vec3d> targets;
+        for (const std::string& name : fitter.landmarks()) targets.push_back(m.landmark(m.neutral, name));
+        const SplineSurface net = fitter.fit(vertices, m.landmark(m.neutral, "v"), targets);
+        EXPECT_EQ(net.control(3, 0), m.landmark(m.neutral, "v"));  // the pole
+        double sum = 0;
+        int n = 0;
+        for (int v = 0; v < m.vertex_count; ++v) {
+            if (!m.charted[size_t(v)]) continue;
+            sum += (net.evaluate(m.chart[size_t(v)].x, m.chart[size_t(v)].y) - vertices[size_t(v)]).length();
+            ++n;
+        }
+        return sum / n;
+    };
+    const double built = mean_distance(*m.net_fitter), light = mean_distance(HeadNetFitter(m.chart, m.charted, 0.02));
+    EXPECT_LT(built, 0.25);  // cm, on a head about 25 cm tall
+    EXPECT_LT(light, 0.05);
+    EXPECT_LT(light, built);
 }
 
 // The same locality as the analytic build's (tests/face/face_surface_test.cpp), on a head net.
