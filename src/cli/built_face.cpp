@@ -2,7 +2,6 @@
 #include "cli/built_face.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
-#include "io/image_input.h"
 #include "io/photo_silhouette.h"
 #include <chrono>
 
@@ -14,15 +13,15 @@ BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_
     b.face = load_face_file(face_path);
     b.rec = reconstruct_points(b.face.photos, b.face.path);
     b.input = FaceBuildInput(b.rec.points);
+    const FacePhotos& ph = b.face.photos;
+    b.front_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.front));
+    b.side_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.side));
     if (head_model) {
-        b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit);
+        b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
         b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());
     }
     b.input.params = b.face.params;
     if (snap_outline) {
-        const FacePhotos& ph = b.face.photos;
-        b.front_silhouette = std::make_shared<PhotoSilhouette>(photo_silhouette(load_image(ph.front.image, ph.front.color_space)));
-        b.side_silhouette = std::make_shared<PhotoSilhouette>(photo_silhouette(load_image(ph.side.image, ph.side.color_space)));
         b.input.front_silhouette = b.front_silhouette.get();
         b.input.side_silhouette = b.side_silhouette.get();
         b.input.mapping = b.rec.mapping;

@@ -16,7 +16,8 @@ namespace kao {
 struct BuiltFace {
     FaceDescription face;
     PhotoReconstruction rec;
-    std::shared_ptr<PhotoSilhouette> front_silhouette, side_silhouette;  // --snap-outline
+    // The photos' silhouettes, decoded once: the head fit, --snap-outline and the outline figures.
+    std::shared_ptr<const PhotoSilhouette> front_silhouette, side_silhouette;
     FittedHead head_fit;  // the head model fitted to the feature points
     FaceBuildInput input;
     FaceSurface surface;

@@ -1,23 +1,12 @@
-// Outline figures: the photos' silhouettes (reused from --snap-outline when it made them).
+// Outline figures: the built face's outline against the silhouettes its build made.
 #include "cli/outline_figures.h"
-#include "io/image_input.h"
-#include "io/photo_silhouette.h"
 
 namespace kao {
 
-namespace {
-
-PhotoSilhouette silhouette_of(const FacePhoto& photo, const std::shared_ptr<PhotoSilhouette>& made) {
-    return made ? *made : photo_silhouette(load_image(photo.image, photo.color_space));
-}
-
-}  // namespace
-
 OutlineFigures outline_figures(const BuiltFace& b) {
-    const FacePhotos& ph = b.face.photos;
     const PhotoMapping& m = b.rec.mapping;
-    return {outline_fit(b.surface, m, PhotoPlane::Front, silhouette_of(ph.front, b.front_silhouette)),
-            outline_fit(b.surface, m, PhotoPlane::Side, silhouette_of(ph.side, b.side_silhouette))};
+    return {outline_fit(b.surface, m, PhotoPlane::Front, *b.front_silhouette),
+            outline_fit(b.surface, m, PhotoPlane::Side, *b.side_silhouette)};
 }
 
 }  // namespace kao

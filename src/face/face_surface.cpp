@@ -339,8 +339,6 @@ FacePatches FaceSurface::patches(bool with_reference) const {
 
 namespace {
 
-// S3.1 and S3.2 on the shared spline: profiles, the coarse surface, the smoothing levels, the
-// exact solve and the local corrections.
 // The smoothing levels' targets: every feature point but the pole's, and the outline's points.
 std::vector<OutlinePoint> point_targets(const FaceBuildInput& in, std::vector<OutlinePoint> targets) {
     const FaceLayout& layout = face_layout();
@@ -378,6 +376,8 @@ SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in
     return s;
 }
 
+// S3.1 and S3.2 on the shared spline: the global shape (the fitted head's net, or S3.1's profiles
+// and coarse surface) through the smoothing levels, the exact solve and the local corrections.
 SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
     SplineSurface level;
     if (in.head_net) {

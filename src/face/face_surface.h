@@ -1,7 +1,8 @@
 // The face surface build [S3.1-S3.2]: from reconstructed feature points to a C2 bi-quartic head.
-// S3.1: profile curves through the key points (front and back profile, height, half-width, each
-// a function of w interpolated between neighbouring key points) give a coarse spline surface,
-// plus the face's global-shape X-Z offsets of coarse control points. S3.2: refine (exact knot
+// The global shape: a fitted head model's net (FaceBuildInput::head_net, face/head_net), or where
+// none is given S3.1's profile curves through the key points (front and back profile, height,
+// half-width, each a function of w interpolated between neighbouring key points) as a coarse
+// spline surface, plus the face's global-shape X-Z offsets of coarse control points. S3.2: refine (exact knot
 // insertion), then for every feature point move only the control points of its support, by the
 // least change that puts the surface through it on the axes its photos give. Each step reads only
 // nearby data, so moving one point leaves distant patches bit-for-bit unchanged. S3.3: the face

@@ -3,7 +3,6 @@
 #include "base/error.h"
 #include "face/head_net.h"
 #include "io/gltf_model.h"
-#include "io/image_input.h"
 #include "io/json_document.h"
 #include "io/photo_silhouette.h"
 #include <cstdlib>
@@ -131,26 +130,27 @@ std::shared_ptr<const HeadModel> shared_head_model() {
 
 namespace {
 
-// A photo's silhouette, with the rows that reach the image's border dropped: there the
-// background is not plain (or the head is cut), so the row is no outline.
-PhotoSilhouette outline_of(const FacePhoto& photo) {
-    const Image image = load_image(photo.image, photo.color_space);
-    PhotoSilhouette s = photo_silhouette(image);
+// A photo's silhouette (made here unless given), with the rows that reach the image's border
+// dropped: there the background is not plain (or the head is cut), so the row is no outline.
+PhotoSilhouette outline_of(const FacePhoto& photo, const PhotoSilhouette* given) {
+    PhotoSilhouette s = given ? *given : photo_silhouette(photo);
     for (size_t r = 0; r < s.first.size(); ++r)
-        if (s.first[r] <= 0 || s.last[r] >= image.width - 1) s.first[r] = s.last[r] = -1;
+        if (s.first[r] <= 0 || s.last[r] >= photo.width - 1) s.first[r] = s.last[r] = -1;
     return s;
 }
 
 }  // namespace
 
 std::shared_ptr<const SplineSurface> face_head_net(const FaceDescription& face, const PhotoReconstruction& rec,
-                                                   FittedHead* fit) {
+                                                   FittedHead* fit, const PhotoSilhouette* front,
+                                                   const PhotoSilhouette* side) {
     const std::shared_ptr<const HeadModel> model = shared_head_model();
     std::vector<OutlineSample> outline;
     const FeaturePoint *v = rec.find("v"), *me = rec.find("me");
     if (face.params.head_outline && v && me) {
         const double spacing = std::abs(v->position.y - me->position.y) / 30;
-        outline = outline_samples(outline_of(face.photos.front), outline_of(face.photos.side), rec.mapping, spacing);
+        outline = outline_samples(outline_of(face.photos.front, front), outline_of(face.photos.side, side),
+                                  rec.mapping, spacing);
     }
     try {
         return fitted_head_net(*model, rec.points, outline, fit);

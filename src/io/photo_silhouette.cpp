@@ -1,5 +1,6 @@
 // Photo silhouettes: background from the four corners, then a scan of every row.
 #include "io/photo_silhouette.h"
+#include "io/image_input.h"
 #include <algorithm>
 #include <cmath>
 
@@ -25,6 +26,10 @@ PhotoSilhouette photo_silhouette(const Image& img, float threshold) {
             s.last[size_t(y)] = x;
         }
     return s;
+}
+
+PhotoSilhouette photo_silhouette(const FacePhoto& photo) {
+    return photo_silhouette(load_image(photo.image, photo.color_space));
 }
 
 }  // namespace kao
