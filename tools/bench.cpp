@@ -38,7 +38,7 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const auto t1m = clock::now();
     kao::FaceBuildInput first(rec.points);
     first.params = face.params;
-    first.head_net = kao::face_head_net(face, rec);
+    first.head = kao::face_head(face, rec);
     const auto t1f = clock::now();
     kao::FaceSurface s = kao::build_face_surface(first);
     const auto t2 = clock::now();
@@ -46,7 +46,7 @@ int bench_face(const std::string& face_path, int rebuilds) {
     for (int k = 0; k < rebuilds; ++k) {
         kao::FaceBuildInput in(rec.points);
         in.params = face.params;
-        in.head_net = first.head_net;  // fitted once per face: a moved point does not refit
+        in.head = first.head;  // fitted once per face: a moved point does not refit
         in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
         const auto a = clock::now();
         s = kao::build_face_surface(in);

@@ -123,7 +123,7 @@ int run(const std::string& dir, int rounds, double drop_cm, double bending) {
         const HeadNetFitter fitter(chart.uw, chart.charted, bending);
         std::vector<Vec3d> targets;
         for (const std::string& name : fitter.landmarks()) targets.push_back(m.landmark(m.neutral, name));
-        in.head_net = std::make_shared<const SplineSurface>(fitter.fit(vertices, m.landmark(m.neutral, "v"), targets));
+        in.head = std::make_shared<const FaceHead>(FaceHead{fitter.fit(vertices, m.landmark(m.neutral, "v"), targets), {}});
         face = build_face_surface(in);
         chart = project(face.fine_photographed, vertices, r == rounds ? drop_cm : 4.0 / r);
         double sum = 0;

@@ -167,6 +167,7 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
         {"seam_borders", seams},
         {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples + b.surface.eye_interference_samples},
         {"mouth_interference_samples", b.surface.mouth.interference_samples},
+        {"teeth_interference_samples", b.surface.mouth.teeth_interference_samples},
         {"eyes", {{"l", {{"center", vec(e[0].center)}, {"radius", e[0].radius}}},
                   {"r", {{"center", vec(e[1].center)}, {"radius", e[1].radius}}}}},
         {"build_seconds", b.seconds},

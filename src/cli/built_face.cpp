@@ -17,7 +17,7 @@ BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_
     b.front_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.front));
     b.side_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.side));
     if (head_model) {
-        b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
+        b.input.head = face_head(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
         b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());
     }
     b.input.params = b.face.params;
@@ -37,7 +37,7 @@ FaceInstance face_instance(const BuiltFace& b) {
     f.id = b.face.name;
     f.description = b.face;
     f.reconstruction = b.rec;
-    f.head_net = b.input.head_net;
+    f.head = b.input.head;
     return f;
 }
 

@@ -1,4 +1,4 @@
-// Eyes: placement from the canthi, interference sampling over the eye's neighbourhood of the
+// Eyes: the corner placement, interference sampling over the eye's neighbourhood of the
 // surface, and stepping the eyeball back along the face's axis until the skin is clear.
 #include "face/eyes.h"
 #include "face/face_layout.h"
@@ -49,12 +49,19 @@ int eye_interference(const SkinFunction& s, const Eyeball& eye, double clearance
     return count_inside(skin_samples(s, eye.side), eye, clearance);
 }
 
-Eyeball place_eyeball(const SkinFunction& s, const std::string& side, const Vec3d& en, const Vec3d& ex,
+EyeSphere eyeball_from_corners(const Vec3d& en, const Vec3d& ex, const EyeParameters& params) {
+    EyeSphere s;
+    s.radius = params.radius_per_eye_width * (ex - en).length();
+    s.center = (en + ex) * 0.5 - Eyeball().forward * (params.depth_per_radius * s.radius);
+    return s;
+}
+
+Eyeball place_eyeball(const SkinFunction& s, const std::string& side, const EyeSphere& start,
                       const EyeParameters& params, const std::function<bool(double, double)>& ignore) {
     Eyeball e;
     e.side = side;
-    e.radius = params.radius_per_eye_width * (ex - en).length();
-    e.center = (en + ex) * 0.5 - e.forward * (params.depth_per_radius * e.radius);
+    e.radius = start.radius;
+    e.center = start.center;
     const double clearance = params.clearance_per_radius * e.radius;
     // Step back until no skin sample is inside (at most two radii).
     const std::vector<Vec3d> samples = skin_samples(s, side, ignore);

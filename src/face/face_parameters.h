@@ -28,7 +28,8 @@ struct MouthParameters {
 
 // The teeth rows [S4.6], as fractions of the mouth's width (ch_r - ch_l).
 struct TeethParameters {
-    double depth = 0.16;      // the incisors' front behind the stomion
+    double depth = 0.16;      // the incisors' front behind the stomion (no fitted head)
+    double lip_gap = 0.02;    // the incisors' front behind the fitted head's inner lips
     double arch_width = 0.9;  // across the molars
     double arch_depth = 0.75; // from the incisors back to the molars
     double height = 0.2;      // each row's visible crown

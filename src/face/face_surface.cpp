@@ -380,8 +380,8 @@ SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in
 // and coarse surface) through the smoothing levels, the exact solve and the local corrections.
 SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
     SplineSurface level;
-    if (in.head_net) {
-        level = head_shape(*in.head_net, in);
+    if (in.head) {
+        level = head_shape(in.head->net, in);
     } else {  // S3.1's analytic profiles, where no head model is given
         const HeadProfiles profiles = make_profiles(in);
         const SplineSurface coarse = coarse_surface(profiles, in);
@@ -464,8 +464,11 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
         auto on_lid = [&](double u, double w) {
             return u > eye.u0 && u < eye.u1 && w > eye.top_w && w < eye.bottom_w;
         };
-        f.eyes[k] = place_eyeball(photographed, side, f.fit("en_" + side)->on_surface, f.fit("ex_" + side)->on_surface,
-                                  in.params.eyes, on_lid);
+        const EyeSphere start = in.head && in.head->interior
+                                    ? in.head->interior->eyes[k]
+                                    : eyeball_from_corners(f.fit("en_" + side)->on_surface,
+                                                           f.fit("ex_" + side)->on_surface, in.params.eyes);
+        f.eyes[k] = place_eyeball(photographed, side, start, in.params.eyes, on_lid);
     }
     f.jaw = jaw_axis(f.fit("t_l")->on_surface, f.fit("t_r")->on_surface, f.face_width);
     // The pose [S5.1]: the jaw turns the lower face, then the openings' own poses.
@@ -483,9 +486,12 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     const SkinFunction posed = [&](double u, double w) { return f.evaluate(u, w); };
     for (const Eyeball& e : f.eyes)
         f.eye_interference_samples += eye_interference(posed, e, in.params.eyes.clearance_per_radius * e.radius);
-    f.mouth = build_mouth_interior(f.fit("ch_l")->on_surface, f.fit("ch_r")->on_surface, f.fit("sto")->on_surface,
-                                   f.jaw, (in.params.mouth.lips_part_deg + in.pose.jaw_deg) * kPi / 180, in.params.teeth,
-                                   posed);
+    const DentalArch arch = in.head && in.head->interior
+                                ? in.head->interior->dental_arch
+                                : arch_from_corners(f.fit("ch_l")->on_surface, f.fit("ch_r")->on_surface,
+                                                    f.fit("sto")->on_surface, in.params.teeth);
+    f.mouth = build_mouth_interior(arch, f.jaw, (in.params.mouth.lips_part_deg + in.pose.jaw_deg) * kPi / 180,
+                                   in.params.teeth, posed);
     return f;
 }
 

@@ -1,5 +1,5 @@
 // The face surface build [S3.1-S3.2]: from reconstructed feature points to a C2 bi-quartic head.
-// The global shape: a fitted head model's net (FaceBuildInput::head_net, face/head_net), or where
+// The global shape: a fitted head model's net (FaceBuildInput::head, face/face_head), or where
 // none is given S3.1's profile curves through the key points (front and back profile, height,
 // half-width, each a function of w interpolated between neighbouring key points) as a coarse
 // spline surface, plus the face's global-shape X-Z offsets of coarse control points. S3.2: refine (exact knot
@@ -10,6 +10,7 @@
 // open along their seams (openings.h); behind the mouth, the oral cavity and the teeth [S4.6].
 #pragma once
 #include "face/eyes.h"
+#include "face/face_head.h"
 #include "face/face_parameters.h"
 #include "face/mouth_interior.h"
 #include "face/openings.h"
@@ -30,9 +31,10 @@ struct FaceBuildInput {
     std::vector<FeaturePoint> points;  // from reconstruct_points
     FaceParameters params;             // global offsets, corrections, eyes, lids, mouth, teeth
     FacePose pose;                     // [S5.1] jaw, lids and gaze on top of the parameters
-    // The fitted head's net on the fine grid (face/head_net), the global shape in place of S3.1's
-    // analytic profiles; fitted once per face, so a rebuild (a moved point, a pose) reuses it.
-    std::shared_ptr<const SplineSurface> head_net;
+    // The fitted head (face/face_head): its net is the global shape in place of S3.1's analytic
+    // profiles, its insides place the eyeballs and the teeth; fitted once per face, so a rebuild
+    // (a moved point, a pose, an expression) reuses it.
+    std::shared_ptr<const FaceHead> head;
 
     // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
     const PhotoSilhouette* front_silhouette = nullptr;

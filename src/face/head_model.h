@@ -20,6 +20,12 @@ namespace kao {
 
 class HeadNetFitter;
 
+// The model's openings (face/head_openings): vertex loops of its mesh's boundary.
+struct HeadOpenings {
+    std::vector<int> eye[2];  // the subject's left, then right eye: the lid margins
+    std::vector<int> mouth;   // the lips' inner line
+};
+
 // A landmark's place on the model: sum_k weight_k * vertex_k.
 struct ModelPoint {
     std::vector<int> vertices;
@@ -36,6 +42,7 @@ struct HeadModel {
     std::map<std::string, ModelPoint> landmarks;
     std::vector<Vec2d> chart;                  // per vertex: (u, w) on the face layout
     std::vector<char> charted;                 // per vertex: 1 where `chart` holds
+    HeadOpenings openings;                     // found when the model is loaded
     // The chart's least-squares net (face/head_net), factored once when the model is loaded.
     std::shared_ptr<const HeadNetFitter> net_fitter;
 

@@ -103,15 +103,12 @@ SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d
     return out;
 }
 
-std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, const std::vector<FeaturePoint>& points,
-                                                     const std::vector<OutlineSample>& outline, FittedHead* fit_out) {
+SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, const std::vector<FeaturePoint>& points) {
     if (!model.net_fitter) throw RenderError("the head model was loaded without its chart");
-    FittedHead fit = fit_head(model, points, outline);
-    Vec3d pole = fit.to_world(model.landmark(model.shape(fit.identity, fit.expression), "v"));  // unless "v" is given
+    const Eigen::VectorXd shape = model.shape(fit.identity, fit.expression);
+    Vec3d pole = fit.to_world(model.landmark(shape, "v"));  // unless "v" is given
     for (const FeaturePoint& p : points)
         if (p.name == "v" && p.known == kKnownAll) pole = p.position;
-    // Each landmark's target: the feature point on its known axes, the fitted head on the rest.
-    const Eigen::VectorXd shape = model.shape(fit.identity, fit.expression);
     std::vector<Vec3d> targets;
     for (const std::string& name : model.net_fitter->landmarks()) {
         Vec3d t = fit.to_world(model.landmark(shape, name));
@@ -121,9 +118,7 @@ std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, con
                     if (p.known & (1u << a)) t[a] = p.position[a];
         targets.push_back(t);
     }
-    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole, targets));
-    if (fit_out) *fit_out = std::move(fit);
-    return net;
+    return model.net_fitter->fit(fit.vertices, pole, targets);
 }
 
 }  // namespace kao

@@ -48,11 +48,8 @@ private:
     std::vector<std::string> landmark_names_;
 };
 
-// A face's head net: the model fitted to its feature points (`fit` receives the fit when given),
-// then its net from the model's fitter, the pole at the vertex landmark "v". The model must have
-// its chart (and fitter).
-std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, const std::vector<FeaturePoint>& points,
-                                                     const std::vector<OutlineSample>& outline = {},
-                                                     FittedHead* fit = nullptr);
+// The fitted head's net: each landmark's target is the feature point on its known axes and the
+// fitted head on the rest; the pole is the vertex landmark "v" (the feature point when fully known).
+SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, const std::vector<FeaturePoint>& points);
 
 }  // namespace kao

@@ -1,6 +1,6 @@
 // The mouth's interior: the jaw axis, the oral cavity (an ellipsoid-like closed spline fitted
 // behind the lips and shrunk until the skin stays outside it), and the teeth rows (closed tubes
-// of a rounded-box section swept along a parabolic dental arch).
+// of a rounded-box section swept along the dental arch, stepped back until the skin hides them).
 #include "face/mouth_interior.h"
 #include "face/face_layout.h"
 #include <algorithm>
@@ -52,15 +52,14 @@ std::vector<Vec3d> mouth_skin(const std::function<Vec3d(double, double)>& skin) 
     return out;
 }
 
-// A tube of rounded-box section (`thickness` deep, `height` tall, its top at `top`) along the
-// parabola through the incisors' front `front` and the molars `half_width` to either side and
-// `depth` behind.
-SplineSurface tooth_row(const Vec3d& front, double half_width, double depth, double top, double height, double thickness) {
+// A tube of rounded-box section (`thickness` deep, `height` tall, its top at `top`) along `curve`,
+// its front face on the curve.
+SplineSurface tooth_row(const ArchCurve& curve, double top, double height, double thickness) {
     SplineSurface s(QuarticSpline(uniform_breaks(8), true), QuarticSpline(uniform_breaks(8), false));
     for (int j = 0; j < s.nw(); ++j) {
         const double a = 2 * s.w().greville(j) - 1;  // -1 .. 1 along the arch
-        const Vec3d arch(front.x + half_width * a, 0, front.z - depth * a * a);
-        const Vec3d tangent = Vec3d(half_width, 0, -2 * depth * a).normalized();
+        const Vec3d arch = curve.point(a);
+        const Vec3d tangent = curve.tangent(a).normalized();
         const Vec3d outward(-tangent.z, 0, tangent.x);
         for (int i = 0; i < s.nu(); ++i) {
             const double th = 2 * kPi * s.u().greville(i);
@@ -72,7 +71,46 @@ SplineSurface tooth_row(const Vec3d& front, double half_width, double depth, dou
     return s;
 }
 
+// A tooth-row sample is interference when some skin sample at nearly the same place seen from
+// the front (x, y within `reach`) lies behind it: there the tooth would show through the skin.
+int teeth_in_front(const std::vector<Vec3d>& skin, const SplineSurface& row, double reach) {
+    int count = 0;
+    for (int j = 0; j <= 16; ++j)
+        for (int i = 0; i < 16; ++i) {
+            const Vec3d q = row.evaluate(i / 16.0, j / 16.0);
+            for (const Vec3d& p : skin)
+                if (std::abs(p.x - q.x) < reach && std::abs(p.y - q.y) < reach && p.z < q.z) {
+                    ++count;
+                    break;
+                }
+        }
+    return count;
+}
+
 }  // namespace
+
+Vec3d ArchCurve::point(double a) const {
+    const double x = half_width * a, x2 = x * x;
+    return Vec3d(front.x + x, 0, front.z - curvature * x2 - quartic * x2 * x2);
+}
+
+Vec3d ArchCurve::tangent(double a) const {
+    const double x = half_width * a;
+    return Vec3d(half_width, 0, -(2 * curvature * x + 4 * quartic * x * x * x) * half_width);
+}
+
+double ArchCurve::depth() const { return front.z - point(1).z; }
+
+DentalArch arch_from_corners(const Vec3d& ch_l, const Vec3d& ch_r, const Vec3d& sto, const TeethParameters& t) {
+    DentalArch arch;
+    arch.width = (ch_l - ch_r).length();
+    const double w = arch.width, thick = t.thickness * w;
+    const double half = 0.5 * t.arch_width * w, depth = t.arch_depth * w;
+    const Vec3d front(0.5 * (ch_l.x + ch_r.x), sto.y, sto.z - t.depth * w);
+    arch.upper = {front + Vec3d(0, -0.03 * w, 0), half, depth / (half * half), 0};
+    arch.lower = {front + Vec3d(0, -0.01 * w, -0.6 * thick), 0.92 * half, 0.92 * depth / (0.92 * half * 0.92 * half), 0};
+    return arch;
+}
 
 JawAxis jaw_axis(const Vec3d& t_l, const Vec3d& t_r, double face_width) {
     JawAxis j;
@@ -127,15 +165,13 @@ void turn_jaw(SplineSurface& s, const JawAxis& jaw, double angle) {
     }
 }
 
-MouthInterior build_mouth_interior(const Vec3d& ch_l, const Vec3d& ch_r, const Vec3d& sto, const JawAxis& jaw,
-                                   double jaw_angle, const TeethParameters& t,
-                                   const std::function<Vec3d(double, double)>& skin) {
-    const double width = (ch_l - ch_r).length();
-    const Vec3d front(0.5 * (ch_l.x + ch_r.x), sto.y, sto.z - t.depth * width);
-    const double thick = t.thickness * width;
+MouthInterior build_mouth_interior(const DentalArch& arch, const JawAxis& jaw, double jaw_angle,
+                                   const TeethParameters& t, const std::function<Vec3d(double, double)>& skin) {
+    const double width = arch.width, thick = t.thickness * width;
+    const Vec3d front = arch.upper.front + Vec3d(0, 0.03 * width, 0);  // at the lips' meeting line
     Ellipsoid e{front + Vec3d(0, -0.05 * width, -0.5 * thick - 0.6 * width), Vec3d(0.6, 0.5, 0.6) * width};
     const std::vector<Vec3d> samples = mouth_skin(skin);
-    MouthInterior m{ellipsoid_surface(e), {}, 0};
+    MouthInterior m{ellipsoid_surface(e), {}, 0, 0};
     for (int step = 0; step < 30; ++step) {
         m.interference_samples = 0;
         for (const Vec3d& p : samples) m.interference_samples += e.level(p) < 1.05;
@@ -145,12 +181,21 @@ MouthInterior build_mouth_interior(const Vec3d& ch_l, const Vec3d& ch_r, const V
     }
     m.cavity = ellipsoid_surface(e);
     if (!t.enabled) return m;
-    const double half = 0.5 * t.arch_width * width, depth = t.arch_depth * width, h = t.height * width;
-    m.teeth[0] = tooth_row(front, half, depth, sto.y - 0.03 * width + h, h, thick);
-    SplineSurface lower = tooth_row(front - Vec3d(0, 0, 0.6 * thick), 0.92 * half, 0.92 * depth, sto.y - 0.01 * width, h, thick);
-    for (int j = 0; j < lower.nw(); ++j)
-        for (int i = 0; i < lower.nu(); ++i) lower.control(i, j) = jaw.turn(lower.control(i, j), jaw_angle);
-    m.teeth[1] = std::move(lower);
+    const double h = t.height * width, reach = 0.03 * width;
+    // Both rows step back together until the skin hides them (at most 0.3 mouth widths).
+    for (int step = 0; step <= 15; ++step) {
+        const Vec3d back(0, 0, -0.02 * width * step);
+        ArchCurve upper = arch.upper, lower = arch.lower;
+        upper.front += back;
+        lower.front += back;
+        m.teeth[0] = tooth_row(upper, upper.front.y + h, h, thick);
+        SplineSurface row = tooth_row(lower, lower.front.y, h, thick);
+        for (int j = 0; j < row.nw(); ++j)
+            for (int i = 0; i < row.nu(); ++i) row.control(i, j) = jaw.turn(row.control(i, j), jaw_angle);
+        m.teeth[1] = std::move(row);
+        m.teeth_interference_samples = teeth_in_front(samples, *m.teeth[0], reach) + teeth_in_front(samples, *m.teeth[1], reach);
+        if (m.teeth_interference_samples == 0) break;
+    }
     return m;
 }
 

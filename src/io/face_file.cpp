@@ -124,10 +124,12 @@ std::pair<int, int> read_control(const JsonField& f) {
 }
 
 void read_eyes(const JsonField& e, FaceParameters& p) {
-    e.expect_object({"radius_per_eye_width", "depth_per_radius", "upper_lid_deg", "lower_lid_deg", "lid_tuck"},
+    e.expect_object({"radius_per_eye_width", "depth_per_radius", "model_radius_cm", "upper_lid_deg", "lower_lid_deg",
+                     "lid_tuck"},
                     "the eye parameters");
     read_number(e, "radius_per_eye_width", 0.2, 0.8, p.eyes.radius_per_eye_width);
     read_number(e, "depth_per_radius", 0.0, 2.0, p.eyes.depth_per_radius);
+    read_number(e, "model_radius_cm", 0.8, 1.8, p.eyes.model_radius_cm);
     read_number(e, "upper_lid_deg", -30, 60, p.lids.upper_deg);
     read_number(e, "lower_lid_deg", -30, 40, p.lids.lower_deg);
     read_number(e, "lid_tuck", 0, 0.5, p.lids.tuck);
@@ -142,9 +144,11 @@ void read_mouth_and_teeth(const JsonField& root, FaceParameters& p) {
     }
     if (!root.has("teeth")) return;
     const JsonField t = root.at("teeth");
-    t.expect_object({"enabled", "depth", "arch_width", "arch_depth", "height", "thickness"}, "the teeth parameters");
+    t.expect_object({"enabled", "depth", "lip_gap", "arch_width", "arch_depth", "height", "thickness"},
+                    "the teeth parameters");
     if (t.has("enabled")) p.teeth.enabled = t.at("enabled").boolean("true or false");
     read_number(t, "depth", 0.02, 1.0, p.teeth.depth);
+    read_number(t, "lip_gap", 0.0, 0.2, p.teeth.lip_gap);
     read_number(t, "arch_width", 0.3, 2.0, p.teeth.arch_width);
     read_number(t, "arch_depth", 0.1, 2.0, p.teeth.arch_depth);
     read_number(t, "height", 0.05, 0.6, p.teeth.height);

@@ -16,9 +16,11 @@ namespace kao {
 //             points: {"<landmark>": [x_px, y_px], ...}}     origin top-left, y down
 //     side:  {image, color_space?, shows: "right" | "left", calibration?, points: {...}}
 //   }
-//   eyes?:  {radius_per_eye_width, depth_per_radius, upper_lid_deg, lower_lid_deg, lid_tuck}
+//   eyes?:  {radius_per_eye_width, depth_per_radius, model_radius_cm, upper_lid_deg, lower_lid_deg, lid_tuck}
+//           (the eyeball: model_radius_cm on the fitted head; the two before it without one)
 //   mouth?: {lips_part_deg, lip_tuck}
-//   teeth?: {enabled, depth, arch_width, arch_depth, height, thickness}   (x the mouth's width)
+//   teeth?: {enabled, depth, lip_gap, arch_width, arch_depth, height, thickness}   (x the mouth's
+//           width; lip_gap behind the fitted head's inner lips, depth behind sto without one)
 //   texture?: {blend, band_patches, regions: [{region | u, w, photo}]}  S4.8, io/face_texture.h
 //   global_offsets?: [{control: [i, j], offset_xz: [dx, dz]}]       S3.1, coarse grid
 //   local_corrections?: [{control: [i, j], offset: [dx, dy, dz]}]   S3.3, fine grid

@@ -2,6 +2,7 @@
 #include "io/head_model_file.h"
 #include "base/error.h"
 #include "face/head_net.h"
+#include "face/head_openings.h"
 #include "io/gltf_model.h"
 #include "io/json_document.h"
 #include "io/photo_silhouette.h"
@@ -113,6 +114,11 @@ HeadModel load_head_model(const std::string& dir, bool with_chart) {
     HeadModel h;
     read_mesh(dir + "/" + kGlbName, h);
     read_landmarks(dir + "/kao-landmarks.json", h);
+    try {
+        h.openings = find_head_openings(h);
+    } catch (const RenderError& e) {
+        throw InputError(dir + "/" + kGlbName, "/meshes/0", e.what());
+    }
     if (with_chart) {
         read_chart(dir + "/kao-chart.json", h);
         h.net_fitter = std::make_shared<const HeadNetFitter>(h.chart, h.charted);
@@ -141,9 +147,9 @@ PhotoSilhouette outline_of(const FacePhoto& photo, const PhotoSilhouette* given)
 
 }  // namespace
 
-std::shared_ptr<const SplineSurface> face_head_net(const FaceDescription& face, const PhotoReconstruction& rec,
-                                                   FittedHead* fit, const PhotoSilhouette* front,
-                                                   const PhotoSilhouette* side) {
+std::shared_ptr<const FaceHead> face_head(const FaceDescription& face, const PhotoReconstruction& rec,
+                                          FittedHead* fit, const PhotoSilhouette* front,
+                                          const PhotoSilhouette* side) {
     const std::shared_ptr<const HeadModel> model = shared_head_model();
     std::vector<OutlineSample> outline;
     const FeaturePoint *v = rec.find("v"), *me = rec.find("me");
@@ -153,7 +159,7 @@ std::shared_ptr<const SplineSurface> face_head_net(const FaceDescription& face, 
                                   rec.mapping, spacing);
     }
     try {
-        return fitted_head_net(*model, rec.points, outline, fit);
+        return fit_face_head(*model, rec.points, face.params, outline, fit);
     } catch (const InputError& e) {
         throw InputError(face.path, "/photos", e.what());
     }

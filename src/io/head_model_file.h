@@ -6,6 +6,7 @@
 // naming it and the place in it.
 #pragma once
 #include "face/face_description.h"
+#include "face/face_head.h"
 #include "face/head_fit.h"
 #include "face/head_model.h"
 #include "face/outline.h"
@@ -27,13 +28,13 @@ HeadModel load_head_model(const std::string& dir, bool with_chart = true);
 // The default model, loaded once per process on first use and shared (read-only).
 std::shared_ptr<const HeadModel> shared_head_model();
 
-// The fitted head net of a reconstructed face (face/head_net) with the shared model, fitted to
-// its feature points and (unless the face file turns it off) its photos' outlines; a face the
-// model cannot be fitted to is an InputError naming the face file. `fit` receives the fit; the
-// photos' silhouettes are made from the photos unless given.
-std::shared_ptr<const SplineSurface> face_head_net(const FaceDescription& face, const PhotoReconstruction& rec,
-                                                   FittedHead* fit = nullptr, const PhotoSilhouette* front = nullptr,
-                                                   const PhotoSilhouette* side = nullptr);
+// The fitted head of a reconstructed face (face/face_head: net, eyeballs, dental arch) with the
+// shared model, fitted to its feature points and (unless the face file turns it off) its photos'
+// outlines; a face the model cannot be fitted to is an InputError naming the face file. `fit`
+// receives the fit; the photos' silhouettes are made from the photos unless given.
+std::shared_ptr<const FaceHead> face_head(const FaceDescription& face, const PhotoReconstruction& rec,
+                                          FittedHead* fit = nullptr, const PhotoSilhouette* front = nullptr,
+                                          const PhotoSilhouette* side = nullptr);
 
 // The chart as kao-chart.json holds it: per vertex [u, w], or null where kao's surface does not
 // cover the vertex.

@@ -385,7 +385,7 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
                                             : std::filesystem::path(shot_path).parent_path() / rel;
         fi.description = load_face_file(p.string());
         fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
-        fi.head_net = face_head_net(fi.description, fi.reconstruction);
+        fi.head = face_head(fi.description, fi.reconstruction);
         if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
         if (e.has("skin")) {
             const JsonField k = e.at("skin");

@@ -36,7 +36,7 @@ FramePart part_of_slot(const Shot& shot, uint32_t slot) {
 FaceBuildInput neutral_input(const FaceInstance& face) {
     FaceBuildInput in(face.reconstruction.points);
     in.params = face.description.params;
-    in.head_net = face.head_net;
+    in.head = face.head;
     return in;
 }
 

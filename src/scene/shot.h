@@ -77,9 +77,9 @@ struct FaceInstance {
     // build every frame's rebuild starts from.
     std::shared_ptr<const FaceAnimation> animation;
     std::shared_ptr<const FaceSurface> neutral;
-    // The fitted head's net (face/head_net): fitted once when the face is loaded, shared by
-    // every build of the face (neutral, posed, every frame).
-    std::shared_ptr<const SplineSurface> head_net;
+    // The fitted head (face/face_head: its net, eyeballs and dental arch): fitted once when the
+    // face is loaded, shared by every build of the face (neutral, posed, every frame).
+    std::shared_ptr<const FaceHead> head;
     SkinShading skin = SkinShading::Lit;
     // The neutral build's patches as photographed: every frame's texture reference (Pref), so
     // the photos stay on the skin however the expressions move it.

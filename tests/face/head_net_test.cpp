@@ -49,7 +49,7 @@ TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
 // The same locality as the analytic build's (tests/face/face_surface_test.cpp), on a head net.
 TEST(HeadNet, ABuildOnTheHeadNetPassesThroughEveryPointAndStaysLocal) {
     FaceBuildInput in(neutral_points());
-    in.head_net = fitted_head_net(model(), in.points);
+    in.head = fit_face_head(model(), in.points, FaceParameters{});
     const FaceSurface base = build_face_surface(in);
     for (const FeatureFit& f : base.fits) EXPECT_LE(f.residual, 1e-9) << f.name;
     // Patches whose w span lies inside [w0, w1].

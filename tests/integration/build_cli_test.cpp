@@ -32,7 +32,8 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     for (const char* key : {"face_width", "feature_points", "patches", "max_feature_residual", "c2_borders", "g1_borders",
                             "max_g1_tangent_gap", "max_position_gap", "max_tangent_gap", "max_curvature_gap", "eye_interference_samples",
                             "build_seconds", "reference_mean_distance", "reference_p95_distance", "open_borders",
-                            "seam_borders", "mouth_interference_samples", "front_outline_p95", "side_outline_p95"})
+                            "seam_borders", "mouth_interference_samples", "teeth_interference_samples", "front_outline_p95",
+                            "side_outline_p95"})
         EXPECT_TRUE(r.contains(key)) << key;
     EXPECT_NEAR(r["face_width"].get<double>(), 2.80, 0.05);  // zy-zy of the scan, in its units
     EXPECT_EQ(r["feature_points"].get<int>(), 50);
@@ -61,6 +62,7 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LT(r["open_borders"].get<int>(), r["seam_borders"].get<int>());
     EXPECT_EQ(r["eye_interference_samples"].get<int>(), 0);
     EXPECT_EQ(r["mouth_interference_samples"].get<int>(), 0);
+    EXPECT_EQ(r["teeth_interference_samples"].get<int>(), 0);
     nlohmann::json p;
     std::ifstream(dir / "p.json") >> p;
     EXPECT_EQ(p["patches"].size(), r["patches"].get<size_t>());
