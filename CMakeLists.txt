@@ -59,10 +59,15 @@ add_library(kao_shaders STATIC ${kao_shader_srcs})
 target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
-kao_layer(io         USES kao_shaders kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+# io holds file formats only: the shot and face files, glTF and EXR, images and colour.
+kao_layer(io         USES kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-kao_layer(batch      USES kao_io)
-kao_layer(cli        USES kao_batch CLI11::CLI11)
+# batch: a shot loaded and bound (its shaders and lights) and the frame loop around it.
+kao_layer(batch      USES kao_io kao_shaders)
+# The face's two products beside rendering: the glTF export and the inspection pictures.
+kao_layer(export     USES kao_batch)
+kao_layer(inspection USES kao_batch)
+kao_layer(cli        USES kao_export kao_inspection kao_batch CLI11::CLI11)
 target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
 target_compile_definitions(kao_io PRIVATE KAO_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/scenes/ocio/config.ocio"
                                           KAO_DEFAULT_HEAD_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/scenes/head-model")
@@ -95,7 +100,7 @@ if(KAO_BUILD_TESTS)
   add_executable(kao_tests ${kao_test_srcs} ${kao_test_support})
   target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
-  target_link_libraries(kao_tests PRIVATE kao_batch GTest::gtest_main)
+  target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main)
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
     KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>")

@@ -8,8 +8,8 @@
 #include "io/head_model_file.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
 #include <CLI/CLI.hpp>

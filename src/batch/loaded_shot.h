@@ -4,8 +4,8 @@
 // any frame renders.
 #pragma once
 #include "io/color_config.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "render/frame_renderer.h"
 #include "scene/shot.h"
 #include <memory>

@@ -3,7 +3,7 @@
 #include "cli/resolution_option.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
-#include "io/face_export.h"
+#include "export/face_export.h"
 #include "io/frame_range.h"
 #include "io/shot_file.h"
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // `kao export SHOT.json|FACE.json -o OUT.glb [--frames RANGE] [--dicing-rate PX] [--resolution WxH]
 // [--texture-size N] [--expressions DIR]` [issue 7]: a shot's faces (or one face file with an expression library)
-// as a glTF binary with morph targets, baked texture, eyes, camera and lights (io/face_export.h).
+// as a glTF binary with morph targets, baked texture, eyes, camera and lights (export/face_export.h).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>

@@ -5,7 +5,7 @@
 #include "cli/json_output.h"
 #include "expression/expression.h"
 #include "io/expression_file.h"
-#include "io/face_inspection.h"
+#include "inspection/face_inspection.h"
 #include <nlohmann/json.hpp>
 #include <chrono>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The emitter interface: what the integrator asks of a light at a shading point. Implementations
 // live beside it, one per file (distant_emitter, sky_emitter, sphere_emitter, rect_emitter,
 // environment_emitter); the shot's light descriptions (scene/lights.h) become emitters in
-// io/light_binding.
+// batch/light_binding.
 #pragma once
 #include "base/math.h"
 

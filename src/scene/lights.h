@@ -1,5 +1,5 @@
 // Lights as a shot file describes them: plain values in world space, read by io/shot_file and
-// turned into render/ lights (sampling code) by io/light_binding. Every light has its own sample
+// turned into render/ lights (sampling code) by batch/light_binding. Every light has its own sample
 // count: the number of shadow rays it gets per camera sample.
 #pragma once
 #include "base/math.h"

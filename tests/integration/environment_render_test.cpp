@@ -1,8 +1,8 @@
 // A rendered frame's background is the environment along each camera ray, as the emitter's own
 // lookup gives it (unturned, the studio's fill is ahead; turned 90°, wall), with alpha 1 when the
 // environment is visible and 0 when not.
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/environment_emitter.h"
 #include "render/frame_renderer.h"
@@ -16,7 +16,7 @@ using nlohmann::json;
 
 const std::string kStudio = std::string(KAO_SOURCE_DIR) + "/scenes/environments/studio.exr";
 
-// The studio's fill light, as tools/make_environment.cpp places it.
+// The studio's fill light, as tools/src/make_environment.cpp places it.
 const Vec3f kFill = Vec3f(0.75f, 0.12f, 0.65f).normalized();
 
 // A camera looking at the fill; the shot's flat patch is behind it: every pixel is background.

@@ -4,8 +4,8 @@
 // turns a glTF ground into the plate's matte under a shot surface's shadow; the CLI renders the
 // shot to an EXR with the same colours and stops with exit code 2 at a bad prop.
 #include "io/color_config.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
 #include "support/exr_expectations.h"

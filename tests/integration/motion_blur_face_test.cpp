@@ -3,8 +3,8 @@
 // steps; the motion AOV shows the upper lids moving down and the lower lids up, nothing else on
 // the face moving, and the blur changes the picture only around the eyes; without blur the
 // motion AOV still sees the lids move (from the frame to the next).
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
 #include <gtest/gtest.h>

@@ -7,9 +7,9 @@
 #include "face/photo_reconstruction.h"
 #include "io/face_file.h"
 #include "io/image_input.h"
-#include "io/light_binding.h"
+#include "batch/light_binding.h"
 #include "io/png_output.h"
-#include "io/shader_binding.h"
+#include "batch/shader_binding.h"
 #include "render/frame_renderer.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>

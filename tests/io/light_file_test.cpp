@@ -1,7 +1,7 @@
 // The shot file's lights: a "lights" array of every type reads back and binds to emitters (an
 // environment replacing the sky, its image converted from its colour space); the older "light"
 // and "sky" keys keep working; mistakes name the JSON pointer.
-#include "io/light_binding.h"
+#include "batch/light_binding.h"
 #include "io/shot_file.h"
 #include "render/environment_emitter.h"
 #include "support/shot_json.h"

@@ -1,12 +1,12 @@
 // The face export: the faces' geometry, morph targets, baked atlas, eyes, camera, lights and
-// animation assembled with GltfBuilder (io/face_export.h says what and why).
-#include "io/face_export.h"
+// animation assembled with GltfBuilder (export/face_export.h says what and why).
+#include "export/face_export.h"
 #include "base/error.h"
 #include "io/color_config.h"
-#include "io/gltf_builder.h"
-#include "io/patch_atlas.h"
+#include "export/gltf_builder.h"
+#include "export/patch_atlas.h"
 #include "io/preview_output.h"
-#include "io/shader_binding.h"
+#include "batch/shader_binding.h"
 #include "render/film_camera.h"
 #include "tessellate/dice.h"
 #include <Imath/ImathMatrixAlgo.h>

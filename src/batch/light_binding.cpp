@@ -1,7 +1,7 @@
 // Light binding: one emitter per described light, in the order distant, sphere, rect, then the
 // environment (or the uniform sky when the shot gives no environment). An environment's image
 // is read through OpenImageIO and converted to the working space by the shot's colour config.
-#include "io/light_binding.h"
+#include "batch/light_binding.h"
 #include "io/color_config.h"
 #include "io/image_input.h"
 #include "render/distant_emitter.h"

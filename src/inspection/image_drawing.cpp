@@ -1,5 +1,5 @@
 // Image drawing: every pixel whose centre is inside the disc takes its colour.
-#include "io/image_drawing.h"
+#include "inspection/image_drawing.h"
 #include <algorithm>
 
 namespace kao {

@@ -1,9 +1,9 @@
 // Turntable: four renders through the frame pipeline, side by side.
-#include "io/turntable.h"
-#include "io/inspection_views.h"
-#include "io/light_binding.h"
+#include "inspection/turntable.h"
+#include "inspection/inspection_views.h"
+#include "batch/light_binding.h"
 #include "io/png_output.h"
-#include "io/shader_binding.h"
+#include "batch/shader_binding.h"
 #include "render/frame_renderer.h"
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // vertices exactly, each morph target's deltas are the rebuilt face's displacement for that
 // expression alone at weight 1 (and the rebuilt vertices lie on the rebuilt surface), the weights
 // animation follows the shot's keys, and the camera node and its yfov are the shot camera's.
-#include "io/face_export.h"
+#include "export/face_export.h"
 #include "io/shot_file.h"
 #include "support/run_tool.h"
 #include <Imath/ImathQuat.h>

@@ -8,7 +8,7 @@
 // the three-quarter view, photo_choice_back.png from behind the other side; S4.8); and
 // reflection lines (zebra) on the bi-quartic C2 surface beside the same build with bicubic G1
 // patches (zebra_c2.png, zebra_g1_bicubic.png; S3.5, Fig. 12), from one three-quarter camera; and
-// a turntable of the built, textured face (turntable.png, io/turntable) [S4.7: from any direction].
+// a turntable of the built, textured face (turntable.png, inspection/turntable) [S4.7: from any direction].
 #pragma once
 #include "face/face_surface.h"
 #include "scene/shot.h"

@@ -1,14 +1,14 @@
 // Face inspection: overlays drawn into the photos; renders through the normal frame pipeline.
-#include "io/face_inspection.h"
+#include "inspection/face_inspection.h"
 #include <algorithm>
 #include <map>
-#include "io/image_drawing.h"
+#include "inspection/image_drawing.h"
 #include "io/image_input.h"
-#include "io/inspection_views.h"
-#include "io/turntable.h"
+#include "inspection/inspection_views.h"
+#include "inspection/turntable.h"
 #include "io/png_output.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "batch/light_binding.h"
+#include "batch/shader_binding.h"
 #include "render/frame_renderer.h"
 #include "shaders/photo_projection.h"
 #include "shaders/skin.h"

@@ -1,5 +1,5 @@
 // PatchAtlas: tile arithmetic.
-#include "io/patch_atlas.h"
+#include "export/patch_atlas.h"
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

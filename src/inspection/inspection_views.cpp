@@ -1,5 +1,5 @@
 // Inspection views: a look-at camera four frame sizes away, one distant light.
-#include "io/inspection_views.h"
+#include "inspection/inspection_views.h"
 #include "render/film_crop.h"
 
 namespace kao {

@@ -1,5 +1,5 @@
 // GltfBuilder: buffers, views and accessors of a glTF model, and the .glb file.
-#include "io/gltf_builder.h"
+#include "export/gltf_builder.h"
 #include "base/error.h"
 #include <algorithm>
 #include <cstring>

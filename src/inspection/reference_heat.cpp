@@ -1,8 +1,8 @@
 // Reference heat maps: the reference traced by the heat shader, the skin rendered as in the zebra.
-#include "io/reference_heat.h"
+#include "inspection/reference_heat.h"
 #include "io/gltf_mesh.h"
-#include "io/image_drawing.h"
-#include "io/inspection_views.h"
+#include "inspection/image_drawing.h"
+#include "inspection/inspection_views.h"
 #include "io/png_output.h"
 #include "render/frame_renderer.h"
 #include "shaders/distance_heat.h"

@@ -3,7 +3,7 @@
 // as photographed), lit or as photographed, its oral cavity dark Lambert, its
 // teeth the teeth shader; eyeballs the eye shader; each glTF prop material the prop material with
 // its base-colour texture (or the shadow catcher).
-#include "io/shader_binding.h"
+#include "batch/shader_binding.h"
 #include "io/color_config.h"
 #include "io/image_input.h"
 #include "io/photo_silhouette.h"

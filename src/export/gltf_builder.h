@@ -1,7 +1,7 @@
 // GltfBuilder: a glTF 2.0 model assembled in memory and written as one binary .glb (tinygltf).
 // Every array goes into the one buffer, 4-byte aligned, with its own bufferView and accessor
 // (POSITION accessors carry the min/max the specification requires); images are PNG bytes in a
-// bufferView. Used by the face export (io/face_export.h); small enough to serve any other.
+// bufferView. Used by the face export (export/face_export.h); small enough to serve any other.
 #pragma once
 #include "base/math.h"
 #include <tiny_gltf.h>
