@@ -6,7 +6,7 @@
 #include "io/gltf_mesh.h"
 #include "io/image_input.h"
 #include "io/json_document.h"
-#include "io/shot_file.h"
+#include "io/shot_transform.h"
 #include <algorithm>
 #include <filesystem>
 #include <map>

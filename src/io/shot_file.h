@@ -29,8 +29,4 @@ constexpr int kMaxSamples = 65536;
 //   props: [{gltf, transform?, material?, color_space?}]  glTF props (io/prop_file.h)
 Shot load_shot(const std::string& path);
 
-class JsonField;
-// A shot file's `transform` object, as above; for the readers of the shot's other sections.
-Mat4d read_shot_transform(const JsonField& f);
-
 }  // namespace kao
