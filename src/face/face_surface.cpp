@@ -2,6 +2,7 @@
 #include "face/face_surface.h"
 #include "base/error.h"
 #include "face/face_layout.h"
+#include "face/grid_openings.h"
 #include "face/landmarks.h"
 #include "face/opening_corners.h"
 #include <Eigen/Dense>
@@ -292,12 +293,6 @@ const LevelChain& level_chain() {
     return chain;
 }
 
-// The openings' regions: they depend on the fine knots only.
-const std::vector<OpeningRegion>& regions_of(const SplineSurface& fine) {
-    static const std::vector<OpeningRegion> regions = opening_regions(fine);
-    return regions;
-}
-
 }  // namespace
 
 const FeatureFit* FaceSurface::fit(const std::string& name) const {
@@ -359,7 +354,7 @@ SplineSurface smoothed_to_fine(SplineSurface s, const std::vector<OutlinePoint>&
     return s;
 }
 
-// The global shape from the fitted head [FACE-PRIOR]: its net, plus a displacement carried
+// The global shape from the fitted head [S4.3 extended; docs/ARCHITECTURE.md]: its net, plus a displacement carried
 // smoothly through the smoothing levels from each feature point's residual on that net, so the
 // exact solve that follows is left with small local corrections.
 SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in) {
@@ -446,7 +441,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     ControlSet frozen;
     FaceSurface f;
     f.fine_photographed = build_shared_spline(in, frozen);
-    f.photographed = open_seams(f.fine_photographed, in, frozen, regions_of(f.fine_photographed));
+    f.photographed = open_seams(f.fine_photographed, in, frozen, grid_opening_regions(f.fine_photographed));
     join_corners_g1(f.photographed, f.fine_photographed);  // S3.4: the corners' G1 joins
     for (const FeaturePoint& p : in.points) {
         FeatureFit fit{p.name, p.position, f.landmark_point(p.name, true), p.known, 0};

@@ -3,6 +3,7 @@
 // the eyeball.
 #include "face/face_layout.h"
 #include "face/face_surface.h"
+#include "face/grid_openings.h"
 #include "face/opening_corners.h"
 #include "support/synthetic_face.h"
 #include "surface/continuity.h"
@@ -125,6 +126,41 @@ TEST(Openings, TheReferenceSkinIsThePhotographedOne) {
     int differ = 0;
     for (size_t k = 0; k < skin_count(f); ++k) differ += p.patches[k].net() != p.reference[k].net();
     EXPECT_GT(differ, 0);
+}
+
+
+// A build's opening regions are those of the grid it is built on: a second grid gets its own
+// control points, not the first one's (the build once kept the first grid's regions for every
+// later grid), and asking again for a grid gives the same regions at the same address (the
+// built faces' sides point at them).
+TEST(Openings, RegionsAreThoseOfTheGridAskedFor) {
+    const FaceLayout& l = face_layout();
+    const SplineSurface layout_grid(QuarticSpline(l.fine_u, true), QuarticSpline(l.fine_w, false));
+    // One more knot at the back of the head (u near 0, before every opening) and one at the
+    // crown: every opening's control points move to other indices.
+    std::vector<double> u = l.fine_u, w = l.fine_w;
+    u.insert(u.begin() + 1, 0.5 * (u[0] + u[1]));
+    w.insert(w.begin() + 1, 0.5 * (w[0] + w[1]));
+    const SplineSurface finer(QuarticSpline(u, true), QuarticSpline(w, false));
+    const std::vector<OpeningRegion>* first = &grid_opening_regions(layout_grid);
+    for (const SplineSurface* grid : {&layout_grid, &finer, &layout_grid, &finer}) {
+        const std::vector<OpeningRegion> expected = opening_regions(*grid);
+        const std::vector<OpeningRegion>& got = grid_opening_regions(*grid);
+        ASSERT_EQ(got.size(), 3u);
+        for (size_t k = 0; k < got.size(); ++k) {
+            EXPECT_EQ(got[k].name, expected[k].name);
+            EXPECT_EQ(got[k].i, expected[k].i);
+            EXPECT_EQ(got[k].j, expected[k].j);
+            EXPECT_EQ(got[k].seam_i, expected[k].seam_i);
+        }
+        EXPECT_EQ(&got == first, grid == &layout_grid);
+    }
+    // The two grids' regions do differ, so the loop above tells one from the other.
+    const std::vector<OpeningRegion> a = opening_regions(layout_grid), b = opening_regions(finer);
+    for (size_t k = 0; k < a.size(); ++k) {
+        EXPECT_NE(a[k].i, b[k].i);
+        EXPECT_NE(a[k].j, b[k].j);
+    }
 }
 
 }  // namespace
