@@ -21,7 +21,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
-# Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (DESIGN.md): pkg-config.
+# Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (docs/ARCHITECTURE.md:
+# Build): pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)

@@ -1,5 +1,5 @@
-// Lambert: the ideal diffuse shader, a constant albedo over the hemisphere. The foundation's
-// material for every shot surface.
+// Lambert: the ideal diffuse shader, a constant albedo over the hemisphere: the face's oral cavity
+// (batch/shader_binding); shot surfaces and props wear shaders/prop (Lambert under a specular lobe).
 #pragma once
 #include "render/shader.h"
 

@@ -1,5 +1,5 @@
 // Small math aliases over Imath, shared by every layer. Surface construction is in double,
-// tessellated geometry and rendering in float (DESIGN.md: Numbers).
+// tessellated geometry and rendering in float (docs/ARCHITECTURE.md: Numbers).
 #pragma once
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathVec.h>

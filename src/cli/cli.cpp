@@ -1,4 +1,5 @@
-// The kao command line with CLI11: render, check.
+// The kao command line with CLI11: `render` and `check` here; `build`, `expression encode|apply`
+// and `export` from their own files (cli/*_command); every error mapped to its exit code.
 #include "cli/cli.h"
 #include "cli/build_command.h"
 #include "cli/expression_command.h"

@@ -1,8 +1,8 @@
 // FaceLayout: where every landmark sits on the face surface's parameter grid [S3], the same on
 // every face (which is what lets deformation data transfer between faces, S5.2), and the coarse
-// and fine knot grids of the two-level build (FACE-SURFACE.md). u runs around the head (periodic:
-// 0.5 the front midline, 0.75 the subject's left, 0 and 1 the back), w from the crown (0, a pole)
-// down to the neck (1, open).
+// and fine knot grids of the two-level build (docs/ARCHITECTURE.md: The face surface). u runs
+// around the head (periodic: 0.5 the front midline, 0.75 the subject's left, 0 and 1 the back),
+// w from the crown (0, a pole) down to the neck (1, open).
 #pragma once
 #include "base/math.h"
 #include <map>

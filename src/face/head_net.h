@@ -1,10 +1,10 @@
-// The fitted head as the face's global shape [S3.1, FACE-PRIOR]: the fine control net of the face
-// layout whose surface comes closest, in least squares, to a fitted head's vertices at their chart
-// (u, w), with a bending term (second differences of the control net around the head and down it)
-// that carries the shape over what the model does not cover: the openings, the ears' place, the
-// crown around its pole. The crown's pole is held at the vertex landmark. The chart and the knots
-// are the same for every face, so the normal equations are factored once per fitter and a face
-// costs three back-substitutions.
+// The fitted head as the face's global shape [S3.1; docs/ARCHITECTURE.md: global shape, step 2]:
+// the fine control net of the face layout whose surface comes closest, in least squares, to a
+// fitted head's vertices at their chart (u, w), with a bending term (second differences of the
+// control net around the head and down it) that carries the shape over what the model does not
+// cover: the openings, the ears' place, the crown around its pole. The crown's pole is held at the
+// vertex landmark. The chart and the knots are the same for every face, so the normal equations
+// are factored once per fitter and a face costs three back-substitutions.
 #pragma once
 #include "face/head_fit.h"
 #include "surface/spline_surface.h"

@@ -1,7 +1,7 @@
-// The photos' outlines as the head-model fit reads them [S4.2, FACE-PRIOR 1.3]: sampled rows of
-// each photo's silhouette turned into world terms: at height y, the head's extreme coordinate on
-// one axis (the front photo: its two sides in X; the side photo: the profile's front and back in
-// Z, the back carrying the skull, the nape and the neck that no feature point does).
+// The photos' outlines as the head-model fit reads them [S4.2; docs/ARCHITECTURE.md: global shape,
+// step 1]: sampled rows of each photo's silhouette as world terms: at height y, the head's extreme
+// coordinate on one axis (the front photo: its sides in X; the side photo: the profile's front and
+// back in Z, the back carrying the skull, the nape and the neck that no feature point does).
 #pragma once
 #include "face/outline.h"
 #include "face/photo_reconstruction.h"

@@ -1,8 +1,8 @@
-// Openings [S3.4]: the eyes and the mouth as cut seams of the face surface (FACE-SURFACE.md). A
-// seam runs along one knot line of the fine grid between two corner landmarks (en-ex, ch-ch) and
-// is left open there: the patches above it (upper lid, upper lip) and below it (lower lid, lower
-// lip) each come from their own copy of the C2 spline, which differs from the shared one only in
-// control points whose support lies inside the opening's region. Each side is therefore C2 with
+// Openings [S3.4; docs/ARCHITECTURE.md: Openings]: the eyes and the mouth as cut seams of the face
+// surface. A seam runs along one knot line of the fine grid between two corner landmarks (en-ex,
+// ch-ch) and is left open there: the patches above it (upper lid, upper lip) and below it (lower
+// lid, lower lip) each come from their own copy of the C2 spline, which differs from the shared one
+// only in control points whose support lies inside the opening's region. Each side is C2 with
 // everything around it, the two sides meet only at the seam's end corners, and the margins can
 // part: a lid rotates about the eyeball's centre, a lower lip about the jaw axis [S5.1].
 #pragma once

@@ -1,5 +1,5 @@
-// QuarticSpline: one parameter direction of the face surface [S3]: a quartic B-spline with double
-// interior knots, i.e. a chain of quartic Bezier segments joined C2 (FACE-SURFACE.md). Open
+// QuarticSpline: one parameter direction of the face surface [S3; docs/ARCHITECTURE.md]: a quartic
+// B-spline with double interior knots, i.e. a chain of quartic Bezier segments joined C2. Open
 // (clamped ends, 2n + 3 control points over n spans) or periodic (closed, 2n control points).
 // It gives basis values, each span's Bezier extraction, and the exact refinement onto a finer
 // knot set, all as sparse matrices with exact zeros, so that distant control points never see a

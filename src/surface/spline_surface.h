@@ -1,6 +1,6 @@
-// SplineSurface: the face surface as a tensor product of two QuarticSplines [S3] (u around the
-// head, periodic; w from the crown down, open): a grid of control points whose Bezier extraction
-// is a network of bi-quartic patches joined C2 across every border (FACE-SURFACE.md).
+// SplineSurface: the face surface as a tensor product of two QuarticSplines [S3, docs/ARCHITECTURE]
+// (u around the head, periodic; w from the crown down, open): a grid of control points whose
+// Bezier extraction is a network of bi-quartic patches joined C2 across every border.
 #pragma once
 #include "surface/biquartic_patch.h"
 #include "surface/quartic_spline.h"

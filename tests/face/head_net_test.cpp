@@ -1,4 +1,4 @@
-// The fitted head as the global shape [FACE-PRIOR]: the net of the model's own neutral head lies
+// The fitted head as the global shape [S4.3 extended; docs/ARCHITECTURE.md]: the net of the model's own neutral head lies
 // on its charted vertices; a build on a head net still passes through every feature point, and a
 // moved point changes only the patches near it (the head net fixed per face, not refitted).
 #include "face/face_layout.h"
