@@ -21,7 +21,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
-# Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (DESIGN.md): pkg-config.
+# Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (docs/ARCHITECTURE.md:
+# Build): pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
@@ -59,10 +60,15 @@ add_library(kao_shaders STATIC ${kao_shader_srcs})
 target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
-kao_layer(io         USES kao_shaders kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+# io holds file formats only: the shot and face files, glTF and EXR, images and colour.
+kao_layer(io         USES kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-kao_layer(batch      USES kao_io)
-kao_layer(cli        USES kao_batch CLI11::CLI11)
+# batch: a shot loaded and bound (its shaders and lights) and the frame loop around it.
+kao_layer(batch      USES kao_io kao_shaders)
+# The face's two products beside rendering: the glTF export and the inspection pictures.
+kao_layer(export     USES kao_batch)
+kao_layer(inspection USES kao_batch)
+kao_layer(cli        USES kao_export kao_inspection kao_batch CLI11::CLI11)
 target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
 target_compile_definitions(kao_io PRIVATE KAO_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/scenes/ocio/config.ocio"
                                           KAO_DEFAULT_HEAD_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/scenes/head-model")
@@ -72,16 +78,16 @@ target_compile_options(kao PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao PRIVATE kao_cli)
 
 # --- Tools --------------------------------------------------------------------------------------
-add_executable(kao_bench tools/bench.cpp tools/cycles_scene.cpp)
+add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_bench PRIVATE kao_batch)
-add_executable(kao_photograph tools/photograph.cpp)
+add_executable(kao_photograph tools/src/photograph.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_photograph PRIVATE kao_io)
-add_executable(kao_make_head_chart tools/make_head_chart.cpp)
+add_executable(kao_make_head_chart tools/src/make_head_chart.cpp)
 target_compile_options(kao_make_head_chart PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_head_chart PRIVATE kao_io CLI11::CLI11)
-add_executable(kao_make_environment tools/make_environment.cpp)
+add_executable(kao_make_environment tools/src/make_environment.cpp)
 target_compile_options(kao_make_environment PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_environment PRIVATE kao_render OpenEXR::OpenEXR)
 
@@ -95,7 +101,7 @@ if(KAO_BUILD_TESTS)
   add_executable(kao_tests ${kao_test_srcs} ${kao_test_support})
   target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
-  target_link_libraries(kao_tests PRIVATE kao_batch GTest::gtest_main)
+  target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main)
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
     KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>")
