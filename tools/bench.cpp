@@ -8,8 +8,7 @@
 #include "io/head_model_file.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "io/shot_file.h"
 #include "render/frame_renderer.h"
 #include <CLI/CLI.hpp>
@@ -135,17 +134,17 @@ int main(int argc, char** argv) {
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {
         auto t0 = std::chrono::steady_clock::now();
-        kao::Shot shot = kao::load_shot(shot_path);
+        kao::DecodedPhotos photos;
+        kao::Shot shot = kao::load_shot(shot_path, photos);
         shot.format.width = width;
         shot.format.height = height;
         shot.settings.samples = samples;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
-        const kao::BoundShaders shaders = kao::bind_shaders(shot);
-        const kao::BoundLights lights = kao::bind_lights(shot);
-        const kao::FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
+        const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
+        const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
         const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-        const kao::FrameResult r = renderer.render(frame);
+        const kao::FrameResult r = renderer->render(frame);
         t0 = std::chrono::steady_clock::now();
         kao::ExrMetadata meta;
         meta.rate = shot.rate;
@@ -167,7 +166,7 @@ int main(int argc, char** argv) {
             {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
             {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
         if (!cycles_dir.empty()) {
-            const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, shaders.per_surface(), cycles_dir);
+            const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
             j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
         }
         std::cout << j.dump() << std::endl;

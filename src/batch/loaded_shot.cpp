@@ -1,13 +1,9 @@
-// LoadedShot: binding in the order the renderer needs.
+// LoadedShot: the shot kept, bound, and its renderer made.
 #include "batch/loaded_shot.h"
 
 namespace kao {
 
-LoadedShot::LoadedShot(Shot shot)
-    : shot_(std::move(shot)),
-      shaders_(bind_shaders(shot_)),
-      lights_(bind_lights(shot_)),
-      color_(color_config_of(shot_)),
-      renderer_(std::make_unique<FrameRenderer>(shot_, shaders_.per_surface(), lights_.emitters())) {}
+LoadedShot::LoadedShot(Shot&& shot, DecodedPhotos& photos)
+    : shot_(std::move(shot)), binding_(bind_shot(shot_, photos)), renderer_(binding_.renderer()) {}
 
 }  // namespace kao

@@ -1,12 +1,9 @@
 // LoadedShot: a shot with everything it names loaded and bound (photos, textures, environment
 // images, OCIO config, face builds): what `kao check` validates and `kao render` renders from.
-// Building one is the batch's start-up; a missing or corrupt file is an InputError here, before
-// any frame renders.
+// Building one is the batch's start-up (io/shot_binding, the one way from a shot to a renderer);
+// a missing or corrupt file is an InputError here, before any frame renders.
 #pragma once
-#include "io/color_config.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
-#include "render/frame_renderer.h"
+#include "io/shot_binding.h"
 #include "scene/shot.h"
 #include <memory>
 
@@ -14,19 +11,18 @@ namespace kao {
 
 class LoadedShot {
 public:
-    explicit LoadedShot(Shot shot);
+    // The shot is moved in, not copied; `photos` may already hold the photos load_shot decoded.
+    LoadedShot(Shot&& shot, DecodedPhotos& photos);
     LoadedShot(const LoadedShot&) = delete;
     LoadedShot& operator=(const LoadedShot&) = delete;
 
     const Shot& shot() const { return shot_; }
-    const ColorConfig& color() const { return *color_; }
+    const ColorConfig& color() const { return *binding_.color; }
     const FrameRenderer& renderer() const { return *renderer_; }
 
 private:
     Shot shot_;
-    BoundShaders shaders_;
-    BoundLights lights_;
-    std::shared_ptr<const ColorConfig> color_;
+    ShotBinding binding_;                      // refers to shot_
     std::unique_ptr<FrameRenderer> renderer_;  // refers to the members above
 };
 

@@ -5,7 +5,6 @@
 #include "batch/process_memory.h"
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
-#include "io/file_hash.h"
 #include "io/frame_pattern.h"
 #include <chrono>
 #include <future>
@@ -18,7 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int frame, const std::string& shot_hash) {
+ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int frame) {
     const Shot& shot = loaded.shot();
     ExrMetadata meta;
     meta.rate = shot.rate;
@@ -30,7 +29,7 @@ ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int fram
     meta.overscan_percent = shot.settings.overscan_percent;
     meta.software = std::string("kao ") + KAO_VERSION_STRING;
     meta.strings["kao/shotFile"] = shot.path;
-    meta.strings["kao/shotHash"] = shot_hash;
+    meta.strings["kao/shotHash"] = shot.hash;  // of the bytes load_shot read
     meta.strings["kao/frame"] = std::to_string(frame);
     return meta;
 }
@@ -46,15 +45,14 @@ struct FrameWrite {
 };
 
 // Starts writing `r` (the EXR and any preview) to `path` through a temporary file.
-std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& options, ExrCompression compression,
-                              const std::string& shot_hash, int frame, const std::string& path, FrameResult r,
-                              double& write_seconds) {
-    return std::async(std::launch::async, [&loaded, &options, compression, &shot_hash, frame, path, &write_seconds,
+std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& options, int frame, const std::string& path,
+                              FrameResult r, double& write_seconds) {
+    return std::async(std::launch::async, [&loaded, &options, frame, path, &write_seconds,
                                            r = std::move(r)] {
         const auto t = Clock::now();
-        const ExrMetadata meta = metadata_of(loaded, r, frame, shot_hash);
+        const ExrMetadata meta = metadata_of(loaded, r, frame);
         remove_stale_temp_files(path);
-        write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, compression); });
+        write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, options.compression); });
         if (!options.preview.format.empty())
             write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
                 write_preview(temp, r.film, options.preview, loaded.color());
@@ -68,9 +66,7 @@ std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& opti
 BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, BatchLog& log) {
     const auto start = Clock::now();
     const Shot& shot = loaded.shot();
-    const ExrCompression compression = parse_exr_compression(options.compression, "--compression");
     const ExpectedFrame expected = expected_frame(shot.format, shot.settings.aovs);
-    const std::string shot_hash = file_hash(shot.path);
     const size_t total = options.frames.size();
     BatchTotals totals;
     double frame_seconds = 0;  // of the frames rendered (done or failed): the ETA's rate
@@ -138,8 +134,7 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
         finish_write();
         writing = std::make_unique<FrameWrite>();
         *writing = FrameWrite{frame, path, s, i, {}};
-        writing->done = start_write(loaded, options, compression, shot_hash, frame, path, std::move(r),
-                                    writing->seconds.write);
+        writing->done = start_write(loaded, options, frame, path, std::move(r), writing->seconds.write);
     }
     finish_write();
     if (options.stop && options.stop->requested()) {

@@ -10,6 +10,7 @@
 #include "batch/batch_log.h"
 #include "batch/loaded_shot.h"
 #include "io/preview_output.h"
+#include "scene/exr_compression.h"
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ namespace kao {
 struct BatchOptions {
     std::vector<int> frames;
     std::string output_pattern;
-    std::string compression = "zip";
+    ExrCompression compression = ExrCompression::Zip;
     PreviewSettings preview;            // dailies beside the EXRs (none by default)
     bool resume = false;                // skip frames already complete at their final paths
     const StopRequest* stop = nullptr;  // polled between frames and inside them

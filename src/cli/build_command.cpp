@@ -178,7 +178,8 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 }  // namespace
 
 int build_command(const BuildRequest& r) {
-    const BuiltFace b = build_face(r.face_path, r.snap_outline, !r.analytic_shape);
+    DecodedPhotos photos;  // each photo decoded once: the build's silhouettes, the inspection's images
+    const BuiltFace b = build_face(r.face_path, photos, r.snap_outline, !r.analytic_shape);
     for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
     const FacePatches fp = b.surface.patches();
     const PatchNetwork net(fp.patches);
@@ -209,7 +210,7 @@ int build_command(const BuildRequest& r) {
     if (!r.inspect_dir.empty()) {
         const std::shared_ptr<const HeadModel> model = b.head_fit.vertices.empty() ? nullptr : shared_head_model();
         const FittedHeadMesh head{&b.head_fit.vertices, model ? &model->triangles : nullptr};
-        write_face_inspection(r.inspect_dir, face_instance(b), b.surface, head);
+        write_face_inspection(r.inspect_dir, face_instance(b), b.surface, photos, head);
         if (!r.reference_mesh.empty()) write_reference_heat(r.inspect_dir, face_instance(b), b.surface, r.reference_mesh);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }

@@ -2,20 +2,19 @@
 #include "cli/built_face.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
-#include "io/photo_silhouette.h"
 #include <chrono>
 
 namespace kao {
 
-BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_model) {
+BuiltFace build_face(const std::string& face_path, DecodedPhotos& photos, bool snap_outline, bool head_model) {
     const auto t0 = std::chrono::steady_clock::now();
     BuiltFace b;
     b.face = load_face_file(face_path);
     b.rec = reconstruct_points(b.face.photos, b.face.path);
     b.input = FaceBuildInput(b.rec.points);
     const FacePhotos& ph = b.face.photos;
-    b.front_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.front));
-    b.side_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.side));
+    b.front_silhouette = photos.silhouette(ph.front);
+    b.side_silhouette = photos.silhouette(ph.side);
     if (head_model) {
         b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
         b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());

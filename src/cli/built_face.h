@@ -7,6 +7,7 @@
 #include "face/head_fit.h"
 #include "face/outline.h"
 #include "face/photo_reconstruction.h"
+#include "io/decoded_photos.h"
 #include "scene/shot.h"
 #include <memory>
 #include <string>
@@ -26,7 +27,9 @@ struct BuiltFace {
 
 // Loads, reconstructs, fits the head model (unless `head_model` is false: S3.1's analytic
 // profiles) and builds; `snap_outline` pulls the outline onto the photos' silhouettes.
-BuiltFace build_face(const std::string& face_path, bool snap_outline = false, bool head_model = true);
+// The photos' silhouettes come from `photos`, which the command's inspection renders read again.
+BuiltFace build_face(const std::string& face_path, DecodedPhotos& photos, bool snap_outline = false,
+                     bool head_model = true);
 
 // The face placed at the origin of a shot, as the inspection renders need it.
 FaceInstance face_instance(const BuiltFace& b);

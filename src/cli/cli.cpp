@@ -65,19 +65,19 @@ struct Prepared {
 };
 
 // The shot with the command line's overrides applied.
-Shot overridden_shot(const RenderRequest& r) {
-    Shot shot = load_shot(r.shot_path);
+Shot overridden_shot(const RenderRequest& r, DecodedPhotos& photos) {
+    Shot shot = load_shot(r.shot_path, photos);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
     if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
-    if (!r.compression.empty()) shot.settings.compression = r.compression;
-    parse_exr_compression(shot.settings.compression, "--compression");
+    if (!r.compression.empty()) shot.settings.compression = parse_exr_compression(r.compression, "--compression");
     return shot;
 }
 
 Prepared prepare(const RenderRequest& r) {
     Prepared p;
-    const Shot shot = overridden_shot(r);
+    DecodedPhotos photos;  // the faces' photos, decoded once for the head fit and the skin
+    Shot shot = overridden_shot(r, photos);
     if (r.frames.empty()) {
         for (int f = shot.frame_start; f <= shot.frame_end; ++f) p.batch.frames.push_back(f);
     } else {
@@ -93,7 +93,7 @@ Prepared prepare(const RenderRequest& r) {
     p.batch.preview = r.preview;
     p.batch.resume = r.resume;
     check_output_folder(expand_frame_pattern(p.batch.output_pattern, p.batch.frames.front()));
-    p.loaded = std::make_unique<LoadedShot>(shot);
+    p.loaded = std::make_unique<LoadedShot>(std::move(shot), photos);
     return p;
 }
 

@@ -1,13 +1,14 @@
-// kao export: the input read as a shot, or a face file placed in a one-face shot of its own.
+// kao export: the input read as a shot, or a face file placed in a one-face shot of its own (made
+// in memory).
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
 #include "io/face_export.h"
+#include "io/expression_file.h"
 #include "io/frame_range.h"
 #include "io/shot_file.h"
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -40,41 +41,42 @@ bool is_face_file(const std::string& path) {
     return j.is_object() && j.contains("kao_face");
 }
 
-// A face file seen from the front (the demo face's frontal camera) in a shot of its own, posed
-// by nothing, with the library's expressions as its morph targets; written beside the output
-// while it is read.
-Shot face_shot(const ExportRequest& r) {
-    nlohmann::json face{{"id", fs::path(r.input_path).parent_path().filename().string()},
-                        {"face", fs::absolute(r.input_path).string()}};
+// A face file seen from the front (the demo face's frontal camera, one key light) in a one-face
+// shot of its own, made in memory as load_shot makes a shot file's face; posed by nothing, with
+// the library's expressions (if given) as its morph targets.
+Shot face_shot(const ExportRequest& r, DecodedPhotos& photos) {
+    Shot shot;
+    shot.path = r.input_path;
+    shot.format = Format{1920, 1080, 1.0};
+    FaceInstance face = load_face_instance(fs::absolute(r.input_path).string(),
+                                           fs::path(r.input_path).parent_path().filename().string(), photos);
     if (!r.expressions_dir.empty()) {
-        face["expressions"] = fs::absolute(r.expressions_dir).string();
-        face["keys"] = nlohmann::json::array({{{"frame", 1}, {"weights", nlohmann::json::object()}}});
+        auto library = std::make_shared<FaceAnimation>();
+        std::vector<std::string> warnings;
+        library->expressions = load_expression_folder(r.expressions_dir, &warnings);
+        for (const std::string& w : warnings) std::cerr << "kao: warning: " << r.expressions_dir << ": " << w << std::endl;
+        animate_face(face, std::move(library));
     }
-    const nlohmann::json shot{
-        {"kao_shot", 1},
-        {"format", {{"width", 1920}, {"height", 1080}}},
-        {"frames", {1, 1}},
-        {"output", "unused.####.exr"},
-        {"faces", nlohmann::json::array({face})},
-        {"camera", {{"keys", nlohmann::json::array({{{"frame", 1}, {"position", {0, 1.5, 18}}, {"look_at", {0, 0.4, 0}}, {"focal_mm", 45}}})}}},
-        {"lights", nlohmann::json::array({{{"type", "distant"}, {"direction", {0.45, 0.55, 1.0}}, {"intensity", 1.6}}})}};
-    const fs::path temp = fs::path(r.output_path).parent_path() / (".kao-export-shot-" + std::to_string(::getpid()) + ".json");
-    std::ofstream(temp) << shot.dump(1);
-    try {
-        Shot s = load_shot(temp.string());
-        fs::remove(temp);
-        return s;
-    } catch (...) {
-        fs::remove(temp);
-        throw;
-    }
+    shot.faces = {std::move(face)};
+    CameraKey key;
+    key.frame = 1;
+    key.position = Vec3d(0, 1.5, 18);
+    key.look_at = Vec3d(0, 0.4, 0);
+    key.focal_mm = 45;
+    shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 24);
+    DistantLight light;
+    light.direction = Vec3d(0.45, 0.55, 1.0).normalized();
+    light.intensity = 1.6;
+    shot.lights.distant = {light};
+    return shot;
 }
 
 }  // namespace
 
 int export_command(const ExportRequest& r) {
     check_output_folder(r.output_path);
-    Shot shot = is_face_file(r.input_path) ? face_shot(r) : load_shot(r.input_path);
+    DecodedPhotos photos;  // the head fit's silhouettes and the bake's photos, decoded once
+    Shot shot = is_face_file(r.input_path) ? face_shot(r, photos) : load_shot(r.input_path, photos);
     if (shot.faces.empty()) throw InputError(r.input_path, "/faces", "no face to export");
     if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
     FaceExportOptions options;
@@ -82,7 +84,7 @@ int export_command(const ExportRequest& r) {
     options.dicing_rate_px = r.dicing_rate;
     options.texture_px = r.texture_px;
     FaceExportSummary s;
-    write_atomically(r.output_path, [&](const std::string& temp) { s = write_face_gltf(shot, options, temp); });
+    write_atomically(r.output_path, [&](const std::string& temp) { s = write_face_gltf(shot, options, temp, photos); });
     std::cout << r.output_path << ": " << s.triangles << " triangles, " << s.vertices << " vertices, "
               << s.morph_targets << " morph targets, " << s.frames << " frames" << std::endl;
     return 0;

@@ -45,7 +45,8 @@ int expression_encode_command(const ExpressionRequest& r) {
     std::vector<std::string> warnings;
     const PosedTargets posed = load_posed_file(r.input_path, &warnings);
     print_warnings(r.input_path, warnings);
-    const BuiltFace face = build_face(r.face_path);
+    DecodedPhotos photos;
+    const BuiltFace face = build_face(r.face_path, photos);
     const std::string name = posed.name.empty() ? std::filesystem::path(r.output_path).stem().string() : posed.name;
     const Expression e = encode_expression(name, face.surface, posed.points, posed.pose, posed.controls);
     write_json(r.output_path, expression_json(e));
@@ -59,7 +60,8 @@ int expression_apply_command(const ExpressionRequest& r) {
     std::vector<std::string> warnings;
     const Expression e = load_expression_file(r.input_path, &warnings);
     print_warnings(r.input_path, warnings);
-    const BuiltFace face = build_face(r.face_path);
+    DecodedPhotos photos;  // the build's silhouettes, the renders' photos
+    const BuiltFace face = build_face(r.face_path, photos);
     const auto t0 = std::chrono::steady_clock::now();
     const FaceSurface posed = build_face_surface(posed_input(face.input, face.surface, {{&e, r.weight}}));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -74,7 +76,7 @@ int expression_apply_command(const ExpressionRequest& r) {
         write_json(r.report_path, report);
     }
     if (!r.inspect_dir.empty()) {
-        write_face_renders(r.inspect_dir, face_instance(face), posed);
+        write_face_renders(r.inspect_dir, face_instance(face), posed, photos);
         std::cout << "posed face renders in " << r.inspect_dir << std::endl;
     }
     return 0;

@@ -6,6 +6,8 @@
 #include <OpenColorIO/OpenColorIO.h>
 #include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -46,9 +48,18 @@ std::string ColorConfig::default_path() {
     return KAO_DEFAULT_OCIO_CONFIG;
 }
 
-const ColorConfig& ColorConfig::default_config() {
-    static const ColorConfig config(default_path());
+std::shared_ptr<const ColorConfig> ColorConfig::shared(const std::string& path, const std::string& working_space) {
+    static std::mutex mutex;
+    static std::map<std::pair<std::string, std::string>, std::shared_ptr<const ColorConfig>> built;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::shared_ptr<const ColorConfig>& config = built[{path, working_space}];
+    if (!config) config = std::make_shared<const ColorConfig>(path, working_space);  // a throw leaves it empty
     return config;
+}
+
+const ColorConfig& ColorConfig::default_config() {
+    static const std::shared_ptr<const ColorConfig> config = shared(default_path());
+    return *config;
 }
 
 std::vector<std::string> ColorConfig::color_spaces() const {
@@ -96,10 +107,8 @@ void ColorConfig::to_display(std::vector<float>& rgb, const std::string& display
 }
 
 std::shared_ptr<const ColorConfig> color_config_of(const Shot& shot) {
-    if (shot.color.config.empty() && shot.color.working_space.empty())
-        return std::shared_ptr<const ColorConfig>(&ColorConfig::default_config(), [](const ColorConfig*) {});
-    return std::make_shared<const ColorConfig>(shot.color.config.empty() ? ColorConfig::default_path() : shot.color.config,
-                                               shot.color.working_space);
+    return ColorConfig::shared(shot.color.config.empty() ? ColorConfig::default_path() : shot.color.config,
+                               shot.color.working_space);
 }
 
 }  // namespace kao

@@ -16,6 +16,9 @@ public:
     // Throws InputError naming the file when the config cannot be read, or `working_space` (the
     // config's scene_linear role when empty) is not one of its spaces.
     explicit ColorConfig(const std::string& path, const std::string& working_space = "");
+    // The config of `path` and `working_space`, built once per process and shared: a shot's
+    // readers, its binding and its previews use one (configs do not change while kao runs).
+    static std::shared_ptr<const ColorConfig> shared(const std::string& path, const std::string& working_space = "");
     // kao's default: $KAO_OCIO, else $OCIO, else scenes/ocio/config.ocio of this build.
     static const ColorConfig& default_config();
     static std::string default_path();
@@ -40,7 +43,8 @@ private:
 };
 
 struct Shot;
-// The shot's colour config: its own (`color.config`, `color.working_space`) or kao's default.
+// The shot's colour config: its own (`color.config`, `color.working_space`) or kao's default;
+// the one shared config of those settings (ColorConfig::shared).
 std::shared_ptr<const ColorConfig> color_config_of(const Shot& shot);
 
 }  // namespace kao

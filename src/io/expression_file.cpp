@@ -2,7 +2,9 @@
 #include "io/expression_file.h"
 #include "face/landmarks.h"
 #include "io/json_document.h"
+#include "base/error.h"
 #include <cmath>
+#include <filesystem>
 
 namespace kao {
 
@@ -166,6 +168,16 @@ nlohmann::json expression_json(const Expression& e) {
         j["controls"] = controls;
     }
     return j;
+}
+
+std::map<std::string, Expression> load_expression_folder(const std::string& folder, std::vector<std::string>* warnings) {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(folder)) throw InputError(folder, "", "no expression library folder here");
+    std::map<std::string, Expression> library;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder))
+        if (e.is_regular_file() && e.path().extension() == ".json")
+            library.emplace(e.path().stem().string(), load_expression_file(e.path().string(), warnings));
+    return library;
 }
 
 }  // namespace kao

@@ -13,6 +13,7 @@
 #pragma once
 #include "expression/expression.h"
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct PosedTargets {
 // `warnings` collects angles beyond their physiological limits (the file still loads).
 Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
 PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+// Every expression file (*.json) directly in an expression library folder, by file name without
+// ".json" (the name a shot's keys use); an InputError naming the folder if it is not one.
+std::map<std::string, Expression> load_expression_folder(const std::string& folder,
+                                                         std::vector<std::string>* warnings = nullptr);
 // The expression file's JSON (written by the caller, atomically: batch/ is above io/).
 nlohmann::json expression_json(const Expression& e);
 

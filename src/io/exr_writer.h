@@ -6,6 +6,7 @@
 #pragma once
 #include "base/math.h"
 #include "render/film.h"
+#include "scene/exr_compression.h"
 #include "scene/frame_rate.h"
 #include "scene/timecode.h"
 #include <map>
@@ -44,8 +45,6 @@ struct ExrMetadata {
     std::optional<Timecode> timecode;  // timeCode (SMPTE), when the shot gives one
     double overscan_percent = 0;       // kao/overscanPercent: the shot's overscan, per side
 };
-
-enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };
 
 // A compression by its lower-case name (none rle zips zip piz pxr24 b44 b44a dwaa dwab; any case
 // accepted). `source` names where the name came from, for the InputError listing the choices.

@@ -6,7 +6,7 @@
 #include "io/gltf_builder.h"
 #include "io/patch_atlas.h"
 #include "io/preview_output.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "render/film_camera.h"
 #include "tessellate/dice.h"
 #include <Imath/ImathMatrixAlgo.h>
@@ -419,13 +419,15 @@ std::vector<double> target_weights(const Shot& shot, const std::vector<std::stri
 
 }  // namespace
 
-FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& options, const std::string& path) {
+FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& options, const std::string& path,
+                                  DecodedPhotos& photos) {
     const std::vector<int> frames = frames_of(shot, options);
     const FaceExportGeometry g = face_export_geometry(shot, options);
-    const Shot neutral_shot = posed_faces(shot, {});
-    const BoundShaders bound = bind_shaders(neutral_shot);
-    const std::vector<const SurfaceShader*> shaders = bound.per_surface();
-    const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
+    Shot neutral_shot = posed_faces(shot, {});
+    neutral_shot.lights = {};  // the bake reads the shaders' albedo alone: no environment image to decode
+    const ShotBinding bound = bind_shot(neutral_shot, photos);
+    const std::vector<const SurfaceShader*> shaders = bound.shaders.per_surface();
+    const ColorConfig& color = *bound.color;
     const std::vector<uint32_t>& patch_slot = *g.neutral.patch_surface;
     GltfBuilder b;
     FaceExportSummary summary;
@@ -452,7 +454,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
         atlases.emplace_back(tile_patch[f].size(), options.texture_px);
         const std::vector<float> rgb = bake_atlas(atlases.back(), tile_patch[f], g.neutral, shaders);
         face_material.push_back(add_textured_material(
-            b, png_bytes(rgb, options.texture_px, options.texture_px, *color), shot.faces[f].id + " skin", 0.55));
+            b, png_bytes(rgb, options.texture_px, options.texture_px, color), shot.faces[f].id + " skin", 0.55));
     }
 
     std::vector<int> roots, morph_nodes, eye_nodes;
@@ -470,7 +472,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
     for (const WorldSphere& s : g.neutral.spheres) {
         constexpr int kEyeW = 512, kEyeH = 256;
         const std::string name = "eye " + std::to_string(&s - g.neutral.spheres.data());
-        const int mat = add_textured_material(b, png_bytes(bake_eye(s, *shaders[s.slot], kEyeW, kEyeH), kEyeW, kEyeH, *color),
+        const int mat = add_textured_material(b, png_bytes(bake_eye(s, *shaders[s.slot], kEyeW, kEyeH), kEyeW, kEyeH, color),
                                               name, 0.12);
         tg::Node node;
         node.name = name;

@@ -18,6 +18,7 @@
 //   as KHR_lights_punctual (rect and environment lights have no glTF form and are left out).
 // glTF is metres, +Y up, right-handed: kao's world units and axes as they are.
 #pragma once
+#include "io/decoded_photos.h"
 #include "scene/shot.h"
 #include "tessellate/mesh_vertices.h"
 #include "tessellate/triangle_mesh.h"
@@ -52,6 +53,8 @@ struct FaceExportSummary {
 };
 
 // Writes the .glb to `path` (the caller makes it atomic).
-FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& options, const std::string& path);
+// The faces' photos come from `photos` (those load_shot decoded for the head fit, read again).
+FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& options, const std::string& path,
+                                  DecodedPhotos& photos);
 
 }  // namespace kao

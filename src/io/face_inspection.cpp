@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <map>
 #include "io/image_drawing.h"
-#include "io/image_input.h"
 #include "io/inspection_views.h"
 #include "io/turntable.h"
 #include "io/png_output.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "render/frame_renderer.h"
 #include "shaders/photo_projection.h"
 #include "shaders/skin.h"
@@ -94,24 +92,22 @@ void draw_patch_layout(Image& img, const FaceSurface& s, const FaceInstance& fac
     }
 }
 
-Image photo_of(const FaceInstance& face, bool front) {
-    const FacePhoto& photo = front ? face.description.photos.front : face.description.photos.side;
-    return load_image(photo.image, photo.color_space);
+// A copy of the photo to draw into.
+Image photo_of(const FaceInstance& face, bool front, DecodedPhotos& photos) {
+    return *photos.image(front ? face.description.photos.front : face.description.photos.side);
 }
 
 // [Fig. 11/19] The face with its photos projected back, as a shot renders it; with `skin`, the
 // skin shows that projection instead.
 void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir,
-                 std::shared_ptr<const PhotoProjection> skin = nullptr) {
+                 DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> skin = nullptr) {
     Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
     shot.faces = {face};
     shot.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
     shot.faces[0].skin = SkinShading::Photo;                       // the photos as they are, to compare
-    BoundShaders shaders = bind_shaders(shot);
-    if (skin) shaders.owned[face_slot(shot, 0, FacePart::Skin)] = std::make_unique<SkinShader>(skin, SkinShader::Mode::Photo);
-    const BoundLights lights = bind_lights(shot);
-    const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
-    write_png(path, renderer.render(1).film, kInspectionBackground);
+    ShotBinding bound = bind_shot(shot, photos);
+    if (skin) bound.shaders.owned[face_slot(shot, 0, FacePart::Skin)] = std::make_unique<SkinShader>(skin, SkinShader::Mode::Photo);
+    write_png(path, bound.renderer()->render(1).film, kInspectionBackground);
 }
 
 // [S4.8] Which photo each part of the skin reads: the face's own photo choice over a red front
@@ -143,50 +139,50 @@ void render_zebra(const std::string& path, const FaceInstance& face, const FaceS
 
 }  // namespace
 
-void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& s) {
+void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& s, DecodedPhotos& photos) {
     namespace fs = std::filesystem;
     fs::create_directories(dir);
-    render_view((fs::path(dir) / "model_front.png").string(), face, s, Vec3d(0, 0, 1));
-    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7));
+    render_view((fs::path(dir) / "model_front.png").string(), face, s, Vec3d(0, 0, 1), photos);
+    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7), photos);
 }
 
-void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s,
+void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s, DecodedPhotos& photos,
                            const FittedHeadMesh& head) {
     namespace fs = std::filesystem;
     fs::create_directories(dir);
     auto out = [&](const char* name) { return (fs::path(dir) / name).string(); };
     for (bool front : {true, false}) {
-        Image img = photo_of(face, front);
+        Image img = photo_of(face, front, photos);
         draw_head_outline(img, head, face, front);
         draw_outline(img, s, face, front);
         draw_points(img, face, front);
         write_png(out(front ? "front_points.png" : "side_points.png"), img);
     }
-    Image layout = photo_of(face, true);
+    Image layout = photo_of(face, true, photos);
     draw_patch_layout(layout, s, face);
     draw_points(layout, face, true);
     write_png(out("front_patches.png"), layout);
 
     const double side = face.reconstruction.mapping.side_sign;
     const Vec3d three_quarter(0.7, 0.25, 0.7);
-    render_view(out("model_front.png"), face, s, Vec3d(0, 0, 1));
-    render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001));
-    render_view(out("model_three_quarter.png"), face, s, three_quarter);
-    render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05));
+    render_view(out("model_front.png"), face, s, Vec3d(0, 0, 1), photos);
+    render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001), photos);
+    render_view(out("model_three_quarter.png"), face, s, three_quarter, photos);
+    render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05), photos);
     // Where the side photo is stretched most [S4.8]: the back of the head and the neck, and the
     // side the side photo does not show (its colours mirrored from the shown side).
-    render_view(out("model_back.png"), face, s, Vec3d(0, 0.15, -1));
-    render_view(out("model_far_side.png"), face, s, Vec3d(side > 0 ? 1 : -1, 0, 0.0001));
+    render_view(out("model_back.png"), face, s, Vec3d(0, 0.15, -1), photos);
+    render_view(out("model_far_side.png"), face, s, Vec3d(side > 0 ? 1 : -1, 0, 0.0001), photos);
     const auto choice = photo_choice_colours(face, s);
-    render_view(out("photo_choice.png"), face, s, three_quarter, choice);
-    render_view(out("photo_choice_back.png"), face, s, Vec3d(-0.7, 0.25, -0.7), choice);
+    render_view(out("photo_choice.png"), face, s, three_quarter, photos, choice);
+    render_view(out("photo_choice_back.png"), face, s, Vec3d(-0.7, 0.25, -0.7), photos, choice);
 
     const std::vector<BiquarticPatch> c2 = skin_patches(s, false);
     std::vector<BiquarticPatch> g1;
     for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
     render_zebra(out("zebra_c2.png"), face, s, c2, three_quarter);
     render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), three_quarter);
-    write_turntable(out("turntable.png"), face, s);
+    write_turntable(out("turntable.png"), face, s, photos);
 }
 
 }  // namespace kao

@@ -11,6 +11,7 @@
 // a turntable of the built, textured face (turntable.png, io/turntable) [S4.7: from any direction].
 #pragma once
 #include "face/face_surface.h"
+#include "io/decoded_photos.h"
 #include "scene/shot.h"
 #include <array>
 #include <string>
@@ -26,10 +27,12 @@ struct FittedHeadMesh {
 
 // With `head`, front_points.png and side_points.png also show the fitted head model's outline
 // (cyan) under the surface's (yellow).
+// The photos are read from `photos` (each decoded once for the whole inspection).
 void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& surface,
-                           const FittedHeadMesh& head = {});
+                           DecodedPhotos& photos, const FittedHeadMesh& head = {});
 // The face rendered front and three-quarter (model_front.png, model_three_quarter.png): what
 // `kao expression apply --inspect` shows of a posed face.
-void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& surface);
+void write_face_renders(const std::string& dir, const FaceInstance& face, const FaceSurface& surface,
+                        DecodedPhotos& photos);
 
 }  // namespace kao

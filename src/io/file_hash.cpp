@@ -1,23 +1,15 @@
-// File hash: FNV-1a over the bytes, streamed.
+// File hash: FNV-1a over the bytes.
 #include "io/file_hash.h"
-#include "base/error.h"
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 
 namespace kao {
 
-std::string file_hash(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot read the file to fingerprint it");
+std::string bytes_hash(const std::string& bytes) {
     uint64_t h = 0xcbf29ce484222325ull;
-    char buf[1 << 16];
-    while (in) {
-        in.read(buf, sizeof buf);
-        for (std::streamsize i = 0; i < in.gcount(); ++i) {
-            h ^= uint8_t(buf[i]);
-            h *= 0x100000001b3ull;
-        }
+    for (const char c : bytes) {
+        h ^= uint8_t(c);
+        h *= 0x100000001b3ull;
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

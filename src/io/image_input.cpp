@@ -7,11 +7,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 
 namespace kao {
 
 namespace {
+
+std::atomic<size_t> g_images_decoded{0};
 
 // libpng and OIIO's PNG reader print their own lines on stderr when a file is cut short, besides
 // the error OIIO returns; kao reports that error as its one message, so stderr is pointed at
@@ -44,6 +47,7 @@ void check_color_space(const std::string& color_space, const ColorConfig& color,
 // The opened image's first subimage as RGB (grey repeated, alpha dropped) in the working space.
 Image read_rgb(std::unique_ptr<OIIO::ImageInput> in, const std::string& color_space, const ColorConfig& color,
                const std::string& file, const std::string& where) {
+    ++g_images_decoded;
     const OIIO::ImageSpec spec = in->spec();
     std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
     std::string why;
@@ -78,6 +82,8 @@ std::string extension_of_mime(const std::string& mime) {
 }
 
 }  // namespace
+
+size_t images_decoded() { return g_images_decoded; }
 
 Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
     check_color_space(color_space, color, path);

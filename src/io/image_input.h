@@ -19,6 +19,10 @@ Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std:
                              const std::string& color_space, const ColorConfig& color, const std::string& file,
                              const std::string& where);
 
+// How many images this process has decoded (files and in-memory ones): what a test counts to
+// hold a command to decoding each photo once (io/decoded_photos).
+size_t images_decoded();
+
 // Why the image at `path` cannot be opened (its header read), or "" when it can: for checking a
 // file named in a shot before anything renders.
 std::string image_open_error(const std::string& path);

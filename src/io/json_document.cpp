@@ -149,15 +149,6 @@ json parse_json(const std::string& text, const std::string& file) {
     return json::parse(text);
 }
 
-std::string read_text(const std::string& path, const std::string& kind) {
-    std::ifstream in(path, std::ios::binary);
-    const int error = errno;  // before the message's strings are built
-    if (!in) throw InputError(path, "", "cannot read the " + kind + ": " + std::strerror(error));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // ---------------------------------------------------------------------------------------------
 // Unknown keys and suggestions
 
@@ -300,8 +291,17 @@ Vec3d JsonField::unit_color() const {
 JsonDocument::JsonDocument(const std::string& text, std::string file)
     : file_(std::move(file)), value_(parse_json(text, file_)) {}
 
+std::string read_text_file(const std::string& path, const std::string& kind) {
+    std::ifstream in(path, std::ios::binary);
+    const int error = errno;  // before the message's strings are built
+    if (!in) throw InputError(path, "", "cannot read the " + kind + ": " + std::strerror(error));
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 JsonDocument load_json_file(const std::string& path, const std::string& kind) {
-    return JsonDocument(read_text(path, kind), path);
+    return JsonDocument(read_text_file(path, kind), path);
 }
 
 std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {

@@ -90,5 +90,7 @@ std::string quoted_list(const std::vector<std::string>& names);
 // Reads and parses the file at `path`. `kind` names it if it cannot be read: "cannot read the
 // <kind>: <reason>", e.g. kind "shot file".
 JsonDocument load_json_file(const std::string& path, const std::string& kind);
+// The file's bytes, failing as load_json_file does: for a reader that also needs the bytes.
+std::string read_text_file(const std::string& path, const std::string& kind);
 
 }  // namespace kao

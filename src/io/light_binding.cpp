@@ -2,7 +2,6 @@
 // environment (or the uniform sky when the shot gives no environment). An environment's image
 // is read through OpenImageIO and converted to the working space by the shot's colour config.
 #include "io/light_binding.h"
-#include "io/color_config.h"
 #include "io/image_input.h"
 #include "render/distant_emitter.h"
 #include "render/environment_emitter.h"
@@ -22,7 +21,7 @@ std::unique_ptr<Emitter> environment_emitter(const EnvironmentLight& e, const Co
 }
 }  // namespace
 
-BoundLights bind_lights(const Shot& shot) {
+BoundLights bind_lights(const Shot& shot, const ColorConfig& color) {
     BoundLights b;
     const ShotLights& l = shot.lights;
     for (const DistantLight& d : l.distant)
@@ -35,7 +34,7 @@ BoundLights bind_lights(const Shot& shot) {
         b.owned.push_back(std::make_unique<RectEmitter>(to_float(r.center), to_float(r.edge_u), to_float(r.edge_v),
                                                         to_float(r.color * r.intensity), r.samples));
     if (l.environment) {
-        b.owned.push_back(environment_emitter(*l.environment, *color_config_of(shot)));
+        b.owned.push_back(environment_emitter(*l.environment, color));
     } else if (l.sky.intensity > 0 || l.sky.visible) {
         b.owned.push_back(std::make_unique<SkyEmitter>(to_float(l.sky.color * l.sky.intensity), l.sky.visible, l.sky.samples));
     }

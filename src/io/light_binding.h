@@ -1,6 +1,7 @@
 // Light binding: the emitters (render/) for a shot's light descriptions (scene/lights.h), with
 // colours taken into the working space and environment images loaded through OpenImageIO.
 #pragma once
+#include "io/color_config.h"
 #include "render/emitter.h"
 #include "scene/shot.h"
 #include <memory>
@@ -17,6 +18,7 @@ struct BoundLights {
     }
 };
 
-BoundLights bind_lights(const Shot& shot);
+// Colours and environment images taken into `color`'s working space (the shot's colour config).
+BoundLights bind_lights(const Shot& shot, const ColorConfig& color);
 
 }  // namespace kao

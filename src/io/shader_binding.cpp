@@ -4,9 +4,6 @@
 // teeth the teeth shader; eyeballs the eye shader; each glTF prop material the prop material with
 // its base-colour texture (or the shadow catcher).
 #include "io/shader_binding.h"
-#include "io/color_config.h"
-#include "io/image_input.h"
-#include "io/photo_silhouette.h"
 #include "shaders/eye.h"
 #include "shaders/lambert.h"
 #include "shaders/photo_projection.h"
@@ -33,9 +30,8 @@ std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m, std::shared
 }
 }  // namespace
 
-BoundShaders bind_shaders(const Shot& shot) {
+BoundShaders bind_shaders(const Shot& shot, const ColorConfig& color, DecodedPhotos& photos) {
     BoundShaders b;
-    const std::shared_ptr<const ColorConfig> color = color_config_of(shot);
     // The world network's patches (build_world_surfaces): the surfaces', then each face's.
     size_t first_patch = 0;
     for (const Surface& s : shot.surfaces) {
@@ -44,10 +40,8 @@ BoundShaders bind_shaders(const Shot& shot) {
     }
     for (const FaceInstance& f : shot.faces) {
         const FacePhotos& ph = f.description.photos;
-        ProjectedPhoto front{std::make_shared<Image>(load_image(ph.front.image, ph.front.color_space, *color)), {}};
-        ProjectedPhoto side{std::make_shared<Image>(load_image(ph.side.image, ph.side.color_space, *color)), {}};
-        front.silhouette = photo_silhouette(*front.image);
-        side.silhouette = photo_silhouette(*side.image);
+        ProjectedPhoto front{photos.image(ph.front, color), *photos.silhouette(ph.front, color)};
+        ProjectedPhoto side{photos.image(ph.side, color), *photos.silhouette(ph.side, color)};
         const FaceSurface photographed = photographed_face(f);
         auto choice = std::make_shared<const PhotoChoice>(
             choose_photos(photographed_skin(photographed), f.description.params.texture));

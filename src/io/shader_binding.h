@@ -1,5 +1,8 @@
-// Shader binding: the shader object for each of a shot's surfaces, from its material.
+// Shader binding: the shader object for each of a shot's surfaces, from its material (one part
+// of io/shot_binding, the way from a shot to a renderer).
 #pragma once
+#include "io/color_config.h"
+#include "io/decoded_photos.h"
 #include "render/shader.h"
 #include "scene/shot.h"
 #include <memory>
@@ -16,6 +19,7 @@ struct BoundShaders {
     }
 };
 
-BoundShaders bind_shaders(const Shot& shot);
+// The faces' photos come from `photos`, decoded through `color` (the shot's colour config).
+BoundShaders bind_shaders(const Shot& shot, const ColorConfig& color, DecodedPhotos& photos);
 
 }  // namespace kao

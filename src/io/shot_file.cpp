@@ -2,8 +2,10 @@
 // camera, lights: io/light_file), read from a validated JSON document (io/json_document.h).
 #include "io/shot_file.h"
 #include "io/color_config.h"
+#include "io/decoded_photos.h"
 #include "io/face_animation_file.h"
 #include "io/face_file.h"
+#include "io/file_hash.h"
 #include "io/head_model_file.h"
 #include <filesystem>
 #include "base/error.h"
@@ -163,7 +165,7 @@ RenderSettings read_render(const JsonField& f) {
         const JsonField c = f.at("compression");
         const std::string name = c.string("an EXR compression name like \"zip\"");
         try {
-            s.compression = exr_compression_name(parse_exr_compression(name, ""));
+            s.compression = parse_exr_compression(name, "");
         } catch (const InputError& e) {
             c.fail(e.what());
         }
@@ -352,14 +354,14 @@ ColorSettings read_color(const JsonField& f, const std::string& shot_path) {
         const std::filesystem::path rel = f.at("config").string("an OCIO config path");
         c.config = (rel.is_absolute() ? rel : std::filesystem::path(shot_path).parent_path() / rel).string();
         try {
-            ColorConfig probe(c.config);
+            ColorConfig::shared(c.config);
         } catch (const InputError& e) {
             f.at("config").fail(e.what());
         }
     }
     if (f.has("working_space")) {
         c.working_space = f.at("working_space").string("a colour space of the config");
-        const ColorConfig probe(c.config.empty() ? ColorConfig::default_path() : c.config);
+        const ColorConfig& probe = *ColorConfig::shared(c.config.empty() ? ColorConfig::default_path() : c.config);
         if (!probe.has_color_space(c.working_space))
             f.at("working_space").fail("no colour space \"" + c.working_space + "\" in " + probe.path() + " (it has " +
                                        quoted_list(probe.color_spaces()) + ")");
@@ -369,7 +371,7 @@ ColorSettings read_color(const JsonField& f, const std::string& shot_path) {
 
 // Faces placed in the shot: a face file (relative to the shot file), read and reconstructed
 // [S4.3] here so that every problem is found before rendering starts.
-std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot_path) {
+std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot_path, DecodedPhotos& photos) {
     const std::string expectation = "an array of faces {id, face, transform}";
     f.expect_array(expectation);
     std::vector<FaceInstance> faces;
@@ -377,15 +379,12 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
         const JsonField e = f.at(i);
         e.expect_object({"id", "face", "transform", "skin", "expressions", "keys", "speech", "gaze"},
                         "a face {id, face, transform, skin, expressions, keys, speech, gaze}");
-        FaceInstance fi;
-        fi.id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
+        const std::string id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
         const std::string rel = e.required("face", "the face file (face.json)").string("a face file path");
         const std::filesystem::path p = std::filesystem::path(rel).is_absolute()
                                             ? std::filesystem::path(rel)
                                             : std::filesystem::path(shot_path).parent_path() / rel;
-        fi.description = load_face_file(p.string());
-        fi.reconstruction = reconstruct_points(fi.description.photos, p.string());
-        fi.head_net = face_head_net(fi.description, fi.reconstruction);
+        FaceInstance fi = load_face_instance(p.string(), id, photos);
         if (e.has("transform")) fi.transform = read_transform(e.at("transform"));
         if (e.has("skin")) {
             const JsonField k = e.at("skin");
@@ -393,17 +392,13 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
             if (mode != "lit" && mode != "photo") k.expected("\"lit\" (the photo as albedo under the lights) or \"photo\" (as photographed, unlit)");
             fi.skin = mode == "photo" ? SkinShading::Photo : SkinShading::Lit;
         }
-        fi.animation = read_face_animation(e, std::filesystem::path(shot_path).parent_path());
-        if (fi.animation) {
-            fi.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(fi)));
-            fi.neutral_reference = std::make_shared<const std::vector<BiquarticPatch>>(fi.neutral->patches().reference);
-        }
+        animate_face(fi, read_face_animation(e, std::filesystem::path(shot_path).parent_path()));
         faces.push_back(std::move(fi));
     }
     return faces;
 }
 
-Shot read_shot(const JsonField& root, const std::string& path) {
+Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& photos) {
     const std::string top_level = "a JSON object at the top level";
     if (!root.value().is_object()) root.expected(top_level);
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
@@ -417,7 +412,7 @@ Shot read_shot(const JsonField& root, const std::string& path) {
     read_frames(root.required("frames", "[start, end]"), shot);
     shot.output = read_output(root, path);
     if (root.has("render")) shot.settings = read_render(root.at("render"));
-    if (root.has("faces")) shot.faces = read_faces(root.at("faces"), path);
+    if (root.has("faces")) shot.faces = read_faces(root.at("faces"), path, photos);
     if (!root.has("surfaces") && shot.faces.empty() && !root.has("props"))
         root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces or props)");
     if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
@@ -441,9 +436,37 @@ Shot read_shot(const JsonField& root, const std::string& path) {
 
 Mat4d read_shot_transform(const JsonField& f) { return read_transform(f); }
 
+FaceInstance load_face_instance(const std::string& face_path, const std::string& id, DecodedPhotos& photos) {
+    FaceInstance face;
+    face.id = id;
+    face.description = load_face_file(face_path);
+    face.reconstruction = reconstruct_points(face.description.photos, face_path);
+    const FacePhotos& ph = face.description.photos;
+    const bool outline = face.description.params.head_outline;  // the fit reads the silhouettes
+    face.head_net = face_head_net(face.description, face.reconstruction, nullptr,
+                                  outline ? photos.silhouette(ph.front).get() : nullptr,
+                                  outline ? photos.silhouette(ph.side).get() : nullptr);
+    return face;
+}
+
+void animate_face(FaceInstance& face, std::shared_ptr<const FaceAnimation> animation) {
+    face.animation = std::move(animation);
+    if (!face.animation) return;
+    face.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(face)));
+    face.neutral_reference = std::make_shared<const std::vector<BiquarticPatch>>(face.neutral->patches().reference);
+}
+
+Shot load_shot(const std::string& path, DecodedPhotos& photos) {
+    const std::string bytes = read_text_file(path, "shot file");
+    const JsonDocument document(bytes, path);
+    Shot shot = read_shot(document.root(), path, photos);
+    shot.hash = bytes_hash(bytes);
+    return shot;
+}
+
 Shot load_shot(const std::string& path) {
-    const JsonDocument document = load_json_file(path, "shot file");
-    return read_shot(document.root(), path);
+    DecodedPhotos photos;
+    return load_shot(path, photos);
 }
 
 }  // namespace kao

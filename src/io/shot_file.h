@@ -1,6 +1,7 @@
 // Shot files: the JSON description of one shot, read into a Shot. Every mistake in the file is an
 // InputError naming the file, the JSON pointer and what was expected.
 #pragma once
+#include "io/decoded_photos.h"
 #include "scene/shot.h"
 #include <string>
 
@@ -10,7 +11,7 @@ constexpr int kShotFileVersion = 1;  // the "kao_shot" value this reader underst
 constexpr int kMaxImageSide = 16384;
 constexpr int kMaxSamples = 65536;
 
-// Reads the shot file at `path`. The format, briefly (all keys checked; unknown keys are errors):
+// Reads the shot file at `path` (once: Shot::hash is taken from the same bytes). The format, briefly (all keys checked; unknown keys are errors):
 //   kao_shot: 1                                         required
 //   format: {width, height, pixel_aspect?}              required; sides 1..16384
 //   fps: 25 | "30000/1001" | [30000, 1001]              required
@@ -27,7 +28,18 @@ constexpr int kMaxSamples = 65536;
 //           {chan, frame_offset?, focal_mm?, filmback_mm?} (io/matchmove_camera.h)
 //   light: {direction, color, intensity}, sky: {color, intensity, visible}     optional
 //   props: [{gltf, transform?, material?, color_space?}]  glTF props (io/prop_file.h)
+// The faces' photos (their silhouettes, for the head fit) are decoded into `photos`, for the
+// binding to use again (io/shot_binding).
+Shot load_shot(const std::string& path, DecodedPhotos& photos);
 Shot load_shot(const std::string& path);
+
+// A face file as a shot places it: read, its points reconstructed [S4.3] and the head model
+// fitted (the silhouettes from `photos`), at the origin, unanimated. The shot file's faces and
+// kao export's one-face shot of a face file are made by it.
+FaceInstance load_face_instance(const std::string& face_path, const std::string& id, DecodedPhotos& photos);
+// Gives the face its animation (may be null) and, with one, the neutral build every frame's
+// rebuild starts from and its texture reference.
+void animate_face(FaceInstance& face, std::shared_ptr<const FaceAnimation> animation);
 
 class JsonField;
 // A shot file's `transform` object, as above; for the readers of the shot's other sections.

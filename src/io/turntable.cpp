@@ -1,10 +1,8 @@
 // Turntable: four renders through the frame pipeline, side by side.
 #include "io/turntable.h"
 #include "io/inspection_views.h"
-#include "io/light_binding.h"
 #include "io/png_output.h"
-#include "io/shader_binding.h"
-#include "render/frame_renderer.h"
+#include "io/shot_binding.h"
 #include <algorithm>
 #include <cmath>
 
@@ -12,24 +10,21 @@ namespace kao {
 
 namespace {
 
-Image render_turn(const FaceInstance& face, const FaceSurface& s, double degrees) {
+Image render_turn(const FaceInstance& face, const FaceSurface& s, double degrees, DecodedPhotos& photos) {
     const double a = degrees * kPi / 180.0;
     Shot shot = view_shot(face, s, points_centre(s), Vec3d(std::sin(a), 0.0, std::cos(a)), 1.6);
     shot.faces = {face};
     shot.faces[0].built = std::make_shared<const FaceSurface>(s);
     shot.faces[0].skin = SkinShading::Lit;  // as a shot renders it
-    const BoundShaders shaders = bind_shaders(shot);
-    const BoundLights lights = bind_lights(shot);
-    const FrameRenderer renderer(shot, shaders.per_surface(), lights.emitters());
-    return film_image(renderer.render(1).film);
+    return film_image(bind_shot(shot, photos).renderer()->render(1).film);
 }
 
 }  // namespace
 
-void write_turntable(const std::string& path, const FaceInstance& face, const FaceSurface& s) {
+void write_turntable(const std::string& path, const FaceInstance& face, const FaceSurface& s, DecodedPhotos& photos) {
     Image strip;
     for (int k = 0; k < 4; ++k) {
-        const Image view = render_turn(face, s, kTurntableDegrees[k]);
+        const Image view = render_turn(face, s, kTurntableDegrees[k], photos);
         if (strip.rgb.empty()) strip = Image{view.width * 4, view.height, std::vector<float>(view.rgb.size() * 4)};
         const int x0 = k * view.width;
         for (int y = 0; y < view.height; ++y)

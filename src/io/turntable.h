@@ -3,6 +3,7 @@
 // the face checked from any direction].
 #pragma once
 #include "face/face_surface.h"
+#include "io/decoded_photos.h"
 #include "scene/shot.h"
 #include <string>
 
@@ -12,6 +13,6 @@ namespace kao {
 // subject's left (camera on +X), 180 the back, 270 the subject's right.
 constexpr double kTurntableDegrees[4] = {0, 90, 180, 270};
 
-void write_turntable(const std::string& path, const FaceInstance& face, const FaceSurface& surface);
+void write_turntable(const std::string& path, const FaceInstance& face, const FaceSurface& surface, DecodedPhotos& photos);
 
 }  // namespace kao

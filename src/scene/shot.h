@@ -2,6 +2,7 @@
 // placed in the world, the camera path, lights and render settings. io/ fills it from JSON.
 #pragma once
 #include "scene/camera_path.h"
+#include "scene/exr_compression.h"
 #include "scene/face_animation.h"
 #include "scene/lights.h"
 #include "face/face_description.h"
@@ -116,7 +117,7 @@ struct RenderSettings {
     int samples = 16;             // samples per pixel
     double dicing_rate_px = 1.0;  // target tessellation edge length in pixels
     double offscreen_dicing_scale = 4.0;
-    std::string compression = "zip";
+    ExrCompression compression = ExrCompression::Zip;
     double filter_width_px = 2.0;  // pixel filter support (tent/Blackman-Harris width)
     AovSelection aovs;
     double overscan_percent = 0.0;  // data window larger than the display window, per side
@@ -132,6 +133,7 @@ struct ColorSettings {
 
 struct Shot {
     std::string path;  // the file it came from, for messages
+    std::string hash;  // of the bytes read from it (io/file_hash; empty for a shot made in memory)
     ColorSettings color;
     Format format;
     FrameRate rate;

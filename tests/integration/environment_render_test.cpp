@@ -1,11 +1,9 @@
 // A rendered frame's background is the environment along each camera ray, as the emitter's own
 // lookup gives it (unturned, the studio's fill is ahead; turned 90°, wall), with alpha 1 when the
 // environment is visible and 0 when not.
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "io/shot_file.h"
 #include "render/environment_emitter.h"
-#include "render/frame_renderer.h"
 #include "support/shot_json.h"
 #include <gtest/gtest.h>
 
@@ -33,10 +31,10 @@ json background_shot(double rotation_deg, bool visible) {
 
 Film render_background(const std::string& name, double rotation_deg, bool visible, Vec3f& expected_centre) {
     const Shot shot = load_shot(test::write_shot(name, background_shot(rotation_deg, visible)));
-    const BoundShaders shaders = bind_shaders(shot);
-    const BoundLights lights = bind_lights(shot);
-    expected_centre = lights.owned.at(0)->escaped(kFill);
-    return FrameRenderer(shot, shaders.per_surface(), lights.emitters()).render(1).film;
+    DecodedPhotos photos;
+    const ShotBinding bound = bind_shot(shot, photos);
+    expected_centre = bound.lights.owned.at(0)->escaped(kFill);
+    return bound.renderer()->render(1).film;
 }
 
 TEST(EnvironmentRender, BackgroundIsTheImageAlongTheCameraRay) {

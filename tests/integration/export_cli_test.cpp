@@ -54,6 +54,20 @@ TEST(ExportCli, BlenderImportsTheExportWithItsShapeKeysWhenInstalled) {
     EXPECT_TRUE(j["meshes"].contains("eye 0"));
 }
 
+// A face file is exported from a one-face shot made in memory (the shot file once written beside
+// the output lacked "fps" and failed to load), its expression library's every expression a
+// morph target.
+TEST(ExportCli, AFaceFileExportsWithItsLibraryAsMorphTargets) {
+    const kao::test::ScratchDir dir("export_face_file");
+    const fs::path glb = dir / "lee.glb";
+    const ToolRun r = run_kao("export " + std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/face.json -o " + glb.string() +
+                                  " --expressions " + std::string(KAO_SOURCE_DIR) + "/scenes/expressions --dicing-rate 16 --texture-size 512",
+                              dir);
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("23 morph targets, 1 frames"), std::string::npos) << r.out;
+    EXPECT_GT(fs::file_size(glb), 0u);
+}
+
 TEST(ExportCli, BadInputIsExitTwoWithOneMessageAndNoFile) {
     const kao::test::ScratchDir dir("export_bad");
     const ToolRun missing = run_kao("export " + (dir / "none.json").string() + " -o " + (dir / "x.glb").string(), dir);

@@ -4,10 +4,8 @@
 // turns a glTF ground into the plate's matte under a shot surface's shadow; the CLI renders the
 // shot to an EXR with the same colours and stops with exit code 2 at a bad prop.
 #include "io/color_config.h"
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "io/shot_file.h"
-#include "render/frame_renderer.h"
 #include "support/exr_expectations.h"
 #include "support/gltf_scene.h"
 #include "support/run_tool.h"
@@ -56,9 +54,8 @@ Vec3f linear(const std::array<uint8_t, 3>& srgb) {
 }
 
 Film render(const Shot& shot) {
-    const BoundShaders shaders = bind_shaders(shot);
-    const BoundLights lights = bind_lights(shot);
-    return FrameRenderer(shot, shaders.per_surface(), lights.emitters()).render(1).film;
+    DecodedPhotos photos;
+    return bind_shot(shot, photos).renderer()->render(1).film;
 }
 
 // The film pixel that sees world point `p` at frame 1.

@@ -3,10 +3,8 @@
 // steps; the motion AOV shows the upper lids moving down and the lower lids up, nothing else on
 // the face moving, and the blur changes the picture only around the eyes; without blur the
 // motion AOV still sees the lids move (from the frame to the next).
-#include "io/light_binding.h"
-#include "io/shader_binding.h"
+#include "io/shot_binding.h"
 #include "io/shot_file.h"
-#include "render/frame_renderer.h"
 #include <gtest/gtest.h>
 #include <cmath>
 
@@ -14,18 +12,18 @@ namespace kao {
 namespace {
 
 TEST(MotionBlurFace, TheBlinkBlursTheLidsAndOnlyThem) {
-    Shot shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json");
+    DecodedPhotos photos;
+    Shot shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json", photos);
     shot.format.width = 160;
     shot.format.height = 90;
     shot.settings.samples = 4;
     shot.settings.aovs.motion = true;
     shot.camera = CameraPath({shot.camera.keys()[1]}, shot.camera.aim(), 36, 24);  // still
-    const BoundShaders shaders = bind_shaders(shot);
-    const BoundLights lights = bind_lights(shot);
-    const FrameResult still = FrameRenderer(shot, shaders.per_surface(), lights.emitters()).render(11);
+    const ShotBinding bound = bind_shot(shot, photos);  // binds by reference: the shutter below is seen
+    const FrameResult still = bound.renderer()->render(11);
     shot.settings.motion_blur.shutter = 0.5;
     shot.settings.motion_blur.steps = 3;
-    const FrameResult blurred = FrameRenderer(shot, shaders.per_surface(), lights.emitters()).render(11);
+    const FrameResult blurred = bound.renderer()->render(11);
     EXPECT_EQ(blurred.time_steps, 3u);
     EXPECT_EQ(blurred.camera_steps, 1u);
     EXPECT_EQ(blurred.triangles, still.triangles);  // diced once, at the frame

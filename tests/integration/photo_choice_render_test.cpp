@@ -7,10 +7,8 @@
 #include "face/photo_reconstruction.h"
 #include "io/face_file.h"
 #include "io/image_input.h"
-#include "io/light_binding.h"
 #include "io/png_output.h"
-#include "io/shader_binding.h"
-#include "render/frame_renderer.h"
+#include "io/shot_binding.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -55,9 +53,8 @@ Film render_face(const FaceInstance& face, const Vec3d& target, const Vec3d& dir
     key.focal_mm = 36.0 * 4.0;
     shot.camera = CameraPath({key}, CameraPath::Aim::LookAt, 36, 36);
     shot.faces = {face};
-    const BoundShaders shaders = bind_shaders(shot);
-    const BoundLights lights = bind_lights(shot);
-    return FrameRenderer(shot, shaders.per_surface(), lights.emitters()).render(1).film;
+    DecodedPhotos photos;
+    return bind_shot(shot, photos).renderer()->render(1).film;
 }
 
 // The mean colour of the skin pixels (fully covered) whose world position passes `where`, and

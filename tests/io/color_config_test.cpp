@@ -90,6 +90,10 @@ TEST(ColorConfig, AShotNamesItsConfigAndWorkingSpace) {
     const Shot s = load_shot((dir / "a.json").string());
     EXPECT_EQ(s.color.working_space, "ACES2065-1");
     EXPECT_EQ(color_config_of(s)->working_space(), "ACES2065-1");
+    // One config per shot: its readers, its binding and its previews share the one built.
+    EXPECT_EQ(color_config_of(s).get(), color_config_of(s).get());
+    EXPECT_EQ(color_config_of(s).get(), ColorConfig::shared(kConfig, "ACES2065-1").get());
+    EXPECT_EQ(color_config_of(Shot{}).get(), &ColorConfig::default_config());
     shot["color"] = {{"working_space", "Adobe RGB"}};
     std::ofstream(dir / "b.json") << shot.dump();
     try {

@@ -3,6 +3,7 @@
 // expression alone at weight 1 (and the rebuilt vertices lie on the rebuilt surface), the weights
 // animation follows the shot's keys, and the camera node and its yfov are the shot camera's.
 #include "io/face_export.h"
+#include "io/image_input.h"
 #include "io/shot_file.h"
 #include "support/run_tool.h"
 #include <Imath/ImathQuat.h>
@@ -26,18 +27,22 @@ struct Exported {
     FaceExportOptions options;
     FaceExportGeometry geometry;
     tg::Model model;
+    size_t images_decoded = 0;  // by the shot's load and the export together
 };
 
 const Exported& exported() {
     static const Exported e = [] {
         Exported x;
-        x.shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json");
+        const size_t decoded_before = images_decoded();
+        DecodedPhotos photos;
+        x.shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json", photos);
         x.options.frames = {1, 2, 3, 13, 14, 40, 60, 75, 90, 100};
         x.options.dicing_rate_px = 12;
         x.options.texture_px = 1024;
         x.options.eye_rings = 8;
         const std::string path = (kao::test::fresh_folder("face_export") / "face.glb").string();
-        write_face_gltf(x.shot, x.options, path);
+        write_face_gltf(x.shot, x.options, path, photos);
+        x.images_decoded = images_decoded() - decoded_before;
         x.geometry = face_export_geometry(x.shot, x.options);
         tg::TinyGLTF loader;
         std::string err, warn;
@@ -71,6 +76,12 @@ Key bits(const Vec3f& p) {
     std::memcpy(&std::get<1>(k), &p.y, 4);
     std::memcpy(&std::get<2>(k), &p.z, 4);
     return k;
+}
+
+// One start-up path: the head fit's silhouettes and the bake's photo projection read the same two
+// decoded photos (before DecodedPhotos each photo was decoded twice: 4).
+TEST(FaceExport, TheShotsLoadAndTheExportDecodeEachPhotoOnce) {
+    EXPECT_EQ(exported().images_decoded, 2u);
 }
 
 TEST(FaceExport, VerticesAreTheTessellationsAndMorphDeltasTheRebuiltDisplacement) {

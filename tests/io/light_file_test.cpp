@@ -1,7 +1,7 @@
 // The shot file's lights: a "lights" array of every type reads back and binds to emitters (an
 // environment replacing the sky, its image converted from its colour space); the older "light"
 // and "sky" keys keep working; mistakes name the JSON pointer.
-#include "io/light_binding.h"
+#include "io/shot_binding.h"
 #include "io/shot_file.h"
 #include "render/environment_emitter.h"
 #include "support/shot_json.h"
@@ -34,6 +34,12 @@ std::string write_environment_image() {
     EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
     out->close();
     return "env/grey.exr";
+}
+
+// The shot's lights as its binding makes them (the emitters do not refer to the shot).
+BoundLights lights_of(const Shot& shot) {
+    DecodedPhotos photos;
+    return bind_shot(shot, photos).lights;
 }
 
 json every_light() {
@@ -81,7 +87,7 @@ TEST(LightFile, LightsArrayReadsBack) {
 TEST(LightFile, EnvironmentReplacesTheSkyWhenBound) {
     json shot = minimal_shot();
     shot["lights"] = every_light();
-    const BoundLights bound = bind_lights(load_shot(write_shot("bound", shot)));
+    const BoundLights bound = lights_of(load_shot(write_shot("bound", shot)));
     ASSERT_EQ(bound.owned.size(), 4u);  // distant, sphere, rect, environment: no sky
     EXPECT_EQ(bound.owned[3]->samples, 8);
     EXPECT_TRUE(bound.owned[3]->visible_in_background());
@@ -96,7 +102,7 @@ TEST(LightFile, EnvironmentReplacesTheSkyWhenBound) {
 TEST(LightFile, EnvironmentImageIsConvertedFromItsColourSpace) {
     json shot = minimal_shot();
     shot["lights"] = json::array({{{"type", "environment"}, {"image", write_environment_image()}, {"color_space", "sRGB"}}});
-    const BoundLights bound = bind_lights(load_shot(write_shot("srgb_environment", shot)));
+    const BoundLights bound = lights_of(load_shot(write_shot("srgb_environment", shot)));
     ASSERT_EQ(bound.owned.size(), 1u);
     // At -Z (s = 1/4, t = 1/2) the lookup blends texels 0, 1 of both rows evenly, after their
     // conversion from sRGB to linear.
@@ -112,7 +118,7 @@ TEST(LightFile, WithoutLightsTheOlderKeysGiveTheLights) {
     ASSERT_EQ(plain.lights.distant.size(), 1u);  // the default key light
     EXPECT_EQ(plain.lights.distant[0].direction, DistantLight{}.direction);
     EXPECT_FALSE(plain.lights.environment.has_value());
-    const BoundLights bound = bind_lights(plain);
+    const BoundLights bound = lights_of(plain);
     EXPECT_EQ(bound.owned.size(), 2u);  // the key light and the default sky
 
     json shot = minimal_shot();
@@ -121,7 +127,7 @@ TEST(LightFile, WithoutLightsTheOlderKeysGiveTheLights) {
     const Shot s = load_shot(write_shot("sphere_and_sky", shot));
     EXPECT_TRUE(s.lights.distant.empty());
     EXPECT_EQ(s.lights.sky.intensity, 0.2);
-    EXPECT_EQ(bind_lights(s).owned.size(), 2u);  // the sphere and the sky
+    EXPECT_EQ(lights_of(s).owned.size(), 2u);  // the sphere and the sky
 }
 
 // --- mistakes --------------------------------------------------------------------------------

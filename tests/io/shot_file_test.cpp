@@ -1,6 +1,7 @@
 // Tests for shot files: a valid shot loads with the right values, and each kind of mistake is an
 // InputError naming the file, the exact JSON pointer and what was expected.
 #include "io/shot_file.h"
+#include "io/file_hash.h"
 #include "base/error.h"
 #include "support/shot_json.h"
 #include <gtest/gtest.h>
@@ -36,7 +37,7 @@ TEST(ShotFile, MinimalShotLoadsWithDefaults) {
     EXPECT_EQ(shot.frame_end, 10);
     EXPECT_EQ(shot.output, (test_folder() / "minimal.####.exr").lexically_normal().string());
     EXPECT_EQ(shot.settings.samples, 16);
-    EXPECT_EQ(shot.settings.compression, "zip");
+    EXPECT_EQ(shot.settings.compression, ExrCompression::Zip);
     EXPECT_TRUE(shot.settings.aovs.z);  // Z alone by default
     EXPECT_FALSE(shot.settings.aovs.normal || shot.settings.aovs.position || shot.settings.aovs.motion ||
                  shot.settings.aovs.albedo || shot.settings.aovs.part || shot.settings.aovs.shadow);
@@ -50,6 +51,19 @@ TEST(ShotFile, MinimalShotLoadsWithDefaults) {
     EXPECT_EQ(shot.camera.keys()[0].focal_mm, 35);
     EXPECT_EQ(shot.camera.at(1).filmback_w_mm, 36);
     EXPECT_EQ(shot.camera.at(1).filmback_h_mm, 24);
+}
+
+// The hash in every frame's header is of the bytes load_shot parsed: a shot file changed after it
+// was loaded does not change it (the file is read once).
+TEST(ShotFile, HashIsOfTheBytesRead) {
+    const std::string text = minimal_shot().dump(1);
+    const std::string path = write_shot_text("hashed", text);
+    const Shot shot = load_shot(path);
+    EXPECT_EQ(shot.hash, bytes_hash(text));
+    EXPECT_EQ(shot.hash.size(), 16u);
+    write_shot_text("hashed", text + "\n");  // the same shot, other bytes
+    EXPECT_EQ(shot.hash, bytes_hash(text));
+    EXPECT_NE(load_shot(path).hash, shot.hash);
 }
 
 TEST(ShotFile, FullShotLoadsEveryValue) {
@@ -79,7 +93,7 @@ TEST(ShotFile, FullShotLoadsEveryValue) {
     EXPECT_EQ(s.settings.samples, 64);
     EXPECT_EQ(s.settings.dicing_rate_px, 0.5);
     EXPECT_EQ(s.settings.offscreen_dicing_scale, 8);
-    EXPECT_EQ(s.settings.compression, "dwaa");
+    EXPECT_EQ(s.settings.compression, ExrCompression::Dwaa);
     EXPECT_EQ(s.settings.filter_width_px, 3);
     EXPECT_EQ(s.surfaces[0].name, "face");
     EXPECT_EQ(s.surfaces[0].material.albedo, Vec3d(0.1, 0.2, 0.3));
