@@ -1,8 +1,8 @@
 // DecodedPhotos: one run's face photos, each decoded once (OpenImageIO, then OpenColorIO into a
 // config's working space) and its silhouette [S4.2] made once from that decode. The head fit's
 // outline, the skin's photo projection [S4.8] and the inspection's overlays of one command read
-// the same images instead of decoding the file again (kao build --inspect used to decode its two
-// photos 14 times each). A photo is known by its file, its colour space and the config (file and
+// the same images instead of decoding the file again (kao build --inspect used to decode the demo
+// face's front photo 15 times and its side photo 14). A photo is known by its file, its colour space and the config (file and
 // working space) it is converted with.
 #pragma once
 #include "face/face_photos.h"
