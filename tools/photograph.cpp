@@ -173,24 +173,12 @@ struct Hit {
 };
 
 Hit trace(const kao::RayScene& scene, const Vec3d& origin, const Vec3d& dir) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray.org_x = float(origin.x); rh.ray.org_y = float(origin.y); rh.ray.org_z = float(origin.z);
-    rh.ray.dir_x = float(dir.x); rh.ray.dir_y = float(dir.y); rh.ray.dir_z = float(dir.z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = INFINITY;
-    rh.ray.mask = 0xffffffffu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene.get(), &ctx, &rh);
+    const kao::RayHit rh = scene.intersect(kao::Ray{Vec3f(origin), Vec3f(dir)});
     Hit h;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
-    float b1, b2;
-    const uint32_t tri = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
-    const Vec2f* uw = &scene.mesh().corner_uw[3 * size_t(tri)];
+    if (!rh.found()) return h;
     h.hit = true;
-    h.t = rh.ray.tfar;
-    h.uv = uw[0] * (1.0f - b1 - b2) + uw[1] * b1 + uw[2] * b2;
+    h.t = rh.t;
+    h.uv = scene.shading_point(rh).uw;  // the mesh's texcoords, kept per corner as the patch (u, w)
     return h;
 }
 

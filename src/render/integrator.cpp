@@ -3,7 +3,6 @@
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
-#include "render/shadow_terminator.h"
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
@@ -20,126 +19,6 @@ constexpr int kTile = 16;
 float sample_tent(float u) {
     return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(2.0f - 2.0f * u);
 }
-
-RTCRayHit make_ray(const Vec3f& o, const Vec3f& d, float tnear, float tfar, float time) {
-    RTCRayHit rh;
-    rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
-    rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
-    rh.ray.tnear = tnear; rh.ray.tfar = tfar;
-    rh.ray.mask = 0xffffffffu; rh.ray.flags = 0; rh.ray.time = time;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    return rh;
-}
-
-bool occluded(RTCScene scene, const Vec3f& o, const Vec3f& d, float tfar, float time) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRay r = make_ray(o, d, 0.0f, tfar, time).ray;
-    rtcOccluded1(scene, &ctx, &r);
-    return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
-}
-
-// The shading context of a hit, normals turned toward the viewer.
-// A sphere hit: its normal, and in uw its own coordinates: the angle from its gaze axis (radians)
-// and the azimuth around it.
-ShadingPoint sphere_point(const RayScene& scene, const RTCRayHit& rh) {
-    const RaySphere s = scene.sphere_at(rh.hit.primID, rh.ray.time);
-    ShadingPoint sp;
-    const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-    sp.p = o + d * rh.ray.tfar;
-    sp.n = sp.ng = (sp.p - s.center).normalized();
-    const float c = std::clamp(sp.n.dot(s.forward), -1.0f, 1.0f);
-    const Vec3f side = (s.forward.cross(Vec3f(0, 1, 0))).normalized();
-    sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
-    sp.patch = UINT32_MAX;
-    sp.surface = s.slot;
-    sp.time = rh.ray.time;
-    sp.pref = sp.shadow_origin = sp.p;
-    sp.nref = sp.n;
-    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
-    return sp;
-}
-
-// A triangle hit's finish: the geometric normal turned toward the viewer (against the ray's `d`),
-// the shading normal to its side, and the shadow rays' origin lifted onto the smooth surface the
-// corners' normals imply; Pref is the point itself. Whether the shading normal was turned.
-bool orient_triangle_point(ShadingPoint& sp, const Vec3f& d, const Vec3f (&corner_p)[3], const Vec3f (&corner_n)[3],
-                           const float (&bary)[3]) {
-    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
-    const bool flipped = sp.n.dot(sp.ng) < 0;
-    if (flipped) sp.n = -sp.n;
-    const Vec3f* corner[3] = {&corner_p[0], &corner_p[1], &corner_p[2]};
-    const float sign = flipped ? -1.0f : 1.0f;
-    const Vec3f vn[3] = {corner_n[0] * sign, corner_n[1] * sign, corner_n[2] * sign};
-    sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
-    sp.pref = sp.p;
-    sp.nref = sp.n;
-    return flipped;
-}
-
-// A prop hit (Embree triangle: primID is the prop mesh's triangle, u, v its barycentrics): the
-// interpolated normal and TEXCOORD_0 in uw; props never move, so the ray's time changes nothing.
-ShadingPoint prop_point(const RayScene& scene, const RTCRayHit& rh) {
-    const PropMesh& m = *scene.props();
-    const size_t t = rh.hit.primID;
-    const float b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0f - b1 - b2;
-    const uint32_t* idx = &m.indices[3 * t];
-    ShadingPoint sp;
-    const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-    sp.p = o + d * rh.ray.tfar;
-    sp.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-    const Vec3f corner_p[3] = {m.positions[idx[0]], m.positions[idx[1]], m.positions[idx[2]]};
-    const Vec3f corner_n[3] = {m.normals[idx[0]], m.normals[idx[1]], m.normals[idx[2]]};
-    const Vec3f n = corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2;
-    sp.n = n.length() > 0.0f ? n.normalized() : sp.ng;
-    sp.uw = m.texcoords.empty() ? Vec2f(0.0f)
-                                : m.texcoords[idx[0]] * b0 + m.texcoords[idx[1]] * b1 + m.texcoords[idx[2]] * b2;
-    sp.patch = UINT32_MAX;
-    sp.surface = m.triangle_material[t];
-    sp.time = rh.ray.time;
-    const float bary[3] = {b0, b1, b2};
-    orient_triangle_point(sp, d, corner_p, corner_n, bary);
-    return sp;
-}
-
-ShadingPoint shading_point(const RayScene& scene, const RTCRayHit& rh) {
-    switch (rh.hit.geomID) {
-    case RayScene::kSphereGeometry: return sphere_point(scene, rh);
-    case RayScene::kPropGeometry: return prop_point(scene, rh);
-    default: break;  // kMeshGeometry: the diced surfaces
-    }
-    const TriangleMesh& m = scene.mesh();
-    float b1, b2;
-    const uint32_t t = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
-    const float b0 = 1.0f - b1 - b2;
-    const uint32_t* idx = &m.indices[3 * size_t(t)];
-    ShadingPoint sp;
-    const Vec3f o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-    sp.p = o + d * rh.ray.tfar;
-    sp.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-    // The vertices and their normals at the ray's time (the mesh's own when it stands still).
-    const float time = rh.ray.time;
-    const Vec3f corner_p[3] = {scene.vertex_position(idx[0], time), scene.vertex_position(idx[1], time),
-                               scene.vertex_position(idx[2], time)};
-    const Vec3f corner_n[3] = {scene.vertex_normal(idx[0], time), scene.vertex_normal(idx[1], time),
-                               scene.vertex_normal(idx[2], time)};
-    sp.n = (corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2).normalized();
-    const Vec2f* uw = &m.corner_uw[3 * size_t(t)];
-    sp.uw = uw[0] * b0 + uw[1] * b1 + uw[2] * b2;
-    sp.patch = m.triangle_patch[t];
-    sp.surface = scene.surface_of_patch(sp.patch);
-    sp.time = time;
-    const float bary[3] = {b0, b1, b2};
-    const bool flipped = orient_triangle_point(sp, d, corner_p, corner_n, bary);
-    if (const BiquarticPatch* ref = scene.reference_patch(sp.patch)) {
-        sp.pref = to_float(ref->evaluate(sp.uw.x, sp.uw.y));
-        const Vec3f nr = to_float(ref->normal(sp.uw.x, sp.uw.y));
-        sp.nref = flipped ? -nr : nr;
-    }
-    return sp;
-}
-
 
 // What one camera sample brings back.
 struct SampleValue {
@@ -180,7 +59,7 @@ void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const Shading
     c.all += v;
     ++rays;
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    if (!occluded(L.scene.get(), origin, ls.wi, tfar, sp.time)) c.lit += v;
+    if (!L.scene.occluded(Ray{origin, ls.wi, tfar, sp.time})) c.lit += v;
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
@@ -196,7 +75,7 @@ void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, 
     const Vec3f v = mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf);
     c.all += v;
     ++rays;
-    if (!occluded(L.scene.get(), origin, wi, INFINITY, sp.time)) c.lit += v;
+    if (!L.scene.occluded(Ray{origin, wi, INFINITY, sp.time})) c.lit += v;
 }
 
 // Direct light at a hit: each emitter's own number of samples, averaged; lights that escaping
@@ -223,20 +102,17 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
 
 SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, float time, const PixelSampler& ps,
                          uint32_t s, uint64_t& rays) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY, time);
-    rtcIntersect1(L.scene.get(), &ctx, &rh);
+    const RayHit hit = L.scene.intersect(Ray{o, d, INFINITY, time});
     ++rays;
     SampleValue v;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+    if (!hit.found()) {
         if (!L.background_visible) return v;
         for (const Emitter* e : L.emitters)
             if (e->visible_in_background()) v.rgb += e->escaped(d);
         v.alpha = 1.0f;
         return v;
     }
-    const ShadingPoint sp = shading_point(L.scene, rh);
+    const ShadingPoint sp = L.scene.shading_point(hit);
     const SurfaceShader& shader = *L.shaders[sp.surface];
     const Vec3f wo = -d;
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
@@ -263,20 +139,17 @@ void centre_aovs(const RayScene& scene, const FilmCamera& camera, const Integrat
                  const MotionSpan* motion, int x, int y, Film& film, uint64_t& rays) {
     Vec3f o, d;
     camera.generate_ray(x + film.x0 + 0.5, y + film.y0 + 0.5, o, d);
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh = make_ray(o, d, 0.0f, INFINITY, settings.frame_time);
-    rtcIntersect1(scene.get(), &ctx, &rh);
+    const RayHit hit = scene.intersect(Ray{o, d, INFINITY, settings.frame_time});
     ++rays;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+    if (!hit.found()) return;
     const size_t i = film.index(x, y);
-    const ShadingPoint sp = shading_point(scene, rh);
+    const ShadingPoint sp = scene.shading_point(hit);
     film.depth[i] = float(camera.view_depth(Vec3d(sp.p)));
     if (!film.normal.empty()) std::copy(&sp.n.x, &sp.n.x + 3, &film.normal[3 * i]);
     if (!film.position.empty()) std::copy(&sp.p.x, &sp.p.x + 3, &film.position[3 * i]);
     if (!film.part.empty() && sp.surface < settings.slot_part.size()) film.part[i] = float(settings.slot_part[sp.surface]);
     if (!film.motion.empty() && motion) {
-        const Vec2f m = motion_of_hit(*motion, scene, rh, sp.p);
+        const Vec2f m = motion_of_hit(*motion, scene, hit, sp.p);
         film.motion[2 * i] = m.x;
         film.motion[2 * i + 1] = m.y;
     }

@@ -6,18 +6,16 @@ namespace kao {
 namespace {
 
 // Where the hit's surface point is at end `e` of the span.
-Vec3d point_at_end(const MotionSpan& span, const RayScene& scene, const RTCRayHit& rh, const Vec3f& p, int e) {
-    if (rh.hit.geomID == RayScene::kPropGeometry) return Vec3d(p);  // props stand still: only the camera moves
-    if (rh.hit.geomID == RayScene::kSphereGeometry) {
-        const Vec3f centre = scene.sphere_at(rh.hit.primID, rh.ray.time).center;
-        return Vec3d(p - centre + (*span.spheres[e])[rh.hit.primID].center);
+Vec3d point_at_end(const MotionSpan& span, const RayScene& scene, const RayHit& hit, const Vec3f& p, int e) {
+    if (hit.geometry == RayScene::kPropGeometry) return Vec3d(p);  // props stand still: only the camera moves
+    if (hit.geometry == RayScene::kSphereGeometry) {
+        const Vec3f centre = scene.sphere_at(hit.element, hit.ray.time).center;
+        return Vec3d(p - centre + (*span.spheres[e])[hit.element].center);
     }
-    float b1, b2;
-    const uint32_t t = scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
-    const uint32_t* idx = &scene.mesh().indices[3 * size_t(t)];
+    const uint32_t* idx = &scene.mesh().indices[3 * size_t(hit.element)];
     const std::vector<Vec3f>& v = *span.vertices[e];
-    const double b0 = 1.0 - double(b1) - double(b2);
-    return Vec3d(v[idx[0]]) * b0 + Vec3d(v[idx[1]]) * double(b1) + Vec3d(v[idx[2]]) * double(b2);
+    const double b0 = 1.0 - double(hit.b1) - double(hit.b2);
+    return Vec3d(v[idx[0]]) * b0 + Vec3d(v[idx[1]]) * double(hit.b1) + Vec3d(v[idx[2]]) * double(hit.b2);
 }
 
 }  // namespace
@@ -35,10 +33,10 @@ MotionSpan MotionSpan::over_steps(const RayScene& scene, const FilmCamera& open,
     return span;
 }
 
-Vec2f motion_of_hit(const MotionSpan& span, const RayScene& scene, const RTCRayHit& rh, const Vec3f& p) {
+Vec2f motion_of_hit(const MotionSpan& span, const RayScene& scene, const RayHit& hit, const Vec3f& p) {
     Vec2d raster[2];
     for (int e = 0; e < 2; ++e)
-        if (!span.camera[e]->project(point_at_end(span, scene, rh, p, e), raster[e])) return Vec2f(0.0f);
+        if (!span.camera[e]->project(point_at_end(span, scene, hit, p, e), raster[e])) return Vec2f(0.0f);
     const Vec2d d = (raster[1] - raster[0]) / span.frames;
     return Vec2f(float(d.x), float(-d.y));  // raster y runs down, the AOV's up
 }

@@ -24,8 +24,8 @@ struct MotionSpan {
                                  double frames);
 };
 
-// The motion of the hit `rh` (found at its ray's time, at world point `p`): pixels per frame;
-// (0, 0) when an end is behind its camera.
-Vec2f motion_of_hit(const MotionSpan& span, const RayScene& scene, const RTCRayHit& rh, const Vec3f& p);
+// The motion of `hit` (found at its ray's time, at world point `p`): pixels per frame; (0, 0)
+// when an end is behind its camera.
+Vec2f motion_of_hit(const MotionSpan& span, const RayScene& scene, const RayHit& hit, const Vec3f& p);
 
 }  // namespace kao

@@ -1,8 +1,11 @@
 // RayScene: Embree quad geometry over the tessellation's shared vertex buffer (one per time step
-// when the scene moves), the spheres, and the props' static triangles.
+// when the scene moves), the spheres, and the props' static triangles; the rays traced through
+// them and the shading point of each geometry's hits.
 #include "render/ray_scene.h"
 #include "base/error.h"
+#include "render/shadow_terminator.h"
 #include "render/shutter.h"
+#include <embree3/rtcore.h>
 #include <cstring>
 #include <string>
 
@@ -16,6 +19,28 @@ RayDevice::~RayDevice() { rtcReleaseDevice(device_); }
 
 namespace {
 constexpr uint32_t kPairBit = 0x80000000u;
+
+// Embree's form of a ray (every ray kao traces starts at distance 0 and sees every geometry).
+RTCRayHit embree_ray(const Ray& r) {
+    RTCRayHit rh;
+    rh.ray.org_x = r.origin.x; rh.ray.org_y = r.origin.y; rh.ray.org_z = r.origin.z;
+    rh.ray.dir_x = r.direction.x; rh.ray.dir_y = r.direction.y; rh.ray.dir_z = r.direction.z;
+    rh.ray.tnear = 0.0f; rh.ray.tfar = r.tfar;
+    rh.ray.mask = 0xffffffffu; rh.ray.flags = 0; rh.ray.time = r.time;
+    rh.ray.id = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
+bool occluded_in(RTCScene scene, const Ray& r) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay ray = embree_ray(r).ray;
+    rtcOccluded1(scene, &ctx, &ray);
+    return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
 
 // A motion's time steps: none (still) or at least two, each with one entry per element.
 template <class Step, class Size>
@@ -174,5 +199,153 @@ uint32_t RayScene::triangle_of_hit(uint32_t prim, float u, float v, float& b1, f
 RayScene::~RayScene() {
     if (scene_) rtcReleaseScene(scene_);
 }
+
+RayHit RayScene::intersect(const Ray& ray) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh = embree_ray(ray);
+    rtcIntersect1(scene_, &ctx, &rh);
+    RayHit hit;
+    hit.ray = ray;
+    hit.t = rh.ray.tfar;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    hit.geometry = rh.hit.geomID;
+    hit.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    if (hit.geometry == kMeshGeometry) {
+        hit.element = triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, hit.b1, hit.b2);
+    } else {  // a sphere (no u, v) or a prop triangle (u, v its barycentrics)
+        hit.element = rh.hit.primID;
+        hit.b1 = rh.hit.u;
+        hit.b2 = rh.hit.v;
+    }
+    return hit;
+}
+
+bool RayScene::occluded(const Ray& ray) const { return occluded_in(scene_, ray); }
+
+ShadingPoint RayScene::shading_point(const RayHit& hit) const {
+    switch (hit.geometry) {
+    case kSphereGeometry: return sphere_point(hit);
+    case kPropGeometry: return prop_point(hit);
+    default: return mesh_point(hit);  // kMeshGeometry: the diced surfaces
+    }
+}
+
+namespace {
+
+// A triangle hit's finish: the geometric normal turned toward the viewer (against the ray's `d`),
+// the shading normal to its side, and the shadow rays' origin lifted onto the smooth surface the
+// corners' normals imply; Pref is the point itself. Whether the shading normal was turned.
+bool orient_triangle_point(ShadingPoint& sp, const Vec3f& d, const Vec3f (&corner_p)[3], const Vec3f (&corner_n)[3],
+                           const float (&bary)[3]) {
+    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
+    const bool flipped = sp.n.dot(sp.ng) < 0;
+    if (flipped) sp.n = -sp.n;
+    const Vec3f* corner[3] = {&corner_p[0], &corner_p[1], &corner_p[2]};
+    const float sign = flipped ? -1.0f : 1.0f;
+    const Vec3f vn[3] = {corner_n[0] * sign, corner_n[1] * sign, corner_n[2] * sign};
+    sp.shadow_origin = terminator_lift(sp.p, corner, vn, bary);
+    sp.pref = sp.p;
+    sp.nref = sp.n;
+    return flipped;
+}
+
+}  // namespace
+
+// A mesh hit: the patch's (u, w) and the normal interpolated over the triangle's corners at the
+// ray's time (the mesh's own when it stands still), Pref on the reference patch when there is one.
+ShadingPoint RayScene::mesh_point(const RayHit& hit) const {
+    const uint32_t t = hit.element;
+    const float b1 = hit.b1, b2 = hit.b2, b0 = 1.0f - b1 - b2;
+    const uint32_t* idx = &mesh_.indices[3 * size_t(t)];
+    ShadingPoint sp;
+    sp.p = hit.point();
+    sp.ng = hit.ng.normalized();
+    const float time = hit.ray.time;
+    const Vec3f corner_p[3] = {vertex_position(idx[0], time), vertex_position(idx[1], time),
+                               vertex_position(idx[2], time)};
+    const Vec3f corner_n[3] = {vertex_normal(idx[0], time), vertex_normal(idx[1], time), vertex_normal(idx[2], time)};
+    sp.n = (corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2).normalized();
+    const Vec2f* uw = &mesh_.corner_uw[3 * size_t(t)];
+    sp.uw = uw[0] * b0 + uw[1] * b1 + uw[2] * b2;
+    sp.patch = mesh_.triangle_patch[t];
+    sp.surface = surface_of_patch(sp.patch);
+    sp.time = time;
+    const float bary[3] = {b0, b1, b2};
+    const bool flipped = orient_triangle_point(sp, hit.ray.direction, corner_p, corner_n, bary);
+    if (const BiquarticPatch* ref = reference_patch(sp.patch)) {
+        sp.pref = to_float(ref->evaluate(sp.uw.x, sp.uw.y));
+        const Vec3f nr = to_float(ref->normal(sp.uw.x, sp.uw.y));
+        sp.nref = flipped ? -nr : nr;
+    }
+    return sp;
+}
+
+// A sphere hit: its normal, and in uw its own coordinates: the angle from its gaze axis (radians)
+// and the azimuth around it.
+ShadingPoint RayScene::sphere_point(const RayHit& hit) const {
+    const RaySphere s = sphere_at(hit.element, hit.ray.time);
+    const Vec3f& d = hit.ray.direction;
+    ShadingPoint sp;
+    sp.p = hit.point();
+    sp.n = sp.ng = (sp.p - s.center).normalized();
+    const float c = std::clamp(sp.n.dot(s.forward), -1.0f, 1.0f);
+    const Vec3f side = (s.forward.cross(Vec3f(0, 1, 0))).normalized();
+    sp.uw = Vec2f(std::acos(c), std::atan2(sp.n.dot(s.forward.cross(side)), sp.n.dot(side)));
+    sp.patch = UINT32_MAX;
+    sp.surface = s.slot;
+    sp.time = hit.ray.time;
+    sp.pref = sp.shadow_origin = sp.p;
+    sp.nref = sp.n;
+    if (sp.ng.dot(d) > 0) sp.ng = -sp.ng;
+    return sp;
+}
+
+// A prop hit: the interpolated normal and TEXCOORD_0 in uw; props never move, so the ray's time
+// changes nothing.
+ShadingPoint RayScene::prop_point(const RayHit& hit) const {
+    const PropMesh& m = *props_;
+    const size_t t = hit.element;
+    const float b1 = hit.b1, b2 = hit.b2, b0 = 1.0f - b1 - b2;
+    const uint32_t* idx = &m.indices[3 * t];
+    ShadingPoint sp;
+    sp.p = hit.point();
+    sp.ng = hit.ng.normalized();
+    const Vec3f corner_p[3] = {m.positions[idx[0]], m.positions[idx[1]], m.positions[idx[2]]};
+    const Vec3f corner_n[3] = {m.normals[idx[0]], m.normals[idx[1]], m.normals[idx[2]]};
+    const Vec3f n = corner_n[0] * b0 + corner_n[1] * b1 + corner_n[2] * b2;
+    sp.n = n.length() > 0.0f ? n.normalized() : sp.ng;
+    sp.uw = m.texcoords.empty() ? Vec2f(0.0f)
+                                : m.texcoords[idx[0]] * b0 + m.texcoords[idx[1]] * b1 + m.texcoords[idx[2]] * b2;
+    sp.patch = UINT32_MAX;
+    sp.surface = m.triangle_material[t];
+    sp.time = hit.ray.time;
+    const float bary[3] = {b0, b1, b2};
+    orient_triangle_point(sp, hit.ray.direction, corner_p, corner_n, bary);
+    return sp;
+}
+
+OcclusionMesh::OcclusionMesh(const RayDevice& device, const std::vector<Vec3f>& positions,
+                             const std::vector<uint32_t>& indices) {
+    scene_ = rtcNewScene(device.get());
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    copy_vertex_buffer(g, 0, positions);
+    auto* t = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(uint32_t), indices.size() / 3));
+    std::memcpy(t, indices.data(), (indices.size() / 3) * 3 * sizeof(uint32_t));
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene_);
+    const RTCError err = rtcGetDeviceError(device.get());
+    if (err != RTC_ERROR_NONE)
+        throw RenderError("Embree could not build an occlusion mesh (error " + std::to_string(int(err)) + ")");
+}
+
+OcclusionMesh::~OcclusionMesh() {
+    if (scene_) rtcReleaseScene(scene_);
+}
+
+bool OcclusionMesh::occluded(const Ray& ray) const { return occluded_in(scene_, ray); }
 
 }  // namespace kao

@@ -5,15 +5,23 @@
 // shutter (SceneMotion): Embree moves them by each ray's time, and the shading normals and
 // sphere axes here follow the same interpolation. Props (glTF meshes) are a third geometry of
 // plain triangles with no time steps: they stand still at every ray time.
+// RayScene owns every Embree call of the renderer: a ray's first hit (intersect) or whether
+// anything blocks it (occluded), each at the ray's shutter time, and the shading point of a hit
+// on each of the three geometries. Nothing outside this file fills an Embree ray.
 #pragma once
+#include "render/shader.h"
 #include "scene/prop_mesh.h"
 #include "tessellate/mesh_vertices.h"
 #include "tessellate/triangle_mesh.h"
-#include <embree3/rtcore.h>
 #include "surface/biquartic_patch.h"
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
+
+// Embree's handles, opaque here: only render/ray_scene.cpp includes Embree.
+struct RTCDeviceTy;
+struct RTCSceneTy;
 
 namespace kao {
 
@@ -24,10 +32,34 @@ public:
     ~RayDevice();
     RayDevice(const RayDevice&) = delete;
     RayDevice& operator=(const RayDevice&) = delete;
-    RTCDevice get() const { return device_; }
+    RTCDeviceTy* get() const { return device_; }
 
 private:
-    RTCDevice device_;
+    RTCDeviceTy* device_;
+};
+
+// A ray from `origin` along `direction` (not necessarily unit) up to distance `tfar`, at ray
+// time `time` over the shutter (0 open, 1 close).
+struct Ray {
+    Vec3f origin{0, 0, 0}, direction{0, 0, 1};
+    float tfar = INFINITY;
+    float time = 0;
+};
+
+// What a ray met first. On the mesh, `element` is the mesh triangle (Embree's quads mapped back)
+// and (b1, b2) its barycentrics on corners 1 and 2; on a prop, the prop mesh's triangle and its
+// barycentrics; on a sphere, the sphere's index (no barycentrics).
+struct RayHit {
+    static constexpr unsigned kNothing = ~0u;
+    unsigned geometry = kNothing;  // RayScene::kMeshGeometry, kSphereGeometry, kPropGeometry
+    uint32_t element = 0;
+    float b1 = 0, b2 = 0;
+    float t = INFINITY;  // the distance along the ray (its tfar when nothing was met)
+    Vec3f ng{0, 0, 0};   // the geometric normal as Embree gives it (not unit)
+    Ray ray;
+
+    bool found() const { return geometry != kNothing; }
+    Vec3f point() const { return ray.origin + ray.direction * t; }
 };
 
 // A sphere primitive (an eyeball): Embree's RTC_GEOMETRY_TYPE_SPHERE_POINT returns no u, v, so the
@@ -61,10 +93,18 @@ public:
     RayScene(const RayScene&) = delete;
     RayScene& operator=(const RayScene&) = delete;
 
-    RTCScene get() const { return scene_; }
+    // The ray's first hit at its time; found() false when it meets nothing before tfar.
+    RayHit intersect(const Ray& ray) const;
+    // Whether anything lies on the ray before tfar, at its time (a shadow ray).
+    bool occluded(const Ray& ray) const;
+    // The shading context of a hit, normals turned toward the viewer: on the mesh its patch
+    // (u, w), the interpolated normal at the ray's time, the shadow origin lifted onto the smooth
+    // surface and Pref from the reference patch; on a sphere the angle from its gaze axis and the
+    // azimuth around it; on a prop its TEXCOORD_0 and material slot.
+    ShadingPoint shading_point(const RayHit& hit) const;
+
     const TriangleMesh& mesh() const { return mesh_; }
-    // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
-    uint32_t triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const;
+    // Embree primitives of the mesh (a quad per triangle pair, one per lone triangle).
     size_t primitive_count() const { return prim_triangle_.size(); }
     const std::vector<RaySphere>& spheres() const { return spheres_; }
 
@@ -95,6 +135,12 @@ public:
     }
 
 private:
+    // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
+    uint32_t triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const;
+    ShadingPoint mesh_point(const RayHit& hit) const;
+    ShadingPoint sphere_point(const RayHit& hit) const;
+    ShadingPoint prop_point(const RayHit& hit) const;
+
     std::shared_ptr<const std::vector<BiquarticPatch>> reference_;
     TriangleMesh mesh_;
     std::vector<uint32_t> patch_surface_;
@@ -102,7 +148,22 @@ private:
     std::vector<RaySphere> spheres_;
     SceneMotion motion_;
     std::shared_ptr<const PropMesh> props_;
-    RTCScene scene_ = nullptr;
+    RTCSceneTy* scene_ = nullptr;
+};
+
+// A plain triangle mesh traced for occlusion alone, as given (Embree's default build, no robust
+// mode): whether a reference scan's vertices see out of it (render/surface_distance).
+class OcclusionMesh {
+public:
+    OcclusionMesh(const RayDevice& device, const std::vector<Vec3f>& positions, const std::vector<uint32_t>& indices);
+    ~OcclusionMesh();
+    OcclusionMesh(const OcclusionMesh&) = delete;
+    OcclusionMesh& operator=(const OcclusionMesh&) = delete;
+
+    bool occluded(const Ray& ray) const;
+
+private:
+    RTCSceneTy* scene_ = nullptr;
 };
 
 }  // namespace kao

@@ -2,42 +2,22 @@
 #include "render/surface_distance.h"
 #include <tbb/parallel_for.h>
 #include <cmath>
-#include <limits>
 
 namespace kao {
 
 namespace {
 bool nearest_hit(const RayScene& scene, const Vec3f& o, const Vec3f& d, float tfar, float& t, uint32_t& patch) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
-    rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
-    rh.ray.tnear = 0;
-    rh.ray.tfar = tfar;
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene.get(), &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    float b1, b2;
-    patch = scene.mesh().triangle_patch[scene.triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2)];
-    t = rh.ray.tfar;
+    const RayHit hit = scene.intersect(Ray{o, d, tfar});
+    if (!hit.found()) return false;
+    patch = scene.mesh().triangle_patch[hit.element];
+    t = hit.t;
     return true;
 }
 }  // namespace
 
 std::vector<char> outer_vertices(const RayDevice& device, const std::vector<Vec3f>& positions,
                                  const std::vector<Vec3f>& normals, const std::vector<uint32_t>& indices) {
-    RTCScene scene = rtcNewScene(device.get());
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, positions.data(), 0, sizeof(Vec3f),
-                               positions.size());
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0, 3 * sizeof(uint32_t),
-                               indices.size() / 3);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene);
+    const OcclusionMesh mesh(device, positions, indices);
     Box3d box;
     for (const Vec3f& p : positions) box.extendBy(Vec3d(p.x, p.y, p.z));
     const float offset = 1e-4f * float((box.max - box.min).length());  // off the vertex's own triangles
@@ -45,18 +25,8 @@ std::vector<char> outer_vertices(const RayDevice& device, const std::vector<Vec3
     tbb::parallel_for(size_t(0), positions.size(), [&](size_t i) {
         if (normals[i].length() == 0) return;
         const Vec3f n = normals[i].normalized(), o = positions[i] + n * offset;
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRay ray{};
-        ray.org_x = o.x; ray.org_y = o.y; ray.org_z = o.z;
-        ray.dir_x = n.x; ray.dir_y = n.y; ray.dir_z = n.z;
-        ray.tnear = 0;
-        ray.tfar = std::numeric_limits<float>::infinity();
-        ray.mask = ~0u;
-        rtcOccluded1(scene, &ctx, &ray);
-        outer[i] = ray.tfar >= 0;  // Embree sets tfar to -inf when the ray is blocked
+        outer[i] = !mesh.occluded(Ray{o, n});
     });
-    rtcReleaseScene(scene);
     return outer;
 }
 

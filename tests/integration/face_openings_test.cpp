@@ -53,21 +53,11 @@ FaceScene demo_face(double lips_deg, double upper_lid_deg, double lower_lid_deg 
 // What a ray straight back (-z) from in front of the face through (x, y) meets first, and where.
 enum class Hit { Nothing, Skin, Cavity, Teeth, Eyeball };
 Hit first_hit(const FaceScene& fs, double x, double y, double* z = nullptr) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray.org_x = float(x); rh.ray.org_y = float(y); rh.ray.org_z = 10.0f;
-    rh.ray.dir_z = -1.0f;
-    rh.ray.tfar = INFINITY;
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(fs.scene->get(), &ctx, &rh);
-    if (z) *z = 10.0 - rh.ray.tfar;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit::Nothing;
-    if (rh.hit.geomID == RayScene::kSphereGeometry) return Hit::Eyeball;
-    float b1, b2;
-    const uint32_t t = fs.scene->triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, b1, b2);
-    switch (fs.part[fs.scene->mesh().triangle_patch[t]]) {
+    const RayHit hit = fs.scene->intersect(Ray{Vec3f(float(x), float(y), 10.0f), Vec3f(0, 0, -1)});
+    if (z) *z = 10.0 - hit.t;
+    if (!hit.found()) return Hit::Nothing;
+    if (hit.geometry == RayScene::kSphereGeometry) return Hit::Eyeball;
+    switch (fs.part[fs.scene->mesh().triangle_patch[hit.element]]) {
         case FacePart::Skin: return Hit::Skin;
         case FacePart::Cavity: return Hit::Cavity;
         case FacePart::Teeth: return Hit::Teeth;

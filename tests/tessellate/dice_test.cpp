@@ -229,26 +229,19 @@ TEST(Dice, RaysAimedAtSharedBordersNeverPassThrough) {
     auto shoot = [&](const Vec3d& target, const Vec3d& normal) {
         const Vec3d dir = (target - eye).normalized();
         const double dist = (target - eye).length();
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh{};
-        rh.ray.org_x = float(eye.x); rh.ray.org_y = float(eye.y); rh.ray.org_z = float(eye.z);
-        rh.ray.dir_x = float(dir.x); rh.ray.dir_y = float(dir.y); rh.ray.dir_z = float(dir.z);
-        rh.ray.tnear = 0; rh.ray.tfar = INFINITY; rh.ray.mask = ~0u;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene.get(), &ctx, &rh);
+        const RayHit hit = scene.intersect(Ray{Vec3f(eye), Vec3f(dir)});
         ++rays;
         // The ring is closed: a ray toward a surface point crosses the surface at or before it.
         // Through a crack it would hit the inner side of the far wall instead (t > dist), or
         // nothing. Only near the silhouette (the ray within 3 degrees of the tangent plane) may a
         // ray aimed at the outline graze past it by the float rounding of its direction.
         const bool silhouette = std::abs(normal.dot(dir)) < 0.05;
-        const bool passed = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.ray.tfar > dist + 1e-3;
+        const bool passed = !hit.found() || hit.t > dist + 1e-3;
         if (passed && silhouette) ++grazing;
         else if (passed) {
             // Embree's robust mode still has tiny cracks exactly at vertices (RenderKit/embree
             // #174, #181): decide with an exact test of the same float ray against the mesh.
-            const Vec3d o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z), dd(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+            const Vec3d o(hit.ray.origin), dd(hit.ray.direction);
             const double vertex_closeness = exact_hit_near(mesh, o, dd, dist);
             if (vertex_closeness > 1.0 - 1e-4) ++embree_vertex_misses;
             else ++failures;
