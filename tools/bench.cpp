@@ -4,6 +4,7 @@
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
 #include "face/face_surface.h"
+#include "face/neutral_input.h"
 #include "expression/expression.h"
 #include "io/head_model_file.h"
 #include "io/exr_writer.h"
@@ -36,17 +37,14 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const auto t1 = clock::now();
     kao::shared_head_model();  // loaded once per process: timed apart from the fit
     const auto t1m = clock::now();
-    kao::FaceBuildInput first(rec.points);
-    first.params = face.params;
-    first.head_net = kao::face_head_net(face, rec);
+    const kao::FaceBuildInput first = kao::neutral_input(face, rec, kao::face_head_net(face, rec));
     const auto t1f = clock::now();
     kao::FaceSurface s = kao::build_face_surface(first);
     const auto t2 = clock::now();
     std::vector<double> times;
     for (int k = 0; k < rebuilds; ++k) {
-        kao::FaceBuildInput in(rec.points);
-        in.params = face.params;
-        in.head_net = first.head_net;  // fitted once per face: a moved point does not refit
+        // The head net is fitted once per face: a moved point does not refit it.
+        kao::FaceBuildInput in = kao::neutral_input(face, rec, first.head_net);
         in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
         const auto a = clock::now();
         s = kao::build_face_surface(in);

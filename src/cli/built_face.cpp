@@ -1,5 +1,6 @@
 // BuiltFace: the face file's path to a neutral surface.
 #include "cli/built_face.h"
+#include "face/neutral_input.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
 #include "io/photo_silhouette.h"
@@ -12,15 +13,15 @@ BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_
     BuiltFace b;
     b.face = load_face_file(face_path);
     b.rec = reconstruct_points(b.face.photos, b.face.path);
-    b.input = FaceBuildInput(b.rec.points);
     const FacePhotos& ph = b.face.photos;
     b.front_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.front));
     b.side_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.side));
+    std::shared_ptr<const SplineSurface> head_net;
     if (head_model) {
-        b.input.head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
+        head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
         b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());
     }
-    b.input.params = b.face.params;
+    b.input = neutral_input(b.face, b.rec, std::move(head_net));
     if (snap_outline) {
         b.input.front_silhouette = b.front_silhouette.get();
         b.input.side_silhouette = b.side_silhouette.get();

@@ -1,6 +1,7 @@
 // Shot evaluation: surfaces into the world, the camera at a frame time.
 #include "scene/shot.h"
 #include "face/face_surface.h"
+#include "face/neutral_input.h"
 
 namespace kao {
 
@@ -34,10 +35,7 @@ FramePart part_of_slot(const Shot& shot, uint32_t slot) {
 }
 
 FaceBuildInput neutral_input(const FaceInstance& face) {
-    FaceBuildInput in(face.reconstruction.points);
-    in.params = face.description.params;
-    in.head_net = face.head_net;
-    return in;
+    return neutral_input(face.description, face.reconstruction, face.head_net);
 }
 
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame) {

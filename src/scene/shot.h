@@ -86,7 +86,8 @@ struct FaceInstance {
     std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
 };
 
-// The neutral build input of a face: its reconstructed points and its face file's parameters.
+// The neutral build input of a face (face/neutral_input): its reconstructed points, its face
+// file's parameters and its fitted head net.
 FaceBuildInput neutral_input(const FaceInstance& face);
 // The face's surface at a frame: as built, as animated, or neutral.
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame);

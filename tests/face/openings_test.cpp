@@ -4,6 +4,7 @@
 #include "face/face_layout.h"
 #include "face/face_surface.h"
 #include "face/opening_corners.h"
+#include "face/seam_borders.h"
 #include "support/synthetic_face.h"
 #include "surface/continuity.h"
 #include "surface/patch_network.h"
@@ -21,13 +22,6 @@ std::vector<BiquarticPatch> skin_patches(const FaceSurface& f) {
     return p;
 }
 
-int seam_count(const FaceSurface& f) {
-    int n = 0;
-    for (int kw = 1; kw < f.fine.w().spans(); ++kw)
-        for (int ku = 0; ku < f.fine.u().spans(); ++ku) n += is_seam_border(f.openings, f.fine, ku, kw);
-    return n;
-}
-
 TEST(Openings, SeamsOpenTheCornersJoinG1EverythingElseC2AndTheHeadIsClosed) {
     const FaceSurface f = build_face_surface(test::opened_synthetic_face_input());
     const PatchNetwork net(skin_patches(f));
@@ -37,9 +31,10 @@ TEST(Openings, SeamsOpenTheCornersJoinG1EverythingElseC2AndTheHeadIsClosed) {
         collapsed += b.collapsed;
     }
     EXPECT_EQ(collapsed, f.fine.u().spans());  // the crown
-    EXPECT_GE(seam_count(f), 6);               // two eyes and a mouth, each a few spans long
+    const int seams = seam_borders(f, net).seams;
+    EXPECT_GE(seams, 6);                       // two eyes and a mouth, each a few spans long
     // Open: the neck's end, and both sides of every seam span.
-    EXPECT_EQ(open, f.fine.u().spans() + 2 * seam_count(f));
+    EXPECT_EQ(open, f.fine.u().spans() + 2 * seams);
     const ContinuityMeasure c = measure_continuity(net, f.face_width, g1_corner_edges(f.openings, f.fine));
     EXPECT_EQ(c.g1_borders, 12);  // OpeningCorners tests
     EXPECT_LE(c.max_g1_tangent_gap, 1e-6);
