@@ -16,12 +16,12 @@ BuiltFace build_face(const std::string& face_path, bool snap_outline, bool head_
     const FacePhotos& ph = b.face.photos;
     b.front_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.front));
     b.side_silhouette = std::make_shared<const PhotoSilhouette>(photo_silhouette(ph.side));
-    std::shared_ptr<const SplineSurface> head_net;
+    std::shared_ptr<const FaceHead> head;
     if (head_model) {
-        head_net = face_head_net(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
+        head = face_head(b.face, b.rec, &b.head_fit, b.front_silhouette.get(), b.side_silhouette.get());
         b.rec.warnings.insert(b.rec.warnings.end(), b.head_fit.warnings.begin(), b.head_fit.warnings.end());
     }
-    b.input = neutral_input(b.face, b.rec, std::move(head_net));
+    b.input = neutral_input(b.face, b.rec, std::move(head));
     if (snap_outline) {
         b.input.front_silhouette = b.front_silhouette.get();
         b.input.side_silhouette = b.side_silhouette.get();
@@ -38,7 +38,7 @@ FaceInstance face_instance(const BuiltFace& b) {
     f.id = b.face.name;
     f.description = b.face;
     f.reconstruction = b.rec;
-    f.head_net = b.input.head_net;
+    f.head = b.input.head;
     return f;
 }
 

@@ -35,7 +35,7 @@ FramePart part_of_slot(const Shot& shot, uint32_t slot) {
 }
 
 FaceBuildInput neutral_input(const FaceInstance& face) {
-    return neutral_input(face.description, face.reconstruction, face.head_net);
+    return neutral_input(face.description, face.reconstruction, face.head);
 }
 
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame) {
