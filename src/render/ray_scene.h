@@ -25,16 +25,19 @@ struct RTCSceneTy;
 
 namespace kao {
 
-// One Embree device per process use; threads come from TBB (the caller's task arena).
+// One Embree device per process use; threads come from TBB (the caller's task arena). Only the
+// scenes below reach the device itself.
 class RayDevice {
 public:
     RayDevice();
     ~RayDevice();
     RayDevice(const RayDevice&) = delete;
     RayDevice& operator=(const RayDevice&) = delete;
-    RTCDeviceTy* get() const { return device_; }
 
 private:
+    friend class RayScene;
+    friend class OcclusionMesh;
+    RTCDeviceTy* get() const { return device_; }
     RTCDeviceTy* device_;
 };
 
