@@ -109,29 +109,47 @@ OutlineBand outline_band(const HeadModel& m, const std::vector<FeaturePoint>& po
     return b;
 }
 
-// The outline's terms: at each sample's height the charted vertex of the current head that is
-// outermost on the sample's axis (chosen again every iteration, as ICP does) is pulled onto the
-// photo's edge on that axis.
-void outline_terms(const HeadModel& m, const std::vector<FeaturePoint>& points, const std::vector<OutlineSample>& samples,
-                   const Eigen::VectorXd& shape, const FittedHead& h, int modes, const std::vector<int>& shapes,
-                   const HeadFitOptions& o, std::vector<LinearTerm>& out) {
-    if (samples.empty() || m.charted.empty()) return;
+// The outline's contacts: for each sample, of the charted vertices of the current head within half
+// the band of the sample's edge point along the edge, the one outermost along the edge's normal
+// (chosen again every iteration, as ICP does), to be pulled onto the edge across it.
+std::vector<OutlineContact> outline_contacts(const HeadModel& m, const std::vector<FeaturePoint>& points,
+                                             const std::vector<OutlineSample>& samples, const Eigen::VectorXd& shape,
+                                             const FittedHead& h, const HeadFitOptions& o) {
+    std::vector<OutlineContact> out;
+    if (samples.empty() || m.charted.empty()) return out;
     const OutlineBand band = outline_band(m, points, shape, h);
     std::vector<Vec3d> world(size_t(m.vertex_count));
     for (int v = 0; v < m.vertex_count; ++v) world[size_t(v)] = h.to_world(m.vertex(shape, v));
-    const double half = 0.5 * o.outline_band_cm * h.scale, sigma = o.outline_sigma_cm * h.scale;
+    const double half = 0.5 * o.outline_band_cm * h.scale;
     for (const OutlineSample& s : samples) {
         if (!band.admits(s)) continue;
+        // In the photo's plane: n the normal, t the edge's direction, p the edge point.
+        const double na = s.normal_axis, ny = s.normal_y;
+        auto across = [&](const Vec3d& q) { return na * (q[s.axis] - s.value) + ny * (q.y - s.y); };
+        auto along = [&](const Vec3d& q) { return -ny * (q[s.axis] - s.value) + na * (q.y - s.y); };
         int best = -1;
         for (int v = 0; v < m.vertex_count; ++v) {
-            if (!m.charted[size_t(v)] || std::abs(world[size_t(v)].y - s.y) > half) continue;
-            if (best < 0 || s.direction * world[size_t(v)][s.axis] > s.direction * world[size_t(best)][s.axis]) best = v;
+            if (!m.charted[size_t(v)] || std::abs(along(world[size_t(v)])) > half) continue;
+            if (best < 0 || across(world[size_t(v)]) > across(world[size_t(best)])) best = v;
         }
         if (best < 0) continue;
-        const Eigen::MatrixXd J = h.scale * h.rotation * vertex_basis(m, best, modes, shapes);
-        const Vec3e mu = m.neutral.segment<3>(3 * best);
-        const Vec3e base = to_eigen(h.translation) + h.scale * h.rotation * mu;
-        out.push_back({J.row(s.axis), s.value - base[s.axis], 1.0 / (sigma * sigma)});
+        OutlineContact c{best, Vec3d(0.0), na * s.value + ny * s.y};
+        c.normal[s.axis] = na;
+        c.normal.y = ny;
+        out.push_back(c);
+    }
+    return out;
+}
+
+// The outline's terms: each contact's miss across its edge, normal . X_v(z) - offset.
+void outline_terms(const HeadModel& m, const std::vector<OutlineContact>& contacts, const FittedHead& h, int modes,
+                   const std::vector<int>& shapes, const HeadFitOptions& o, std::vector<LinearTerm>& out) {
+    const double sigma = o.outline_sigma_cm * h.scale;
+    for (const OutlineContact& c : contacts) {
+        const Vec3e n = to_eigen(c.normal);
+        const Eigen::MatrixXd J = h.scale * h.rotation * vertex_basis(m, c.vertex, modes, shapes);
+        const Vec3e base = to_eigen(h.translation) + h.scale * h.rotation * m.neutral.segment<3>(3 * c.vertex);
+        out.push_back({n.transpose() * J, c.offset - n.dot(base), 1.0 / (sigma * sigma)});
     }
 }
 
@@ -209,7 +227,8 @@ FittedHead fit_head(const HeadModel& m, const std::vector<FeaturePoint>& points,
         if (it >= 2) {  // the outline once the head is roughly in place
             Eigen::VectorXd ze = Eigen::VectorXd::Zero(m.expression.cols());
             for (size_t j = 0; j < shapes.size(); ++j) ze[shapes[j]] = z[modes + long(j)];
-            outline_terms(m, points, outline, m.shape(z.head(modes), ze), h, modes, shapes, o, terms);
+            outline_terms(m, outline_contacts(m, points, outline, m.shape(z.head(modes), ze), h, o), h, modes, shapes, o,
+                          terms);
         }
         z = solve_coefficients(terms, int(z.size()), modes, o);
     }
@@ -219,6 +238,7 @@ FittedHead fit_head(const HeadModel& m, const std::vector<FeaturePoint>& points,
     const Eigen::VectorXd shape = m.shape(h.identity, h.expression);
     h.vertices.resize(size_t(m.vertex_count));
     for (int v = 0; v < m.vertex_count; ++v) h.vertices[size_t(v)] = h.to_world(m.vertex(shape, v));
+    h.outline_contacts = outline_contacts(m, points, outline, shape, h, o);
     for (const LandmarkRow& r : rows) {
         const Vec3d d = h.to_world(m.landmark(shape, r.point->name)) - r.point->position;
         double sq = 0;

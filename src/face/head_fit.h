@@ -2,8 +2,8 @@
 // expression weights e of the HeadModel that best explain a face's reconstructed feature points
 // on the axes its photos give, with the model's prior as the regulariser:
 //   min  sum_k |mask_k (s R X_k(c, e) + t - P_k)|^2 / sigma^2 + |c|^2 + |e / sigma_e|^2,  0 <= e <= 1
-// plus, with the photos' outlines, each outline sample's pull on the head's outermost vertex at
-// its height (re-chosen every iteration, ICP-style).
+// plus, with the photos' outlines, each outline sample's pull, across the photo's edge, on the
+// head's vertex outermost across it near the sample (re-chosen every iteration, ICP-style).
 // (X_k: landmark k on the model; sigma: the landmarks' noise in model units, times s). It
 // alternates a weighted Umeyama similarity (the unknown axes of one-photo points filled with the
 // current model's prediction) and a linear solve for (c, e) with e's bounds held by an active set;
@@ -22,8 +22,8 @@ struct HeadFitOptions {
     double landmark_sigma_cm = 0.25;  // the landmarks' placement noise, in the model's units
     double expression_sigma = 0.5;    // the prior's spread of an expression weight
     int iterations = 12;
-    double outline_sigma_cm = 0.3;  // the photos' outlines' noise, model units
-    double outline_band_cm = 1.0;   // the height band a sample's outermost vertex is sought in
+    double outline_sigma_cm = 0.1;  // the photos' outlines' noise, model units
+    double outline_band_cm = 1.0;   // the band along the edge a sample's outermost vertex is sought in
     double warning_cm = 3.0;  // a residual above this (model units) is reported
     // The expression shapes a neutral photo may show (closed eyes, a parted or pressed mouth).
     std::vector<std::string> expressions = {"eyeBlink_L", "eyeBlink_R", "eyeWide_L", "eyeWide_R",
@@ -37,6 +37,15 @@ struct LandmarkResidual {
     double distance = 0;  // over the point's known axes, world units
 };
 
+// Where the fitted head meets a photo's outline: the model vertex that is outermost across the
+// sample's edge, and the edge as a plane in world units: normal . x = offset (normal in the
+// photo's plane, outward).
+struct OutlineContact {
+    int vertex = 0;
+    Vec3d normal{0.0};
+    double offset = 0;
+};
+
 struct FittedHead {
     double scale = 1;
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // model -> world
@@ -44,6 +53,7 @@ struct FittedHead {
     Eigen::VectorXd identity, expression;  // c (identity_modes), e (per HeadModel expression)
     std::vector<Vec3d> vertices;           // the fitted head in world units, per model vertex
     std::vector<LandmarkResidual> residuals;  // largest first
+    std::vector<OutlineContact> outline_contacts;  // the fitted head's, one per outline sample used
     // A warning naming the worst points when any residual is larger than the model can explain
     // (HeadFitOptions::warning_cm: left and right swapped, a point on the wrong photo).
     std::vector<std::string> warnings;

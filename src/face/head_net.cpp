@@ -17,23 +17,31 @@ SplineSurface fine_grid() {
 
 }  // namespace
 
+HeadNetFitter::Basis HeadNetFitter::basis_at(const Vec2d& uw) const {
+    const SplineSurface::Support s = grid_.support(uw.x, uw.y);
+    Basis out;
+    for (int b = 0; b < 5; ++b)
+        for (int a = 0; a < 5; ++a) {
+            const double wgt = s.wu[a] * s.ww[b];
+            if (wgt == 0) continue;
+            if (s.j[b] == 0) out.pole += wgt;
+            else out.unknowns.push_back({s.i[a] + grid_.nu() * (s.j[b] - 1), wgt});  // row 0 is the pole
+        }
+    return out;
+}
+
 HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<char>& charted, double bending,
-                             double landmark_weight)
-    : grid_(fine_grid()) {
+                             double landmark_weight, double pull_weight)
+    : grid_(fine_grid()), pull_weight_(pull_weight) {
     const int nu = grid_.nu(), nw = grid_.nw();
     unknowns_ = nu * (nw - 1);  // row 0 is the pole
     auto index = [nu](int i, int j) { return i + nu * (j - 1); };
     std::vector<Eigen::Triplet<double>> normal;
     auto add_row = [&](int id, const Vec2d& uw, double weight) {
-        const SplineSurface::Support s = grid_.support(uw.x, uw.y);
-        Row r{id, {}, 0, std::sqrt(weight)};
-        for (int b = 0; b < 5; ++b)
-            for (int a = 0; a < 5; ++a) {
-                const double wgt = s.wu[a] * s.ww[b] * r.root_weight;
-                if (wgt == 0) continue;
-                if (s.j[b] == 0) r.pole += wgt;
-                else r.unknowns.push_back({index(s.i[a], s.j[b]), wgt});
-            }
+        Basis basis = basis_at(uw);
+        Row r{id, std::move(basis.unknowns), basis.pole, std::sqrt(weight)};
+        r.pole *= r.root_weight;
+        for (auto& u : r.unknowns) u.second *= r.root_weight;
         for (const auto& [p, wp] : r.unknowns)
             for (const auto& [q, wq] : r.unknowns) normal.emplace_back(p, q, wp * wq);
         rows_.push_back(std::move(r));
@@ -71,8 +79,40 @@ HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<
     if (solver_.info() != Eigen::Success) throw RenderError("the head net's normal equations could not be factored");
 }
 
+// The pulls' rows w_k (n_k . S(uw_k) - offset_k)^2 added to the solved x (unknowns x 3) = N^-1 B:
+// with a_k the pull's basis row, Z = N^-1 [a_k], G_kj = (a_k . Z_j)(n_k . n_j) and r_k the pull's
+// miss on x, the solution of the larger system is x - sum_k lambda_k Z_k n_k^T with
+// (W^-1 + G) lambda = r.
+void HeadNetFitter::apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& pole, Eigen::MatrixXd& x) const {
+    const long k = long(pulls.size());
+    if (k == 0) return;
+    std::vector<Basis> basis;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(unknowns_, k);
+    for (long c = 0; c < k; ++c) {
+        basis.push_back(basis_at(pulls[size_t(c)].uw));
+        for (const auto& [p, w] : basis.back().unknowns) a(p, c) += w;
+    }
+    const Eigen::MatrixXd z = solver_.solve(a);
+    const Eigen::MatrixXd az = a.transpose() * z;
+    Eigen::MatrixXd g(k, k);
+    Eigen::VectorXd r(k);
+    for (long c = 0; c < k; ++c) {
+        const NetPull& pc = pulls[size_t(c)];
+        for (long d = 0; d < k; ++d) g(c, d) = az(c, d) * pc.normal.dot(pulls[size_t(d)].normal);
+        g(c, c) += 1.0 / pull_weight_;
+        Vec3d at = pole * basis[size_t(c)].pole;
+        for (const auto& [p, w] : basis[size_t(c)].unknowns) at += Vec3d(x(p, 0), x(p, 1), x(p, 2)) * w;
+        r[c] = pc.normal.dot(at) - pc.offset;
+    }
+    const Eigen::VectorXd lambda = g.ldlt().solve(r);
+    for (long c = 0; c < k; ++c) {
+        const Vec3d& n = pulls[size_t(c)].normal;
+        for (int axis = 0; axis < 3; ++axis) x.col(axis) -= (lambda[c] * n[axis]) * z.col(c);
+    }
+}
+
 SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d& pole,
-                                 const std::vector<Vec3d>& landmark_targets) const {
+                                 const std::vector<Vec3d>& landmark_targets, const std::vector<NetPull>& pulls) const {
     if (landmark_targets.size() != landmark_names_.size())
         throw RenderError("the head net needs a target for each of its " + std::to_string(landmark_names_.size()) + " landmarks");
     SplineSurface out = grid_;
@@ -92,7 +132,8 @@ SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d
             rhs(it.row(), 1) -= it.value() * pole.y;
             rhs(it.row(), 2) -= it.value() * pole.z;
         }
-    const Eigen::MatrixXd x = solver_.solve(rhs);
+    Eigen::MatrixXd x = solver_.solve(rhs);
+    apply_pulls(pulls, pole, x);
     const int nu = out.nu();
     for (int i = 0; i < nu; ++i) out.control(i, 0) = pole;
     for (int j = 1; j < out.nw(); ++j)
@@ -100,6 +141,13 @@ SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d
             const long k = i + nu * (j - 1);
             out.control(i, j) = Vec3d(x(k, 0), x(k, 1), x(k, 2));
         }
+    return out;
+}
+
+std::vector<NetPull> outline_pulls(const HeadModel& model, const FittedHead& fit) {
+    std::vector<NetPull> out;
+    for (const OutlineContact& c : fit.outline_contacts)
+        out.push_back({model.chart[size_t(c.vertex)], c.normal, c.offset});
     return out;
 }
 
@@ -121,7 +169,8 @@ std::shared_ptr<const SplineSurface> fitted_head_net(const HeadModel& model, con
                     if (p.known & (1u << a)) t[a] = p.position[a];
         targets.push_back(t);
     }
-    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole, targets));
+    const std::vector<NetPull> pulls = outline_pulls(model, fit);
+    auto net = std::make_shared<const SplineSurface>(model.net_fitter->fit(fit.vertices, pole, targets, pulls));
     if (fit_out) *fit_out = std::move(fit);
     return net;
 }

@@ -5,6 +5,36 @@
 
 namespace kao {
 
+namespace {
+
+// Each edge's outward normal: the perpendicular of the chord between its neighbouring rows on the
+// same edge (same axis and direction; rows at most `reach` apart), turned to point outward.
+void set_normals(std::vector<OutlineSample>& samples, double reach) {
+    for (OutlineSample& s : samples) {
+        const OutlineSample *above = nullptr, *below = nullptr;
+        for (const OutlineSample& o : samples) {
+            if (o.axis != s.axis || o.direction != s.direction || std::abs(o.y - s.y) > reach) continue;
+            if (o.y > s.y && (!above || o.y < above->y)) above = &o;
+            if (o.y < s.y && (!below || o.y > below->y)) below = &o;
+        }
+        if (!above && !below) {
+            s.normal_axis = s.direction;
+            s.normal_y = 0;
+            continue;
+        }
+        const OutlineSample& hi = above ? *above : s;
+        const OutlineSample& lo = below ? *below : s;
+        // The chord (dv, dy) from the lower row to the upper; its perpendicular (dy, -dv), outward
+        // when its component along the axis has the edge's direction.
+        const double dv = hi.value - lo.value, dy = hi.y - lo.y, len = std::hypot(dv, dy);
+        const double sign = s.direction * dy >= 0 ? 1 : -1;
+        s.normal_axis = sign * dy / len;
+        s.normal_y = -sign * dv / len;
+    }
+}
+
+}  // namespace
+
 std::vector<OutlineSample> outline_samples(const PhotoSilhouette& front, const PhotoSilhouette& side,
                                            const PhotoMapping& m, double spacing) {
     std::vector<OutlineSample> out;
@@ -28,6 +58,7 @@ std::vector<OutlineSample> outline_samples(const PhotoSilhouette& front, const P
         out.push_back({y, 2, +1, std::max(first, last)});
         out.push_back({y, 2, -1, std::min(first, last)});
     }
+    set_normals(out, 1.5 * spacing);
     return out;
 }
 

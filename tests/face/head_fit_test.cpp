@@ -1,7 +1,9 @@
 // The head-model fit [S4.3 extended]: a head made from the model itself (known identity,
 // expression and similarity) is recovered from its landmarks; one-photo points' unknown axes do
-// not pull; the fit is deterministic; swapped points give a warning naming them.
+// not pull; the fit is deterministic; swapped points give a warning naming them; the outline
+// samples' normals are the edge's.
 #include "face/head_fit.h"
+#include "face/head_outline.h"
 #include "face/landmarks.h"
 #include "io/head_model_file.h"
 #include <gtest/gtest.h>
@@ -87,6 +89,30 @@ TEST(HeadFit, SwappedPointsWarnNamingThem) {
     EXPECT_NE(f.warnings[0].find("ex_l"), std::string::npos) << f.warnings[0];
     EXPECT_NE(f.warnings[0].find("ch_l"), std::string::npos) << f.warnings[0];
     EXPECT_TRUE(fit_head(model(), true_head().points).warnings.empty());
+}
+
+// A disc's silhouette on both photos (radius 100 px about the origin, one world unit a pixel):
+// every sample's normal is the disc's outward radius at its edge point, within the chord's error,
+// so near the top it points up rather than sideways.
+TEST(HeadOutline, EachSamplesNormalIsTheEdgesOutwardNormal) {
+    PhotoSilhouette disc;
+    for (int r = 0; r < 240; ++r) {
+        const double y = 120 - (r + 0.5), half = 10000 - y * y;
+        disc.first.push_back(half > 0 ? std::floor(120 - std::sqrt(half)) : -1);
+        disc.last.push_back(half > 0 ? std::ceil(120 + std::sqrt(half)) - 1 : -1);
+    }
+    PhotoMapping m;
+    m.front_cx = m.front_cy = m.side_cz = 120;
+    const std::vector<OutlineSample> samples = outline_samples(disc, disc, m, 10);
+    ASSERT_GT(samples.size(), 60u);
+    double top_up = 0;
+    for (const OutlineSample& s : samples) {
+        const double radial_a = s.value / std::hypot(s.value, s.y), radial_y = s.y / std::hypot(s.value, s.y);
+        EXPECT_NEAR(std::hypot(s.normal_axis, s.normal_y), 1.0, 1e-12);
+        EXPECT_GT(s.normal_axis * radial_a + s.normal_y * radial_y, 0.97) << s.axis << " " << s.y << " " << s.value;
+        top_up = std::max(top_up, s.normal_y);
+    }
+    EXPECT_GT(top_up, 0.8);
 }
 
 }  // namespace

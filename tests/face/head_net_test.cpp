@@ -1,5 +1,5 @@
 // The fitted head as the global shape [FACE-PRIOR]: the net of the model's own neutral head lies
-// on its charted vertices; a build on a head net still passes through every feature point, and a
+// on its charted vertices; a pull draws it onto a plane; a build on a head net still passes through every feature point, and a
 // moved point changes only the patches near it (the head net fixed per face, not refitted).
 #include "face/face_layout.h"
 #include "face/face_surface.h"
@@ -44,6 +44,27 @@ TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
     EXPECT_LT(built, 0.25);  // cm, on a head about 25 cm tall
     EXPECT_LT(light, 0.05);
     EXPECT_LT(light, built);
+}
+
+// A pull draws the net onto its plane (the Woodbury update solves the system with the pull's row
+// added): a point pulled 1 cm outward comes most of the way there, and the far side of the head
+// stays where it was.
+TEST(HeadNet, APullDrawsTheNetOntoItsPlane) {
+    const HeadModel& m = model();
+    std::vector<Vec3d> vertices(size_t(m.vertex_count));
+    for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
+    std::vector<Vec3d> targets;
+    for (const std::string& name : m.net_fitter->landmarks()) targets.push_back(m.landmark(m.neutral, name));
+    const Vec3d pole = m.landmark(m.neutral, "v");
+    const SplineSurface plain = m.net_fitter->fit(vertices, pole, targets);
+    const Vec2d uw = face_layout().node.at("zy_l") + Vec2d(0.0, 0.03), far = face_layout().node.at("zy_r");
+    const Vec3d at = plain.evaluate(uw.x, uw.y), normal = Vec3d(1, 0, 0);
+    const SplineSurface pulled = m.net_fitter->fit(vertices, pole, targets, {{uw, normal, normal.dot(at) + 1.0}});
+    const double moved = normal.dot(pulled.evaluate(uw.x, uw.y) - at);
+    EXPECT_GT(moved, 0.5);
+    EXPECT_LT(moved, 1.0);
+    EXPECT_LT((pulled.evaluate(far.x, far.y) - plain.evaluate(far.x, far.y)).length(), 0.01);
+    EXPECT_EQ(pulled.control(3, 0), pole);
 }
 
 // The same locality as the analytic build's (tests/face/face_surface_test.cpp), on a head net.

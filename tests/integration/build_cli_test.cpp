@@ -49,11 +49,12 @@ TEST(BuildCli, DemoFaceReportAgainstTheScan) {
     EXPECT_LE(r["reference_mean_distance"].get<double>(), 0.020);
     EXPECT_LE(r["reference_p95_distance"].get<double>(), 0.060);
     EXPECT_GT(r["reference_points"].get<int>(), 1500);
-    // The outline against the photos' silhouettes, held at the level reached (the target: 0.01).
+    // The outline against the photos' silhouettes: the target, 0.01 (the fit measuring its
+    // miss across the photos' edges and the net pulled onto them; measured 0.0062 and 0.0094).
     EXPECT_GT(r["front_outline_p95"].get<double>(), 0.0);
-    EXPECT_LE(r["front_outline_p95"].get<double>(), 0.05);
+    EXPECT_LE(r["front_outline_p95"].get<double>(), 0.01);
     EXPECT_GT(r["side_outline_p95"].get<double>(), 0.0);
-    EXPECT_LE(r["side_outline_p95"].get<double>(), 0.19);
+    EXPECT_LE(r["side_outline_p95"].get<double>(), 0.01);
     EXPECT_NE(slurp(dir / "out.txt").find("outline against the photos' silhouettes: front p95 "), std::string::npos);
     // The demo face's eyes are opened (its face file), its lips closed: the eye seams are open,
     // the lips' seam meets itself again [S3.4].
