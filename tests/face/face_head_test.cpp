@@ -4,20 +4,12 @@
 // clear of both.
 #include "face/face_head.h"
 #include "face/face_surface.h"
-#include "face/landmarks.h"
 #include "io/head_model_file.h"
+#include "support/model_points.h"
 #include <gtest/gtest.h>
 
 namespace kao {
 namespace {
-
-std::vector<FeaturePoint> neutral_points() {
-    const HeadModel& m = *shared_head_model();
-    std::vector<FeaturePoint> points;
-    for (const Landmark& l : landmark_table())
-        points.push_back({l.name, m.landmark(m.neutral, l.name), kKnownAll, 0, false});
-    return points;
-}
 
 // The corners moved as a smile and a squint move them (cm).
 std::vector<FeaturePoint> expressed(std::vector<FeaturePoint> points) {
@@ -31,7 +23,7 @@ std::vector<FeaturePoint> expressed(std::vector<FeaturePoint> points) {
 }
 
 TEST(FaceHead, EyeballsAndUpperTeethStayInTheSkullWhenTheCornersMove) {
-    FaceBuildInput in(neutral_points());
+    FaceBuildInput in(test::model_neutral_points());
     in.head = fit_face_head(*shared_head_model(), in.points, in.params);
     ASSERT_TRUE(in.head->interior);
     const FaceSurface neutral = build_face_surface(in);
@@ -53,7 +45,7 @@ TEST(FaceHead, EyeballsAndUpperTeethStayInTheSkullWhenTheCornersMove) {
 
     // Without the head's insides: placed from the corners, so they move with them.
     FaceHead net_only{in.head->net, std::nullopt};
-    FaceBuildInput plain(neutral_points());
+    FaceBuildInput plain(test::model_neutral_points());
     plain.head = std::make_shared<const FaceHead>(net_only);
     const FaceSurface a = build_face_surface(plain);
     plain.points = expressed(plain.points);
@@ -64,7 +56,7 @@ TEST(FaceHead, EyeballsAndUpperTeethStayInTheSkullWhenTheCornersMove) {
 
 // A row placed in front of the lips is stepped back until the skin hides it.
 TEST(FaceHead, TeethInFrontOfTheLipsAreSteppedBack) {
-    FaceBuildInput in(neutral_points());
+    FaceBuildInput in(test::model_neutral_points());
     auto head = std::make_shared<FaceHead>(*fit_face_head(*shared_head_model(), in.points, in.params));
     const double forward = 0.3;  // cm: the incisors out through the lips
     head->interior->dental_arch.upper.front.z += forward;

@@ -2,8 +2,8 @@
 // arch along its lips' inner line, from the identity alone (closed eyes or a parted mouth in the
 // fit do not move them) and moved with the feature points' misfit round each opening.
 #include "face/head_interior.h"
-#include "face/landmarks.h"
 #include "io/head_model_file.h"
+#include "support/model_points.h"
 #include <gtest/gtest.h>
 #include <cmath>
 
@@ -11,13 +11,6 @@ namespace kao {
 namespace {
 
 const HeadModel& model() { return *shared_head_model(); }
-
-std::vector<FeaturePoint> neutral_points() {
-    std::vector<FeaturePoint> points;
-    for (const Landmark& l : landmark_table())
-        points.push_back({l.name, model().landmark(model().neutral, l.name), kKnownAll, 0, false});
-    return points;
-}
 
 // The neutral head as its own fit: the similarity the identity, no modes, no expressions.
 FittedHead neutral_fit() {
@@ -42,7 +35,7 @@ TEST(HeadInterior, ASphereThroughARingOfItsPointsIsFound) {
 TEST(HeadInterior, TheNeutralHeadsEyeballsRestUnderItsLidsAndItsTeethBehindItsLips) {
     const HeadModel& m = model();
     const FaceParameters params;
-    const HeadInterior in = head_interior(m, neutral_fit(), neutral_points(), params);
+    const HeadInterior in = head_interior(m, neutral_fit(), test::model_neutral_points(), params);
     for (int k = 0; k < 2; ++k) {
         const EyeSphere& e = in.eyes[k];
         const std::string side = k == 0 ? "l" : "r";
@@ -75,10 +68,10 @@ TEST(HeadInterior, ClosedEyesAndAnOpenMouthInTheFitDoNotMoveThem) {
     FittedHead closed = neutral_fit();
     for (const char* name : {"eyeBlink_L", "eyeBlink_R", "jawOpen"}) closed.expression[m.expression_index(name)] = 1.0;
     // The points as photographed with that expression: the head's own landmarks then.
-    std::vector<FeaturePoint> points = neutral_points();
+    std::vector<FeaturePoint> points = test::model_neutral_points();
     const Eigen::VectorXd shape = m.shape(closed.identity, closed.expression);
     for (FeaturePoint& p : points) p.position = m.landmark(shape, p.name);
-    const HeadInterior a = head_interior(m, neutral_fit(), neutral_points(), {});
+    const HeadInterior a = head_interior(m, neutral_fit(), test::model_neutral_points(), {});
     const HeadInterior b = head_interior(m, closed, points, {});
     for (int k = 0; k < 2; ++k) EXPECT_LT((a.eyes[k].center - b.eyes[k].center).length(), 1e-9);
     EXPECT_LT((a.dental_arch.upper.front - b.dental_arch.upper.front).length(), 1e-9);
@@ -86,13 +79,13 @@ TEST(HeadInterior, ClosedEyesAndAnOpenMouthInTheFitDoNotMoveThem) {
 
 TEST(HeadInterior, TheyFollowTheFeaturePointsMisfitRoundEachOpening) {
     const HeadModel& m = model();
-    std::vector<FeaturePoint> points = neutral_points();
+    std::vector<FeaturePoint> points = test::model_neutral_points();
     const Vec3d eye_shift(0.1, 0.05, -0.02), mouth_shift(-0.03, 0.02, 0.08);
     for (FeaturePoint& p : points) {
         if (p.name == "en_l" || p.name == "ex_l") p.position += eye_shift;
         if (p.name == "ch_l" || p.name == "ch_r" || p.name == "sto") p.position += mouth_shift;
     }
-    const HeadInterior a = head_interior(m, neutral_fit(), neutral_points(), {});
+    const HeadInterior a = head_interior(m, neutral_fit(), test::model_neutral_points(), {});
     const HeadInterior b = head_interior(m, neutral_fit(), points, {});
     EXPECT_LT((b.eyes[0].center - a.eyes[0].center - eye_shift).length(), 1e-9);
     EXPECT_LT((b.eyes[1].center - a.eyes[1].center).length(), 1e-12);  // the other eye stays

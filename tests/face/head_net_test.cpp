@@ -6,19 +6,13 @@
 #include "face/head_net.h"
 #include "face/landmarks.h"
 #include "io/head_model_file.h"
+#include "support/model_points.h"
 #include <gtest/gtest.h>
 
 namespace kao {
 namespace {
 
 const HeadModel& model() { return *shared_head_model(); }
-
-std::vector<FeaturePoint> neutral_points() {
-    std::vector<FeaturePoint> points;
-    for (const Landmark& l : landmark_table())
-        points.push_back({l.name, model().landmark(model().neutral, l.name), kKnownAll, 0, false});
-    return points;
-}
 
 // The net of the neutral head lies on its charted vertices: within 0.25 cm on average with the
 // build's bending term, closer with the light one the chart's rounds use (tools/make-head-chart).
@@ -69,7 +63,7 @@ TEST(HeadNet, APullDrawsTheNetOntoItsPlane) {
 
 // The same locality as the analytic build's (tests/face/face_surface_test.cpp), on a head net.
 TEST(HeadNet, ABuildOnTheHeadNetPassesThroughEveryPointAndStaysLocal) {
-    FaceBuildInput in(neutral_points());
+    FaceBuildInput in(test::model_neutral_points());
     in.head = fit_face_head(model(), in.points, FaceParameters{});
     const FaceSurface base = build_face_surface(in);
     for (const FeatureFit& f : base.fits) EXPECT_LE(f.residual, 1e-9) << f.name;
