@@ -116,11 +116,12 @@ DentalArch arch_of(const SkullPoints& skull, const std::vector<FeaturePoint>& po
     const double ring_half = 0.5 * (x1 - x0);
     const ChainFront up = chain_front(upper, mid_x, ring_half), down = chain_front(lower, mid_x, ring_half);
     const Vec3d shift = skull.misfit(points, {"ch_l", "ch_r", "sto"});
-    const Vec3d upper_front(mid_x, sto.y - 0.03 * w, up.z - t.lip_gap * w);
-    const Vec3d lower_front(mid_x, sto.y - 0.01 * w, std::min(down.z - t.lip_gap * w, upper_front.z - 0.6 * thick));
+    const Vec3d upper_front(mid_x, sto.y - kUpperEdgeBelowLips * w, up.z - t.lip_gap * w);
+    const Vec3d lower_front(mid_x, sto.y - kLowerEdgeBelowLips * w,
+                            std::min(down.z - t.lip_gap * w, upper_front.z - kLowerRowBehind * thick));
     const double half = 0.5 * t.arch_width * w, depth = t.arch_depth * w;
     arch.upper = arch_curve(upper_front + shift, half, depth, up.curvature);
-    arch.lower = arch_curve(lower_front + shift, 0.92 * half, 0.92 * depth, down.curvature);
+    arch.lower = arch_curve(lower_front + shift, kLowerRowScale * half, kLowerRowScale * depth, down.curvature);
     return arch;
 }
 

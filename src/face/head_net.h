@@ -11,7 +11,6 @@
 #include "face/head_fit.h"
 #include "surface/spline_surface.h"
 #include <Eigen/Sparse>
-#include <memory>
 #include <string>
 #include <vector>
 

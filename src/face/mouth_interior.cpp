@@ -107,8 +107,10 @@ DentalArch arch_from_corners(const Vec3d& ch_l, const Vec3d& ch_r, const Vec3d& 
     const double w = arch.width, thick = t.thickness * w;
     const double half = 0.5 * t.arch_width * w, depth = t.arch_depth * w;
     const Vec3d front(0.5 * (ch_l.x + ch_r.x), sto.y, sto.z - t.depth * w);
-    arch.upper = {front + Vec3d(0, -0.03 * w, 0), half, depth / (half * half), 0};
-    arch.lower = {front + Vec3d(0, -0.01 * w, -0.6 * thick), 0.92 * half, 0.92 * depth / (0.92 * half * 0.92 * half), 0};
+    const double lower_half = kLowerRowScale * half;
+    arch.upper = {front + Vec3d(0, -kUpperEdgeBelowLips * w, 0), half, depth / (half * half), 0};
+    arch.lower = {front + Vec3d(0, -kLowerEdgeBelowLips * w, -kLowerRowBehind * thick), lower_half,
+                  kLowerRowScale * depth / (lower_half * kLowerRowScale * half), 0};
     return arch;
 }
 
@@ -168,7 +170,7 @@ void turn_jaw(SplineSurface& s, const JawAxis& jaw, double angle) {
 MouthInterior build_mouth_interior(const DentalArch& arch, const JawAxis& jaw, double jaw_angle,
                                    const TeethParameters& t, const std::function<Vec3d(double, double)>& skin) {
     const double width = arch.width, thick = t.thickness * width;
-    const Vec3d front = arch.upper.front + Vec3d(0, 0.03 * width, 0);  // at the lips' meeting line
+    const Vec3d front = arch.upper.front + Vec3d(0, kUpperEdgeBelowLips * width, 0);  // at the lips' meeting line
     Ellipsoid e{front + Vec3d(0, -0.05 * width, -0.5 * thick - 0.6 * width), Vec3d(0.6, 0.5, 0.6) * width};
     const std::vector<Vec3d> samples = mouth_skin(skin);
     MouthInterior m{ellipsoid_surface(e), {}, 0, 0};

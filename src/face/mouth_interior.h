@@ -46,6 +46,13 @@ struct ArchCurve {
     double depth() const;  // from the front back to the molars
 };
 
+// Where the rows sit about the lips' meeting line (the stomion's height), shared by both arches:
+// the upper incisors' edge kUpperEdgeBelowLips of the mouth's width below it, the lower's
+// kLowerEdgeBelowLips (an overbite); the lower row kLowerRowScale of the upper's width and depth,
+// kLowerRowBehind of the teeth's thickness behind it.
+constexpr double kUpperEdgeBelowLips = 0.03, kLowerEdgeBelowLips = 0.01;
+constexpr double kLowerRowScale = 0.92, kLowerRowBehind = 0.6;
+
 // The dental arch: the upper and lower rows' curves, and the mouth's width (the size that
 // TeethParameters' proportions are of).
 struct DentalArch {
