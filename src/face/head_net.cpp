@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "face/face_layout.h"
 #include "face/head_model.h"
+#include "face/neck_end.h"
 #include "face/openings.h"
 #include <cmath>
 
@@ -157,16 +158,19 @@ SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, con
     Vec3d pole = fit.to_world(model.landmark(shape, "v"));  // unless "v" is given
     for (const FeaturePoint& p : points)
         if (p.name == "v" && p.known == kKnownAll) pole = p.position;
-    std::vector<Vec3d> targets;
-    for (const std::string& name : model.net_fitter->landmarks()) {
+    auto target = [&](const std::string& name) {
         Vec3d t = fit.to_world(model.landmark(shape, name));
         for (const FeaturePoint& p : points)
             if (p.name == name)
                 for (int a = 0; a < 3; ++a)
                     if (p.known & (1u << a)) t[a] = p.position[a];
-        targets.push_back(t);
-    }
-    return model.net_fitter->fit(fit.vertices, pole, targets, outline_pulls(model, fit));
+        return t;
+    };
+    std::vector<Vec3d> targets;
+    for (const std::string& name : model.net_fitter->landmarks()) targets.push_back(target(name));
+    const NeckRing ring = neck_ring(target("nk_f"), target("nk_b"), target("nk_l"), target("nk_r"));
+    return with_tube_neck(model.net_fitter->fit(fit.vertices, pole, targets, outline_pulls(model, fit)), ring,
+                          face_layout().node.at("nk_f").y);
 }
 
 }  // namespace kao

@@ -2,9 +2,11 @@
 // smooth fields their deformation.json files name. Each is regenerated here by
 // tools/make-test-head (its mesh is not committed), its committed landmarks compared with the
 // regenerated ones (so the committed photos are the tool's), then `kao build` of its committed
-// face file is measured against its regenerated mesh. Its figures must be at most 1.5 times the
-// demo face's measured in the same run: the ratio is the contract, not the numbers, which a
-// better head model will lower for every face alike.
+// face file is measured against its regenerated mesh. Its distances to its mesh must be at most
+// 1.5 times the demo face's measured in the same run (issue 12: the ratio is the contract, not the
+// numbers, which a better head model will lower for every face alike); its outlines, like the
+// demo face's, at most a hundredth of the face width off each photo's silhouette (issue 12's
+// silhouette target; a ratio there tightened whenever the demo's neck improved alone).
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,8 +22,9 @@ using kao::test::run_tool;
 using kao::test::ScratchDir;
 
 const std::string kSource = KAO_SOURCE_DIR;
-const char* const kFigures[] = {"reference_mean_distance", "reference_p95_distance", "front_outline_p95",
-                                "side_outline_p95"};
+const char* const kFigures[] = {"reference_mean_distance", "reference_p95_distance"};
+const char* const kOutlineFigures[] = {"front_outline_p95", "side_outline_p95"};
+constexpr double kOutlineTarget = 0.01;  // of the face width
 
 std::vector<fs::path> test_heads() {
     std::vector<fs::path> heads;
@@ -74,6 +77,11 @@ TEST(TestHeads, EachIsWithinOneAndAHalfTimesTheDemoFacesFigures) {
             EXPECT_GT(demo[figure].get<double>(), 0.0) << figure;
             EXPECT_LE(r[figure].get<double>(), 1.5 * demo[figure].get<double>())
                 << name << " " << figure << ": " << r[figure] << " against the demo face's " << demo[figure];
+        }
+        for (const char* figure : kOutlineFigures) {
+            ASSERT_TRUE(r.contains(figure)) << figure;
+            EXPECT_GT(r[figure].get<double>(), 0.0) << figure;
+            EXPECT_LE(r[figure].get<double>(), kOutlineTarget) << name << " " << figure;
         }
     }
 }

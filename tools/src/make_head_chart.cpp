@@ -10,12 +10,16 @@
 //   4. the ears (kao's surface has none) are never charted: the model's vertices 6706-8167, the
 //      block between its narrow face (0-6705) and the scalp (checked: every one at |x| > 6.38 cm
 //      inside the ears' box, y -2.6..3.6, z -1.7..2.6); nor are vertices farther than --drop-cm
-//      from the final surface or at the neck's open end (the shoulders).
+//      from the final surface, nor those more than --neck-margin-cm below the neck's base ring
+//      (the plane through the four nk landmarks): the model's shoulders and its slanted cut flare
+//      out there, and charting them bent the net's last rows into a shelf that folded under the
+//      neck. Below the ring a face's net is a straight tube (face/neck_end).
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "face/face_surface.h"
 #include "face/head_net.h"
 #include "face/landmarks.h"
+#include "face/neck_end.h"
 #include "io/head_model_file.h"
 #include <CLI/CLI.hpp>
 #include <tbb/parallel_for.h>
@@ -93,11 +97,11 @@ struct Chart {
 
 constexpr int kEarsBegin = 6706, kEarsEnd = 8168;
 
-Chart project(const SplineSurface& skin, const std::vector<Vec3d>& vertices, double reach) {
+Chart project(const SplineSurface& skin, const std::vector<Vec3d>& vertices, double reach, const std::vector<char>& chartable) {
     const SurfaceSamples samples(skin, 1200, 800, reach);
     Chart c{std::vector<Vec2d>(vertices.size()), std::vector<char>(vertices.size(), 0), std::vector<double>(vertices.size(), 1e300)};
     tbb::parallel_for(size_t(0), vertices.size(), [&](size_t v) {
-        if (v >= size_t(kEarsBegin) && v < size_t(kEarsEnd)) return;
+        if (!chartable[v]) return;
         Vec2d uw;
         double d;
         if (samples.closest(vertices[v], uw, d) && d <= reach) {
@@ -109,23 +113,28 @@ Chart project(const SplineSurface& skin, const std::vector<Vec3d>& vertices, dou
     return c;
 }
 
-int run(const std::string& dir, int rounds, double drop_cm, double bending) {
+int run(const std::string& dir, int rounds, double drop_cm, double bending, double neck_margin_cm) {
     const HeadModel m = load_head_model(dir, false);
     std::vector<Vec3d> vertices(size_t(m.vertex_count));
     for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
+    const NeckRing neck = neck_ring(m.landmark(m.neutral, "nk_f"), m.landmark(m.neutral, "nk_b"),
+                                    m.landmark(m.neutral, "nk_l"), m.landmark(m.neutral, "nk_r"));
+    std::vector<char> chartable(vertices.size(), 1);
+    for (int v = 0; v < m.vertex_count; ++v)
+        chartable[size_t(v)] = !(v >= kEarsBegin && v < kEarsEnd) && neck.height(vertices[size_t(v)]) >= -neck_margin_cm;
     std::vector<FeaturePoint> points;
     for (const Landmark& l : landmark_table())
         points.push_back({l.name, m.landmark(m.neutral, l.name), kKnownAll, 0, false});
     FaceBuildInput in(points);
     FaceSurface face = build_face_surface(in);
-    Chart chart = project(face.fine_photographed, vertices, 4.0);
+    Chart chart = project(face.fine_photographed, vertices, 4.0, chartable);
     for (int r = 1; r <= rounds; ++r) {
         const HeadNetFitter fitter(chart.uw, chart.charted, bending);
         std::vector<Vec3d> targets;
         for (const std::string& name : fitter.landmarks()) targets.push_back(m.landmark(m.neutral, name));
         in.head = std::make_shared<const FaceHead>(FaceHead{fitter.fit(vertices, m.landmark(m.neutral, "v"), targets), {}});
         face = build_face_surface(in);
-        chart = project(face.fine_photographed, vertices, r == rounds ? drop_cm : 4.0 / r);
+        chart = project(face.fine_photographed, vertices, r == rounds ? drop_cm : 4.0 / r, chartable);
         double sum = 0;
         int n = 0;
         for (size_t v = 0; v < vertices.size(); ++v)
@@ -145,6 +154,7 @@ int main(int argc, char** argv) {
     std::string dir = kao::default_head_model_dir();
     int rounds = 4;
     double drop_cm = 0.5;
+    double neck_margin_cm = 0.0;
     // The chart's rounds want the net close to the vertices (a light bending term), so that each
     // projection lands where the vertex is; a face's build bends more (HeadNetFitter's default).
     double bending = 0.02;
@@ -152,6 +162,8 @@ int main(int argc, char** argv) {
     app.add_option("--rounds", rounds, "Rounds of fit and re-projection")->check(CLI::Range(1, 20));
     app.add_option("--bending", bending, "The bending weight of the rounds' net fits")->check(CLI::PositiveNumber);
     app.add_option("--drop-cm", drop_cm, "Vertices farther than this from the surface stay uncharted")->check(CLI::PositiveNumber);
+    app.add_option("--neck-margin-cm", neck_margin_cm, "Vertices farther than this below the neck's base ring stay uncharted")
+        ->check(CLI::NonNegativeNumber);
     CLI11_PARSE(app, argc, argv);
-    return kao::run_with_exit_codes("make-head-chart", [&] { return run(dir, rounds, drop_cm, bending); });
+    return kao::run_with_exit_codes("make-head-chart", [&] { return run(dir, rounds, drop_cm, bending, neck_margin_cm); });
 }
