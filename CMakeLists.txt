@@ -87,6 +87,9 @@ target_link_libraries(kao_photograph PRIVATE kao_io)
 add_executable(kao_make_head_chart tools/src/make_head_chart.cpp)
 target_compile_options(kao_make_head_chart PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_head_chart PRIVATE kao_io CLI11::CLI11)
+add_executable(kao_make_arkit_library tools/src/make_arkit_library.cpp)
+target_compile_options(kao_make_arkit_library PRIVATE ${KAO_WARNINGS})
+target_link_libraries(kao_make_arkit_library PRIVATE kao_io kao_expression CLI11::CLI11)
 add_executable(kao_make_environment tools/src/make_environment.cpp)
 target_compile_options(kao_make_environment PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_environment PRIVATE kao_render OpenEXR::OpenEXR)
@@ -104,8 +107,9 @@ if(KAO_BUILD_TESTS)
   target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main)
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
-    KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>")
-  add_dependencies(kao_tests kao kao_photograph)
+    KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>"
+    KAO_ARKIT_LIBRARY_BINARY="$<TARGET_FILE:kao_make_arkit_library>")
+  add_dependencies(kao_tests kao kao_photograph kao_make_arkit_library)
   gtest_discover_tests(kao_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   # Render farm: a one-node Slurm cluster started by the test renders demo frames as a job array
   # (tools/farm slurm-submit); needs root or sudo, and installs slurm-wlm and munge when missing.

@@ -69,7 +69,9 @@ int expression_apply_command(const ExpressionRequest& r) {
     if (!r.report_path.empty()) {
         nlohmann::json points = nlohmann::json::object();
         for (size_t k = 0; k < posed.fits.size(); ++k)
-            points[posed.fits[k].name] = {{"neutral", vec(face.surface.fits[k].on_surface)}, {"posed", vec(posed.fits[k].on_surface)}};
+            points[posed.fits[k].name] = {{"neutral", vec(face.surface.landmark_point(posed.fits[k].name))},
+                                          {"posed", vec(posed.landmark_point(posed.fits[k].name))},
+                                          {"solved", vec(posed.fits[k].on_surface)}};
         const nlohmann::json report = {{"face", face.face.path}, {"expression", e.name}, {"weight", r.weight},
                                        {"face_width", face.surface.face_width}, {"rebuild_seconds", seconds},
                                        {"points", points}};

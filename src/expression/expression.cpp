@@ -35,6 +35,14 @@ bool displacement(const FaceSurface& neutral, const std::string& name, const std
     return any;
 }
 
+// An expression's control point must be on the face's fine grid, below the crown's pole row.
+void check_control(const SplineSurface& s, const std::pair<int, int>& ij) {
+    if (ij.first < 0 || ij.second <= 0 || ij.first >= s.nu() || ij.second >= s.nw())
+        throw InputError("", "controls", "control point [" + std::to_string(ij.first) + ", " + std::to_string(ij.second) +
+                                             "] is outside the fine grid (" + std::to_string(s.nu()) + " x " +
+                                             std::to_string(s.nw()) + ", row 0 is the crown's pole)");
+}
+
 }  // namespace
 
 Expression encode_expression(const std::string& name, const FaceSurface& neutral, const std::map<std::string, Vec3d>& posed,
@@ -57,11 +65,23 @@ Expression encode_expression(const std::string& name, const FaceSurface& neutral
     }
     const SplineSurface& s = neutral.fine_photographed;
     for (const auto& [ij, target] : posed_controls) {
-        if (ij.first < 0 || ij.second <= 0 || ij.first >= s.nu() || ij.second >= s.nw())
-            throw InputError("", "controls", "control point [" + std::to_string(ij.first) + ", " + std::to_string(ij.second) +
-                                                 "] is outside the fine grid (" + std::to_string(s.nu()) + " x " +
-                                                 std::to_string(s.nw()) + ", row 0 is the crown's pole)");
+        check_control(s, ij);
         e.controls[ij] = control_frame(neutral, ij.first, ij.second).encode(target - s.control(ij.first, ij.second));
+    }
+    return e;
+}
+
+Expression mixed_expression(const std::string& name, const std::vector<WeightedExpression>& parts) {
+    Expression e;
+    e.name = name;
+    e.pose = blended_pose(parts);
+    for (const WeightedExpression& we : parts) {
+        for (const auto& [landmark, d] : we.expression->points) {
+            auto [it, first] = e.points.emplace(landmark, d);
+            if (first) it->second.abc = d.abc * we.weight;
+            else it->second.abc += d.abc * we.weight;
+        }
+        for (const auto& [ij, abc] : we.expression->controls) e.controls.emplace(ij, Vec3d(0.0)).first->second += abc * we.weight;
     }
     return e;
 }
@@ -82,13 +102,57 @@ FacePose blended_pose(const std::vector<WeightedExpression>& blend) {
     return p;
 }
 
+std::vector<Vec3d> skin_motion(const FaceSurface& neutral, const std::vector<WeightedExpression>& blend) {
+    // Decoding is linear in (alpha, beta, gamma): sum each control point's weighted data first,
+    // then decode once against its frame.
+    std::map<std::pair<int, int>, Vec3d> sum;
+    for (const WeightedExpression& we : blend) {
+        if (we.weight == 0) continue;
+        for (const auto& [ij, abc] : we.expression->controls) sum.emplace(ij, Vec3d(0.0)).first->second += abc * we.weight;
+    }
+    if (sum.empty()) return {};
+    const SplineSurface& s = neutral.fine_photographed;
+    std::vector<Vec3d> out(size_t(s.nu()) * size_t(s.nw()), Vec3d(0.0));
+    for (const auto& [ij, abc] : sum) {
+        check_control(s, ij);
+        out[size_t(ij.first) + size_t(s.nu()) * size_t(ij.second)] = control_frame(neutral, ij.first, ij.second).decode(abc);
+    }
+    return out;
+}
+
 std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
                                        const std::vector<WeightedExpression>& blend) {
     std::vector<FeaturePoint> out = photographed;
+    // Where an expression moves control points but does not list a feature point, the point
+    // rides on its dense motion (the solve would otherwise pin it where the photos put it);
+    // fixing points [S2.4] stay.
+    std::vector<std::pair<const WeightedExpression*, SplineSurface>> dense;
+    for (const WeightedExpression& we : blend)
+        if (we.weight != 0 && !we.expression->controls.empty()) {
+            SplineSurface m = neutral.fine_photographed;
+            const std::vector<Vec3d> motion = skin_motion(neutral, {{we.expression, 1.0}});
+            for (int j = 0; j < m.nw(); ++j)
+                for (int i = 0; i < m.nu(); ++i) m.control(i, j) = motion[size_t(i) + size_t(m.nu()) * size_t(j)];
+            dense.emplace_back(&we, std::move(m));
+        }
+    const FaceLayout& layout = face_layout();
     for (FeaturePoint& p : out) {
         Vec3d d;
-        if (!displacement(neutral, p.name, blend, d)) continue;  // as the photos give it: weight 0 is neutral
-        p.known = kKnownAll;
+        const bool listed = displacement(neutral, p.name, blend, d);
+        bool rides = false;
+        const std::optional<Landmark> lm = find_landmark(p.name);
+        if (p.name != "v" && lm && !lm->has(kFixing))
+            for (const auto& [we, m] : dense)
+                if (!we->expression->points.count(p.name)) {
+                    const Vec2d uw = layout.node.at(p.name);
+                    d += m.evaluate(uw.x, uw.y) * we->weight;
+                    rides = true;
+                }
+        if (!listed && !rides) continue;  // as the photos give it: weight 0 is neutral
+        // A listed displacement is a point in space; riding alone, the point keeps the axes its
+        // photos gave, so the skin moves exactly by the dense motion (the solve's corrections
+        // are the neutral face's).
+        if (listed) p.known = kKnownAll;
         p.position = neutral_point(neutral, p.name) + d;
     }
     return out;
@@ -99,12 +163,7 @@ FaceBuildInput posed_input(const FaceBuildInput& neutral_input, const FaceSurfac
     FaceBuildInput in = neutral_input;
     in.points = posed_points(neutral, neutral_input.points, blend);
     in.pose = blended_pose(blend);
-    for (const WeightedExpression& we : blend) {
-        if (we.weight == 0) continue;
-        for (const auto& [ij, abc] : we.expression->controls)
-            in.params.local_corrections.emplace(ij, Vec3d(0.0)).first->second +=
-                control_frame(neutral, ij.first, ij.second).decode(abc) * we.weight;
-    }
+    in.skin_motion = skin_motion(neutral, blend);
     return in;
 }
 

@@ -21,9 +21,10 @@ struct Expression {
     std::string name;
     FacePose pose;  // angles [S5.1]
     std::map<std::string, EncodedDisplacement> points;
-    // Control points of the fine grid moved too [S5.1] (i around the head, j down from the
-    // crown), against the frame at each one's Greville abscissae; applied as local corrections
-    // on top of the S3 solve.
+    // Control points of the fine grid moved too [S2.4, S5.2] (i around the head, j down from the
+    // crown), against the frame at each one's Greville abscissae: the dense motion of the skin
+    // between the feature points, added to the global shape before the S3 solve (a feature point
+    // the expression does not list rides on it).
     std::map<std::pair<int, int>, Vec3d> controls;
 };
 
@@ -40,6 +41,12 @@ struct WeightedExpression {
     double weight = 1;
 };
 
+// A weighted sum of expressions as one expression: angles, feature points' and control points'
+// (alpha, beta, gamma) summed (decoding is linear, so applying it is applying the parts
+// together). A point's derivative side is the first part's that moves it: the S3 surface is C2
+// at its nodes, so both sides' frames agree there, and a seam landmark keeps its own side.
+Expression mixed_expression(const std::string& name, const std::vector<WeightedExpression>& parts);
+
 // The blend's pose: the weighted sum of the angles.
 FacePose blended_pose(const std::vector<WeightedExpression>& blend);
 
@@ -49,6 +56,10 @@ FacePose blended_pose(const std::vector<WeightedExpression>& blend);
 // for bit. (The jaw and the other angles act in the rebuild: FaceBuildInput::pose.)
 std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
                                        const std::vector<WeightedExpression>& blend);
+
+// The blend's dense motion of the fine grid's control points, decoded on `neutral` (i + nu * j;
+// empty when no expression of the blend moves control points): FaceBuildInput::skin_motion.
+std::vector<Vec3d> skin_motion(const FaceSurface& neutral, const std::vector<WeightedExpression>& blend);
 
 // The whole rebuild input for a frame: the neutral build's input with the posed points and pose.
 FaceBuildInput posed_input(const FaceBuildInput& neutral_input, const FaceSurface& neutral,

@@ -242,6 +242,16 @@ void apply_corrections(SplineSurface& s, const FaceBuildInput& in) {
     }
 }
 
+// An expression blend's dense motion [S2.4], on the global shape before the solve.
+void add_skin_motion(SplineSurface& s, const FaceBuildInput& in) {
+    if (in.skin_motion.empty()) return;
+    if (in.skin_motion.size() != size_t(s.nu()) * size_t(s.nw()))
+        throw RenderError("skin motion for " + std::to_string(in.skin_motion.size()) + " control points on a grid of " +
+                          std::to_string(s.nu()) + " x " + std::to_string(s.nw()));
+    for (int j = 1; j < s.nw(); ++j)  // row 0 is the crown's pole
+        for (int i = 0; i < s.nu(); ++i) s.control(i, j) += in.skin_motion[size_t(i) + size_t(s.nu()) * size_t(j)];
+}
+
 // The openings' two sides: copies of the shared spline; the seam's own points solved on the
 // side(s) they belong to, moving only that opening's control points.
 std::vector<OpeningSides> open_seams(const SplineSurface& fine, const FaceBuildInput& in, const ControlSet& frozen,
@@ -371,20 +381,44 @@ SplineSurface head_shape(const SplineSurface& head_net, const FaceBuildInput& in
     return s;
 }
 
-// S3.1 and S3.2 on the shared spline: the global shape (the fitted head's net, or S3.1's profiles
-// and coarse surface) through the smoothing levels, the exact solve and the local corrections.
-SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
-    SplineSurface level;
-    if (in.head) {
-        level = head_shape(in.head->net, in);
-    } else {  // S3.1's analytic profiles, where no head model is given
-        const HeadProfiles profiles = make_profiles(in);
-        const SplineSurface coarse = coarse_surface(profiles, in);
-        std::vector<OutlinePoint> outline;
-        if (in.front_silhouette && in.side_silhouette)
-            outline = outline_points(coarse, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
-        level = smoothed_to_fine(coarse, point_targets(in, outline));
+// The global shape (the fitted head's net, or S3.1's profiles and coarse surface) through the
+// smoothing levels to the fine grid.
+SplineSurface global_shape(const FaceBuildInput& in) {
+    if (in.head) return head_shape(in.head->net, in);
+    // S3.1's analytic profiles, where no head model is given
+    const HeadProfiles profiles = make_profiles(in);
+    const SplineSurface coarse = coarse_surface(profiles, in);
+    std::vector<OutlinePoint> outline;
+    if (in.front_silhouette && in.side_silhouette)
+        outline = outline_points(coarse, in.mapping, in.shows, *in.front_silhouette, *in.side_silhouette);
+    return smoothed_to_fine(coarse, point_targets(in, outline));
+}
+
+// `in` with every feature point less the skin motion at its node: what the global shape is made
+// from, so that the motion, added after, is not counted twice (a point riding on the motion then
+// gives the neutral face's global shape, and the skin moves by exactly the motion).
+FaceBuildInput less_skin_motion(const FaceBuildInput& in) {
+    FaceBuildInput out = in;
+    const FaceLayout& layout = face_layout();
+    SplineSurface motion(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    if (in.skin_motion.size() != size_t(motion.nu()) * size_t(motion.nw()))
+        throw RenderError("skin motion for " + std::to_string(in.skin_motion.size()) + " control points on a grid of " +
+                          std::to_string(motion.nu()) + " x " + std::to_string(motion.nw()));
+    for (int j = 0; j < motion.nw(); ++j)
+        for (int i = 0; i < motion.nu(); ++i) motion.control(i, j) = in.skin_motion[size_t(i) + size_t(motion.nu()) * size_t(j)];
+    for (FeaturePoint& p : out.points) {
+        const Vec2d uw = layout.node.at(p.name);
+        p.position -= motion.evaluate(uw.x, uw.y);
     }
+    out.skin_motion.clear();
+    return out;
+}
+
+// S3.1 and S3.2 on the shared spline: the global shape, the skin motion of an expression, the
+// exact solve and the local corrections.
+SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
+    SplineSurface level = in.skin_motion.empty() ? global_shape(in) : global_shape(less_skin_motion(in));
+    add_skin_motion(level, in);
     frozen = solve_points(level, in);
     apply_corrections(level, in);
     return level;

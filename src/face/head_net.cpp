@@ -152,6 +152,21 @@ std::vector<NetPull> outline_pulls(const HeadModel& model, const FittedHead& fit
     return out;
 }
 
+namespace {
+
+// The fitter's net through `vertices`, its landmarks at `target(name)` and the pole at `pole`,
+// pulled by `pulls`, with the neck's tube below the ring through the targets' neck points.
+template <class Target>
+SplineSurface net_with_neck(const HeadModel& model, const std::vector<Vec3d>& vertices, const Vec3d& pole,
+                            const Target& target, const std::vector<NetPull>& pulls) {
+    std::vector<Vec3d> targets;
+    for (const std::string& name : model.net_fitter->landmarks()) targets.push_back(target(name));
+    const NeckRing ring = neck_ring(target("nk_f"), target("nk_b"), target("nk_l"), target("nk_r"));
+    return with_tube_neck(model.net_fitter->fit(vertices, pole, targets, pulls), ring, face_layout().node.at("nk_f").y);
+}
+
+}  // namespace
+
 SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, const std::vector<FeaturePoint>& points) {
     if (!model.net_fitter) throw RenderError("the head model was loaded without its chart");
     const Eigen::VectorXd shape = model.shape(fit.identity, fit.expression);
@@ -166,11 +181,15 @@ SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, con
                     if (p.known & (1u << a)) t[a] = p.position[a];
         return t;
     };
-    std::vector<Vec3d> targets;
-    for (const std::string& name : model.net_fitter->landmarks()) targets.push_back(target(name));
-    const NeckRing ring = neck_ring(target("nk_f"), target("nk_b"), target("nk_l"), target("nk_r"));
-    return with_tube_neck(model.net_fitter->fit(fit.vertices, pole, targets, outline_pulls(model, fit)), ring,
-                          face_layout().node.at("nk_f").y);
+    return net_with_neck(model, fit.vertices, pole, target, outline_pulls(model, fit));
+}
+
+SplineSurface model_shape_net(const HeadModel& model, const Eigen::VectorXd& shape) {
+    if (!model.net_fitter) throw RenderError("the head model was loaded without its chart");
+    std::vector<Vec3d> vertices(size_t(model.vertex_count));
+    for (int v = 0; v < model.vertex_count; ++v) vertices[size_t(v)] = model.vertex(shape, v);
+    auto target = [&](const std::string& name) { return model.landmark(shape, name); };
+    return net_with_neck(model, vertices, model.landmark(shape, "v"), target, {});
 }
 
 }  // namespace kao

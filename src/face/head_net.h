@@ -79,4 +79,9 @@ std::vector<NetPull> outline_pulls(const HeadModel& model, const FittedHead& fit
 // known); pulled onto the outline at the fit's outline contacts.
 SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, const std::vector<FeaturePoint>& points);
 
+// The net of one of the model's own shapes in the model's frame (cm), every landmark where the
+// shape has it, no outline: what the expression library is encoded from (a shape posed by an
+// expression against the same shape unposed, both through this one procedure).
+SplineSurface model_shape_net(const HeadModel& model, const Eigen::VectorXd& shape);
+
 }  // namespace kao

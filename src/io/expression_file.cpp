@@ -86,6 +86,39 @@ void read_controls(const JsonField& root, const std::string& what, std::initiali
     }
 }
 
+// An expression's encoded control points: rows [i, j, alpha, beta, gamma] (what kao writes: the
+// ARKit library moves thousands each), or objects {control: [i, j], alpha, beta, gamma}.
+void read_encoded_controls(const JsonField& root, Expression& e) {
+    if (!root.has("controls")) return;
+    const JsonField list = root.at("controls");
+    const size_t n = list.expect_array("a list of encoded control points [i, j, alpha, beta, gamma]");
+    auto index = [](const JsonField& i, const JsonField& j) {
+        return std::make_pair(i.integer_in(0, 100000, "an index i >= 0"),
+                              j.integer_in(1, 100000, "a row j >= 1 (row 0 is the crown's pole)"));
+    };
+    for (size_t k = 0; k < n; ++k) {
+        const JsonField item = list.at(k);
+        if (item.value().is_array()) {
+            item.expect_array("an encoded control point [i, j, alpha, beta, gamma]", 5);
+            e.controls[index(item.at(size_t(0)), item.at(size_t(1)))] =
+                Vec3d(item.at(size_t(2)).number("alpha, a number"), item.at(size_t(3)).number("beta, a number"),
+                      item.at(size_t(4)).number("gamma, a number"));
+            continue;
+        }
+        item.expect_object({"control", "alpha", "beta", "gamma"},
+                           "an encoded control point [i, j, alpha, beta, gamma] or {control, alpha, beta, gamma}");
+        const JsonField c = item.required("control", "the fine control point [i, j]");
+        c.expect_array("a control point index [i, j]", 2);
+        e.controls[index(c.at(size_t(0)), c.at(size_t(1)))] =
+            Vec3d(item.required("alpha", "alpha").number("a number"), item.required("beta", "beta").number("a number"),
+                  item.required("gamma", "gamma").number("a number"));
+    }
+}
+
+// A mixed expression {"kao_expression": 1, "name", "mix": {"arkit/mouthSmileLeft": 1, ...}}: the
+// weighted sum of other expression files, named by path relative to this one without ".json".
+Expression load_mixed(const std::string& path, const JsonField& root, std::vector<std::string>* warnings);
+
 bool read_direction(const JsonField& f) {
     const std::string v = f.string("\"forward\" or \"backward\"");
     if (v != "forward" && v != "backward") f.expected("\"forward\" or \"backward\"");
@@ -97,20 +130,16 @@ bool read_direction(const JsonField& f) {
 Expression load_expression_file(const std::string& path, std::vector<std::string>* warnings) {
     const JsonDocument doc = load_json_file(path, "expression file");
     const JsonField root = doc.root();
-    root.expect_object({"kao_expression", "name", "length_scale", "angles", "points", "controls"}, "an expression file object");
+    root.expect_object({"kao_expression", "name", "length_scale", "angles", "points", "controls", "mix"}, "an expression file object");
     if (root.required("kao_expression", "the expression file version").integer("version 1") != 1)
         root.at("kao_expression").expected("version 1");
     if (root.has("length_scale") && root.at("length_scale").string("\"face_width\"") != "face_width")
         root.at("length_scale").expected("\"face_width\" (gamma is a normal displacement over the face width)");
+    if (root.has("mix")) return load_mixed(path, root, warnings);
     Expression e;
     e.name = root.required("name", "the expression's name").string("a name");
     e.pose = read_angles(root, warnings);
-    read_controls(root, "encoded control points {control, alpha, beta, gamma}", {"control", "alpha", "beta", "gamma"},
-                  [&](std::pair<int, int> ij, const JsonField& item) {
-                      e.controls[ij] = Vec3d(item.required("alpha", "alpha").number("a number"),
-                                             item.required("beta", "beta").number("a number"),
-                                             item.required("gamma", "gamma").number("a number"));
-                  });
+    read_encoded_controls(root, e);
     if (!root.has("points")) return e;
     const JsonField points = root.at("points");
     if (!points.value().is_object()) points.expected("an object of feature point names");
@@ -154,6 +183,32 @@ PosedTargets load_posed_file(const std::string& path, std::vector<std::string>* 
     return t;
 }
 
+namespace {
+
+Expression load_mixed(const std::string& path, const JsonField& root, std::vector<std::string>* warnings) {
+    root.expect_object({"kao_expression", "name", "mix"}, "a mixed expression {kao_expression, name, mix}");
+    const std::string name = root.required("name", "the expression's name").string("a name");
+    const JsonField mix = root.at("mix");
+    if (!mix.value().is_object() || mix.value().empty()) mix.expected("an object of expression files and weights");
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    std::vector<Expression> parts;
+    std::vector<double> weights;
+    for (const auto& item : mix.value().items()) {
+        const JsonField w = mix.at(item.key());
+        weights.push_back(w.number("a weight"));
+        const std::filesystem::path part = dir / (item.key() + ".json");
+        if (!std::filesystem::is_regular_file(part)) w.fail("no expression file " + part.string());
+        if (load_json_file(part.string(), "expression file").root().has("mix"))
+            w.fail(part.string() + " is a mixed expression itself (a mix names plain expression files)");
+        parts.push_back(load_expression_file(part.string(), warnings));
+    }
+    std::vector<WeightedExpression> blend;
+    for (size_t k = 0; k < parts.size(); ++k) blend.push_back({&parts[k], weights[k]});
+    return mixed_expression(name, blend);
+}
+
+}  // namespace
+
 nlohmann::json expression_json(const Expression& e) {
     nlohmann::json points = nlohmann::json::object();
     for (const auto& [name, d] : e.points)
@@ -164,7 +219,7 @@ nlohmann::json expression_json(const Expression& e) {
     if (!e.controls.empty()) {
         nlohmann::json controls = nlohmann::json::array();
         for (const auto& [ij, abc] : e.controls)
-            controls.push_back({{"control", {ij.first, ij.second}}, {"alpha", abc.x}, {"beta", abc.y}, {"gamma", abc.z}});
+            controls.push_back({ij.first, ij.second, abc.x, abc.y, abc.z});
         j["controls"] = controls;
     }
     return j;

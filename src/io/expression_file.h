@@ -7,7 +7,8 @@
 //    "angles": {"jaw_deg": 0, "upper_lid_deg": [l, r], "lower_lid_deg": [l, r],
 //               "eye_yaw_deg": [l, r], "eye_pitch_deg": [l, r]},          all optional
 //    "points": {"ch_l": {"alpha": a, "beta": b, "gamma": c, "derivatives": ["forward", "backward"]}},
-//    "controls": [{"control": [i, j], "alpha": a, "beta": b, "gamma": c}]}           optional
+//    "controls": [[i, j, alpha, beta, gamma], ...]}                                 optional
+//    (a control may also be the object {"control": [i, j], "alpha": a, "beta": b, "gamma": c})
 // Posed file: {"kao_posed": 1, "name"?: "smile", "angles"?: {...}, "points": {"ch_l": [x, y, z]},
 //              "controls"?: [{"control": [i, j], "position": [x, y, z]}]}
 #pragma once

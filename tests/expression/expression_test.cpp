@@ -126,17 +126,65 @@ TEST(Expression, TheJawTurnsTheChinOnCirclesAboutItsAxis) {
 TEST(Expression, ControlPointsMoveAndScaleWithTheFace) {
     const FaceBuildInput in = test::synthetic_face_input();
     const FaceSurface a = build_face_surface(in);
-    const std::pair<int, int> cp{a.fine.nu() / 2 + 3, a.fine.nw() / 2};
+    // A control point on the cheek, clear of the fixing nose points (which the solve holds, and
+    // with them the control points they rest on).
+    std::pair<int, int> cp{0, 1};
+    double best = 1e300;
+    for (int j = 1; j < a.fine.nw(); ++j)
+        for (int i = 0; i < a.fine.nu(); ++i) {
+            const double du = a.fine.u().greville(i) - 0.62, dw = a.fine.w().greville(j) - 0.47;
+            if (du * du + dw * dw < best) best = du * du + dw * dw, cp = {i, j};
+        }
     const Vec3d d = Vec3d(0.004, -0.002, 0.003) * a.face_width;
     const Expression e = encode_expression("nudge", a, {}, {}, {{cp, a.fine_photographed.control(cp.first, cp.second) + d}});
     ASSERT_EQ(e.controls.size(), 1u);
     // On the authoring face: the control point lands where the posed file put it.
     const FaceSurface posed = build_face_surface(posed_input(in, a, {{&e, 1.0}}));
-    EXPECT_LE((posed.fine.control(cp.first, cp.second) - (a.fine.control(cp.first, cp.second) + d)).length(), 1e-12 * a.face_width);
+    EXPECT_LE((posed.fine.control(cp.first, cp.second) - (a.fine.control(cp.first, cp.second) + d)).length(), 1e-9 * a.face_width);
     // On a face twice the size: twice the motion.
     const FaceSurface b = build_face_surface(warped_input([](const Vec3d& p) { return p * 2.0; }));
     const Vec3d db = control_frame(b, cp.first, cp.second).decode(e.controls.at(cp));
     EXPECT_LE((db - d * 2.0).length(), 1e-9 * a.face_width);
+}
+
+// Dense deformation data [S2.4]: a smooth bump of control-point motion over the left cheek,
+// with no feature point listed. The skin there moves by it, the feature points on it ride along
+// (so the solve does not pin them back), the surface still passes through every posed point, the
+// fixing nose points and the far side of the head stay put.
+TEST(Expression, DenseMotionMovesTheSkinAndTheFeaturePointsOnIt) {
+    const FaceBuildInput in = test::synthetic_face_input();
+    const FaceSurface a = build_face_surface(in);
+    const SplineSurface& s = a.fine_photographed;
+    const Vec2d zy = face_layout().node.at("zy_l");
+    std::map<std::pair<int, int>, Vec3d> targets;
+    const Vec3d lift = Vec3d(0.01, 0.03, 0.01) * a.face_width;
+    for (int j = 1; j < s.nw(); ++j)
+        for (int i = 0; i < s.nu(); ++i) {
+            const double du = (s.u().greville(i) - zy.x) / 0.06, dw = (s.w().greville(j) - zy.y) / 0.08;
+            const double r2 = du * du + dw * dw;
+            if (r2 < 1) targets[{i, j}] = s.control(i, j) + lift * ((1 - r2) * (1 - r2));
+        }
+    ASSERT_GT(targets.size(), 20u);
+    const Expression e = encode_expression("cheek", a, {}, {}, targets);
+    const FaceBuildInput posed_in = posed_input(in, a, {{&e, 1.0}});
+    const FaceSurface b = build_face_surface(posed_in);
+    // The cheek's landmark moved with its skin, by the dense motion at its node.
+    const Vec3d moved = b.landmark_point("zy_l", true) - a.landmark_point("zy_l", true);
+    EXPECT_GT(moved.length(), 0.5 * lift.length());
+    EXPECT_LT((moved - lift).length(), 0.5 * lift.length());
+    // Through every posed point, exactly.
+    for (const FeatureFit& f : b.fits) EXPECT_LT(f.residual, 1e-9 * a.face_width) << f.name;
+    // Fixing points and the far side stay.
+    for (const char* name : {"prn", "sn", "zy_r", "op"})
+        EXPECT_LT((b.landmark_point(name, true) - a.landmark_point(name, true)).length(), 1e-12 * a.face_width) << name;
+    // The skin between: control points of the bump, away from the feature points' supports, moved
+    // by their own motion.
+    const auto& [ij, target] = *targets.begin();
+    EXPECT_GT((b.fine_photographed.control(ij.first, ij.second) - s.control(ij.first, ij.second)).length(), 0.0);
+    // Half the weight, half the motion (linear).
+    const FaceSurface h = build_face_surface(posed_input(in, a, {{&e, 0.5}}));
+    const Vec3d half = h.landmark_point("zy_l", true) - a.landmark_point("zy_l", true);
+    EXPECT_LT((half * 2.0 - moved).length(), 1e-9 * a.face_width);
 }
 
 TEST(Expression, GazeTurnsTheEyeballs) {

@@ -4,7 +4,9 @@
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <array>
 #include <cmath>
+#include <map>
 #include <fstream>
 
 namespace kao {
@@ -33,8 +35,55 @@ TEST(ExpressionCli, TheLibrarysSmileAppliesWithItsReport) {
         EXPECT_NEAR(j["points"]["prn"]["posed"][k].get<double>(), j["points"]["prn"]["neutral"][k].get<double>(), 1e-12);
 }
 
-TEST(ExpressionCli, EncodingTheLibrarysPosedTargetsGivesTheLibraryFile) {
+// The report's posed points are on the posed surface, the angles' turns included: the jaw's turn
+// carries the chin down though jaw_open moves no feature point itself.
+TEST(ExpressionCli, TheReportsPosedPointsIncludeTheAngles) {
+    const test::ScratchDir dir("kao_expr_angles");
+    const std::string report = (dir / "r.json").string();
+    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + kLibrary + "jaw_open.json --report " + report, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = read_json(report);
+    const double width = j["face_width"].get<double>();
+    const auto& pg = j["points"]["pg"];
+    EXPECT_LT(pg["posed"][1].get<double>(), pg["neutral"][1].get<double>() - 0.05 * width);  // the chin goes down
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(pg["solved"][k].get<double>(), pg["neutral"][k].get<double>(), 1e-9 * width);  // before the turn
+        EXPECT_NEAR(j["points"]["g"]["posed"][k].get<double>(), j["points"]["g"]["neutral"][k].get<double>(), 1e-12);
+    }
+}
+
+// `kao expression encode` of posed targets on the demo face, then `apply`: every posed point
+// lands where the posed file asked (the round trip, 1e-9 of the face width).
+TEST(ExpressionCli, EncodingPosedTargetsAndApplyingThemIsARoundTrip) {
     const test::ScratchDir dir("kao_expr_encode");
+    const std::string neutral = (dir / "neutral.json").string();
+    ASSERT_EQ(test::run_tool(KAO_BINARY, "build " + kFace + " --report " + neutral, dir).code, 0);
+    const nlohmann::json n = read_json(neutral);
+    const double width = n["face_width"].get<double>();
+    // A pucker: the corners in and forward, the lips forward.
+    const std::map<std::string, std::array<double, 3>> moves = {
+        {"ch_l", {-0.03, 0, 0.015}}, {"ch_r", {0.03, 0, 0.015}}, {"ls", {0, 0, 0.02}}, {"li", {0, 0, 0.02}}, {"sto", {0, 0, 0.02}}};
+    nlohmann::json points = nlohmann::json::object();
+    for (const auto& [name, d] : moves) {
+        const auto& p = n["points"][name]["surface"];
+        points[name] = {p[0].get<double>() + d[0] * width, p[1].get<double>() + d[1] * width, p[2].get<double>() + d[2] * width};
+    }
+    const std::string posed = (dir / "posed.json").string();
+    std::ofstream(posed) << nlohmann::json{{"kao_posed", 1}, {"name", "pucker"}, {"points", points}}.dump();
+    const std::string out = (dir / "pucker.json").string();
+    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression encode " + kFace + " " + posed + " -o " + out, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(read_json(out)["points"].size(), moves.size());
+    const std::string report = (dir / "r.json").string();
+    ASSERT_EQ(test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + out + " --report " + report, dir).code, 0);
+    const nlohmann::json rep = read_json(report);
+    for (const auto& [name, p] : points.items())
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(rep["points"][name]["solved"][k].get<double>(), p[k].get<double>(), 1e-9 * width) << name;
+}
+
+TEST(ExpressionCli, EncodingTheLibrarysPosedTargetsGivesTheLibraryFile) {
+    const test::ScratchDir dir("kao_expr_encode_library");
     const std::string out = (dir / "pucker.json").string();
     const test::ToolRun r = test::run_tool(KAO_BINARY, "expression encode " + kFace + " " + kLibrary + "posed/pucker.json -o " + out, dir);
     ASSERT_EQ(r.code, 0) << r.err;
@@ -43,14 +92,6 @@ TEST(ExpressionCli, EncodingTheLibrarysPosedTargetsGivesTheLibraryFile) {
     for (const auto& [name, d] : library["points"].items())
         for (const char* k : {"alpha", "beta", "gamma"})
             EXPECT_NEAR(mine["points"][name][k].get<double>(), d[k].get<double>(), 1e-9) << name << " " << k;
-    // Applying it puts every posed point where the posed file asked (the round trip, 1e-9).
-    const std::string report = (dir / "r.json").string();
-    ASSERT_EQ(test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + out + " --report " + report, dir).code, 0);
-    const nlohmann::json rep = read_json(report), posed = read_json(kLibrary + "posed/pucker.json");
-    const double width = rep["face_width"].get<double>();
-    for (const auto& [name, p] : posed["points"].items())
-        for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(rep["points"][name]["posed"][k].get<double>(), p[k].get<double>(), 1e-9 * width) << name;
 }
 
 TEST(ExpressionCli, TheLibraryActsAlikeOnAnotherFace) {

@@ -45,5 +45,29 @@ TEST(ExpressionFile, PosedControlsAndTheirMistakes) {
     }
 }
 
+// Control rows [i, j, alpha, beta, gamma] (what kao writes) and the object form both read; a
+// short row or a row on the crown's pole is exit 2 naming its place.
+TEST(ExpressionFile, ControlRowsAndTheirMistakes) {
+    const test::ScratchDir dir("kao_expression_rows");
+    const std::string path = (dir / "e.json").string();
+    std::ofstream(path) << R"({"kao_expression": 1, "name": "x", "controls": [[5, 6, 0.5, -0.25, 1],
+        {"control": [7, 8], "alpha": 1, "beta": 2, "gamma": 3}]})";
+    const Expression e = load_expression_file(path);
+    EXPECT_EQ(e.controls.at({5, 6}), Vec3d(0.5, -0.25, 1));
+    EXPECT_EQ(e.controls.at({7, 8}), Vec3d(1, 2, 3));
+    for (const auto& [text, pointer] : std::vector<std::pair<std::string, std::string>>{
+             {R"([[5, 6, 0.5, 1]])", "/controls/0"}, {R"([[1, 2, 3, 4, 5], [5, 0, 0.5, 1, 2]])", "/controls/1/1"},
+             {R"([[5, 6, "a", 1, 2]])", "/controls/0/2"}}) {
+        std::ofstream(path) << R"({"kao_expression": 1, "name": "x", "controls": )" + text + "}";
+        try {
+            load_expression_file(path);
+            ADD_FAILURE() << "no error for " << text;
+        } catch (const InputError& err) {
+            EXPECT_NE(std::string(err.what()).find(pointer), std::string::npos) << text << ": " << err.what();
+            EXPECT_NE(std::string(err.what()).find(path), std::string::npos) << err.what();
+        }
+    }
+}
+
 }  // namespace
 }  // namespace kao
