@@ -2,6 +2,7 @@
 #include "io/face_animation_file.h"
 #include "base/error.h"
 #include "io/expression_file.h"
+#include "io/shot_take.h"
 #include <iostream>
 
 namespace kao {
@@ -35,17 +36,6 @@ void for_each_key(const JsonField& list, const std::string& what, std::initializ
         previous = frame;
         read(item, frame);
     }
-}
-
-// The expression `name` from the library folder, loaded once.
-void need_expression(FaceAnimation& a, const std::string& name, const std::filesystem::path& folder, const JsonField& at) {
-    if (a.expressions.count(name)) return;
-    if (folder.empty()) at.fail("expression \"" + name + "\" but the face has no \"expressions\" folder");
-    const std::filesystem::path p = folder / (name + ".json");
-    if (!std::filesystem::exists(p)) at.fail("unknown expression \"" + name + "\": no " + p.string());
-    std::vector<std::string> warnings;
-    a.expressions.emplace(name, load_expression_file(p.string(), &warnings));
-    for (const std::string& w : warnings) std::cerr << "kao: warning: " << p.string() << ": " << w << std::endl;
 }
 
 void read_keys(const JsonField& keys, FaceAnimation& a, const std::filesystem::path& folder) {
@@ -96,8 +86,19 @@ void read_gaze(const JsonField& gaze, FaceAnimation& a) {
 
 }  // namespace
 
-std::shared_ptr<const FaceAnimation> read_face_animation(const JsonField& face, const std::filesystem::path& shot_dir) {
-    if (!face.has("keys") && !face.has("speech") && !face.has("gaze")) return nullptr;
+void need_expression(FaceAnimation& a, const std::string& name, const std::filesystem::path& folder, const JsonField& at) {
+    if (a.expressions.count(name)) return;
+    if (folder.empty()) at.fail("expression \"" + name + "\" but the face has no \"expressions\" folder");
+    const std::filesystem::path p = folder / (name + ".json");
+    if (!std::filesystem::exists(p)) at.fail("unknown expression \"" + name + "\": no " + p.string());
+    std::vector<std::string> warnings;
+    a.expressions.emplace(name, load_expression_file(p.string(), &warnings));
+    for (const std::string& w : warnings) std::cerr << "kao: warning: " << p.string() << ": " << w << std::endl;
+}
+
+std::shared_ptr<const FaceAnimation> read_face_animation(const JsonField& face, const Shot& shot) {
+    if (!face.has("keys") && !face.has("speech") && !face.has("gaze") && !face.has("take")) return nullptr;
+    const std::filesystem::path shot_dir = std::filesystem::path(shot.path).parent_path();
     auto a = std::make_shared<FaceAnimation>();
     std::filesystem::path folder;
     if (face.has("expressions")) {
@@ -108,6 +109,7 @@ std::shared_ptr<const FaceAnimation> read_face_animation(const JsonField& face, 
     if (face.has("keys")) read_keys(face.at("keys"), *a, folder);
     if (face.has("speech")) read_speech(face.at("speech"), *a, folder);
     if (face.has("gaze")) read_gaze(face.at("gaze"), *a);
+    if (face.has("take")) a->take = read_shot_take(face.at("take"), shot, *a, folder);
     return a;
 }
 

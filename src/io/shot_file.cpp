@@ -328,14 +328,15 @@ ColorSettings read_color(const JsonField& f, const std::string& shot_path) {
 
 // Faces placed in the shot: a face file (relative to the shot file), read and reconstructed
 // [S4.3] here so that every problem is found before rendering starts.
-std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot_path, DecodedPhotos& photos) {
+std::vector<FaceInstance> read_faces(const JsonField& f, const Shot& shot, DecodedPhotos& photos) {
+    const std::string& shot_path = shot.path;
     const std::string expectation = "an array of faces {id, face, transform}";
     f.expect_array(expectation);
     std::vector<FaceInstance> faces;
     for (size_t i = 0; i < f.value().size(); ++i) {
         const JsonField e = f.at(i);
-        e.expect_object({"id", "face", "transform", "skin", "expressions", "keys", "speech", "gaze"},
-                        "a face {id, face, transform, skin, expressions, keys, speech, gaze}");
+        e.expect_object({"id", "face", "transform", "skin", "expressions", "keys", "speech", "gaze", "take"},
+                        "a face {id, face, transform, skin, expressions, keys, speech, gaze, take}");
         const std::string id = e.has("id") ? e.at("id").string("a face id") : "face" + std::to_string(i);
         const std::string rel = e.required("face", "the face file (face.json)").string("a face file path");
         const std::filesystem::path p = std::filesystem::path(rel).is_absolute()
@@ -349,7 +350,7 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const std::string& shot
             if (mode != "lit" && mode != "photo") k.expected("\"lit\" (the photo as albedo under the lights) or \"photo\" (as photographed, unlit)");
             fi.skin = mode == "photo" ? SkinShading::Photo : SkinShading::Lit;
         }
-        animate_face(fi, read_face_animation(e, std::filesystem::path(shot_path).parent_path()));
+        animate_face(fi, read_face_animation(e, shot));
         faces.push_back(std::move(fi));
     }
     return faces;
@@ -369,14 +370,6 @@ Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& ph
     read_frames(root.required("frames", "[start, end]"), shot);
     shot.output = read_output(root, path);
     if (root.has("render")) shot.settings = read_render(root.at("render"));
-    if (root.has("faces")) shot.faces = read_faces(root.at("faces"), path, photos);
-    if (!root.has("surfaces") && shot.faces.empty() && !root.has("props"))
-        root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces or props)");
-    if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
-    shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"), shot);
-    if (root.has("color")) shot.color = read_color(root.at("color"), path);
-    if (root.has("props")) shot.props = read_props(root.at("props"), shot);  // after the colour settings too
-    shot.lights = read_shot_lights(root, shot);  // after the colour settings: it checks colour spaces
     if (root.has("timecode")) {
         const JsonField t = root.at("timecode");
         Timecode tc;
@@ -386,6 +379,14 @@ Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& ph
                        " fps (\";\" before the frames for drop-frame, at 29.97 and 59.94 only)");
         shot.timecode = tc;
     }
+    if (root.has("faces")) shot.faces = read_faces(root.at("faces"), shot, photos);  // takes need the clock above
+    if (!root.has("surfaces") && shot.faces.empty() && !root.has("props"))
+        root.fail("missing required key \"surfaces\" (expected an array of at least one surface, or faces or props)");
+    if (root.has("surfaces")) shot.surfaces = read_surfaces(root.at("surfaces"));
+    shot.camera = read_camera(root.required("camera", "a camera object {filmback_mm, keys}"), shot);
+    if (root.has("color")) shot.color = read_color(root.at("color"), path);
+    if (root.has("props")) shot.props = read_props(root.at("props"), shot);  // after the colour settings too
+    shot.lights = read_shot_lights(root, shot);  // after the colour settings: it checks colour spaces
     return shot;
 }
 
@@ -409,6 +410,8 @@ void animate_face(FaceInstance& face, std::shared_ptr<const FaceAnimation> anima
     if (!face.animation) return;
     face.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(face)));
     face.neutral_reference = std::make_shared<const std::vector<BiquarticPatch>>(face.neutral->patches().reference);
+    face.neck_pivot = Vec3d(0.0);
+    for (const char* nk : {"nk_f", "nk_b", "nk_l", "nk_r"}) face.neck_pivot += face.neutral->landmark_point(nk) / 4.0;
 }
 
 Shot load_shot(const std::string& path, DecodedPhotos& photos) {

@@ -64,6 +64,10 @@ std::map<std::string, double> FaceAnimation::weights_at(double frame) const {
         else if (frame > f && frame < f + out) bump = smooth(1 - (frame - f) / out);
         if (bump > 0) w[e] += bump;
     }
+    if (take) {
+        const CaptureSample s = take->at(frame);
+        for (size_t k : take->driven) w[arkit_expression_name(k)] += s.weights[k];
+    }
     return w;
 }
 
@@ -82,6 +86,11 @@ std::optional<Vec3d> FaceAnimation::gaze_target(double frame, const Vec3d& camer
     while (i + 2 < gaze.size() && gaze[i + 1].frame <= frame) ++i;
     const double t = smooth((frame - gaze[i].frame) / (gaze[i + 1].frame - gaze[i].frame));
     return point(gaze[i]) * (1 - t) + point(gaze[i + 1]) * t;
+}
+
+std::optional<CaptureAngles> FaceAnimation::take_angles(double frame) const {
+    if (!take) return std::nullopt;
+    return take->at(frame).angles;
 }
 
 void look_at(FacePose& pose, const Eyeball eyes[2], const Vec3d& target) {

@@ -1,10 +1,12 @@
 // FaceAnimation [S5.3]: what a shot does with a face over time: keyframed expression weights
 // (hold, linear, smooth or C1 curve per key), a speech track of visemes turned into overlapping
-// weights (co-articulation), and a gaze that looks at the camera or a point. At any frame it
-// gives the blend of expressions and the gaze target; the face is rebuilt from them by the same
-// S3 procedure as the neutral face.
+// weights (co-articulation), a gaze that looks at the camera or a point, and a capture take
+// (scene/capture_take: ARKit weights driving the arkit/<name> expressions, the head's and eyes'
+// turns). At any frame it gives the blend of expressions and the gaze target; the face is
+// rebuilt from them by the same S3 procedure as the neutral face.
 #pragma once
 #include "expression/expression.h"
+#include "scene/capture_take.h"
 #include <map>
 #include <optional>
 #include <string>
@@ -52,12 +54,16 @@ struct FaceAnimation {
     std::vector<VisemeKey> speech;
     double speech_ramp = 5;         // frames
     std::vector<GazeKey> gaze;      // empty: the expressions' own eye angles
-    // Expression weights at a frame (keyed channels plus speech).
+    std::optional<ShotTake> take;   // a capture's weights and turns
+    // Expression weights at a frame: keyed channels plus speech plus the take's curves (each
+    // adds to the others under the same expression name).
     std::map<std::string, double> weights_at(double frame) const;
     // The same as a blend of the loaded expressions (what posed_input takes).
     std::vector<WeightedExpression> blend_at(double frame) const;
     // The gaze target at a frame (world), given the camera's position then; none without gaze.
     std::optional<Vec3d> gaze_target(double frame, const Vec3d& camera_position) const;
+    // The take's head and eye turns at a frame; none without a take.
+    std::optional<CaptureAngles> take_angles(double frame) const;
 };
 
 // The eyes turned toward a target (face frame): yaw and pitch per eye, within the physiological

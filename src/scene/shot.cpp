@@ -38,6 +38,37 @@ FaceBuildInput neutral_input(const FaceInstance& face) {
     return neutral_input(face.description, face.reconstruction, face.head);
 }
 
+namespace {
+
+// The turn of a capture's head about `pivot` as a row-vector matrix (Imath's p * M): roll about
+// the face's forward axis, then pitch up, then yaw toward the subject's left.
+Mat4d head_turn(const CaptureAngles& a, const Vec3d& pivot) {
+    const double deg = kPi / 180;
+    auto turned = [&](const Vec3d& v) {
+        const Vec3d rolled = rotate_about(v, Vec3d(0, 0, 1), a.head_roll_deg * deg);
+        const Vec3d pitched = rotate_about(rolled, Vec3d(1, 0, 0), -a.head_pitch_deg * deg);  // +Z toward +Y
+        return rotate_about(pitched, Vec3d(0, 1, 0), a.head_yaw_deg * deg);                    // +Z toward +X
+    };
+    Mat4d m;  // identity
+    for (int i = 0; i < 3; ++i) {
+        Vec3d axis(0.0);
+        axis[i] = 1;
+        const Vec3d row = turned(axis);
+        for (int j = 0; j < 3; ++j) m[i][j] = row[j];
+    }
+    const Vec3d shift = pivot - turned(pivot);
+    for (int j = 0; j < 3; ++j) m[3][j] = shift[j];
+    return m;
+}
+
+}  // namespace
+
+Mat4d face_transform_at(const FaceInstance& face, double frame) {
+    const auto angles = face.animation ? face.animation->take_angles(frame) : std::nullopt;
+    if (!angles) return face.transform;
+    return head_turn(*angles, face.neck_pivot) * face.transform;
+}
+
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame) {
     if (!face.animation) return build_face_surface(neutral_input(face));
     const FaceSurface neutral = face.neutral ? *face.neutral : build_face_surface(neutral_input(face));
@@ -45,7 +76,13 @@ FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double f
     FaceBuildInput in = posed_input(neutral_input(face), neutral, a.blend_at(frame));
     const Vec3d eye_world = transform_point(camera.at(frame).camera_to_world, Vec3d(0.0));
     if (const auto target = a.gaze_target(frame, eye_world))
-        look_at(in.pose, neutral.eyes, transform_point(face.transform.inverse(), *target));
+        look_at(in.pose, neutral.eyes, transform_point(face_transform_at(face, frame).inverse(), *target));
+    if (const auto turns = a.take_angles(frame)) {  // the capture's eye curves add to the pose
+        for (int k = 0; k < 2; ++k) {
+            in.pose.eye_yaw_deg[k] += turns->eye_yaw_deg[k];
+            in.pose.eye_pitch_deg[k] += turns->eye_pitch_deg[k];
+        }
+    }
     return build_face_surface(in);
 }
 
@@ -75,16 +112,18 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
         const bool animated = face.animation && face.neutral_reference && !face.built;
         FacePatches fp = built.patches(!animated);
         if (animated) fp.reference = *face.neutral_reference;
+        // The head turns; the texture reference (Pref) stays where the photos saw the face.
+        const Mat4d place = face.built ? face.transform : face_transform_at(face, frame);
         for (size_t k = 0; k < fp.patches.size(); ++k) {
-            patches.push_back(fp.patches[k].transformed(face.transform));
+            patches.push_back(fp.patches[k].transformed(place));
             reference->push_back(fp.reference[k].transformed(face.transform));
             owner->push_back(face_slot(shot, f, fp.part[k]));
         }
         for (int k = 0; k < 2; ++k) {
             const Eyeball& e = built.eyes[k];
-            const double scale = transform_direction(face.transform, Vec3d(1, 0, 0)).length();
-            spheres.push_back({transform_point(face.transform, e.center), e.radius * scale,
-                               transform_direction(face.transform, e.forward).normalized(), eye_slot(shot, f, k)});
+            const double scale = transform_direction(place, Vec3d(1, 0, 0)).length();
+            spheres.push_back({transform_point(place, e.center), e.radius * scale,
+                               transform_direction(place, e.forward).normalized(), eye_slot(shot, f, k)});
         }
     }
     return {std::make_shared<PatchNetwork>(std::move(patches)), owner, reference, spheres};

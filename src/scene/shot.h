@@ -85,11 +85,17 @@ struct FaceInstance {
     // The neutral build's patches as photographed: every frame's texture reference (Pref), so
     // the photos stay on the skin however the expressions move it.
     std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
+    // The point a capture take's head turn rotates the face about (face frame): the centre of
+    // the neutral build's neck landmarks nk_f, nk_b, nk_l, nk_r.
+    Vec3d neck_pivot{0, 0, 0};
 };
 
 // The neutral build input of a face (face/neutral_input): its reconstructed points, its face
 // file's parameters and its fitted head.
 FaceBuildInput neutral_input(const FaceInstance& face);
+// The face's place at a frame: its transform after the take's head turn about the neck (the
+// face, its eyeballs and teeth turn together), or the transform alone.
+Mat4d face_transform_at(const FaceInstance& face, double frame);
 // The face's surface at a frame: as built, as animated, or neutral.
 FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame);
 

@@ -1,5 +1,6 @@
 // Timecode: to and from a frame count, with the SMPTE drop-frame rule.
 #include "scene/timecode.h"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -43,6 +44,27 @@ Timecode from_frames(long n, const FrameRate& rate, bool drop) {
 }
 
 }  // namespace
+
+long frames_since_midnight(const Timecode& t, const FrameRate& rate) { return to_frames(t, rate); }
+
+Timecode timecode_at_frame(long n, const FrameRate& rate, bool drop) { return from_frames(n, rate, drop); }
+
+double seconds_since_midnight(const Timecode& t, const FrameRate& rate, double subframe) {
+    return rate.seconds(double(to_frames(t, rate)) + subframe);
+}
+
+std::string timecode_text_at(double seconds, const FrameRate& rate, bool drop) {
+    const double frames = seconds * rate.fps();
+    long whole = long(std::floor(frames + 1e-9));
+    const double fraction = std::max(0.0, frames - double(whole));
+    std::string text = from_frames(std::max(0L, whole), rate, drop).text();
+    if (fraction > 5e-4) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "%.3f", std::min(fraction, 0.999));
+        text += buf + 1;  // ".fff"
+    }
+    return text;
+}
 
 std::string Timecode::text() const {
     char buf[16];

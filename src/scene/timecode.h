@@ -24,4 +24,14 @@ Timecode timecode_after(const Timecode& start, long frames, const FrameRate& rat
 // that rate.
 bool parse_timecode(const std::string& text, const FrameRate& rate, Timecode& out);
 
+// Frames since midnight that a timecode names at `rate` (drop-frame numbers counted out), and
+// the timecode of such a count (drop-frame when `drop`; counts past a day wrap).
+long frames_since_midnight(const Timecode& t, const FrameRate& rate);
+Timecode timecode_at_frame(long frames_since_midnight, const FrameRate& rate, bool drop);
+// Seconds since midnight of a timecode plus `subframe` (0..1) of a frame, at `rate`; and that
+// time as text, "HH:MM:SS:FF" with ".fff" when it falls between frames (how a capture take
+// writes its timecodes).
+double seconds_since_midnight(const Timecode& t, const FrameRate& rate, double subframe = 0);
+std::string timecode_text_at(double seconds, const FrameRate& rate, bool drop);
+
 }  // namespace kao
