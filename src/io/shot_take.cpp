@@ -63,6 +63,12 @@ std::string seconds_text(double s) {
     return buf;
 }
 
+std::string fps_text(const FrameRate& r) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", r.fps());
+    return buf;
+}
+
 // Both ranges named: timecodes for a CSV take (the take's at its rate, the shot's at the shot's),
 // seconds from the first frame for a glTF one.
 std::string ranges(const ShotTake& t, const Shot& shot, const FrameRate& rate, double first, double last) {
@@ -72,10 +78,11 @@ std::string ranges(const ShotTake& t, const Shot& shot, const FrameRate& rate, d
                " from the shot's first frame, the shot's frames need " + seconds_text(t.seconds_at(first) - t.origin_seconds) +
                " to " + seconds_text(t.seconds_at(last) - t.origin_seconds);
     const bool drop = shot.timecode && shot.timecode->drop_frame;
+    auto at = [](const FrameRate& r) { return " (at " + fps_text(r) + " fps)"; };
     return "the take covers " + timecode_text_at(take.start(), rate, drop) + " to " + timecode_text_at(take.end(), rate, drop) +
-           ", the shot's frames " + std::to_string(shot.frame_start) + "-" + std::to_string(shot.frame_end) +
-           " (with the shutter) need " + timecode_text_at(t.seconds_at(first), shot.rate, drop) + " to " +
-           timecode_text_at(t.seconds_at(last), shot.rate, drop);
+           at(rate) + ", the shot's frames " + std::to_string(shot.frame_start) + "-" + std::to_string(shot.frame_end) +
+           " with the shutter need " + timecode_text_at(t.seconds_at(first), shot.rate, drop) + " to " +
+           timecode_text_at(t.seconds_at(last), shot.rate, drop) + at(shot.rate);
 }
 
 void check_coverage(const JsonField& take, const ShotTake& t, const Shot& shot, const FrameRate& rate) {

@@ -111,8 +111,8 @@ TEST(TakeShot, CoverageIncludesTheShutterUnlessHeld) {
     json shot = take_shot(dir);
     shot["frames"] = {1, 20};
     std::string m = error_of(dir, shot);
-    EXPECT_NE(m.find("the take covers 01:00:00:00 to 01:00:00:12"), std::string::npos) << m;
-    EXPECT_NE(m.find("need 01:00:00:00 to 01:00:00:19"), std::string::npos) << m;
+    EXPECT_NE(m.find("the take covers 01:00:00:00 to 01:00:00:12 (at 60 fps)"), std::string::npos) << m;
+    EXPECT_NE(m.find("need 01:00:00:00 to 01:00:00:19 (at 25 fps)"), std::string::npos) << m;
     shot["faces"][0]["take"]["hold"] = true;
     const Shot held = load(dir, shot);
     EXPECT_NEAR(held.faces[0].animation->weights_at(20).at("arkit/jawOpen"), jaw_row(kRows - 1), 1e-12);
