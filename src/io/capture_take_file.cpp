@@ -53,7 +53,7 @@ std::vector<std::string> cells_of(const std::string& text) {
     return cells;
 }
 
-// The file's non-blank lines, split into cells ('\r' of CRLF files dropped).
+// The file's non-blank lines, split into cells ('\r' of CRLF files and a leading BOM dropped).
 std::vector<CsvLine> lines_of(const std::string& bytes) {
     std::vector<CsvLine> lines;
     std::istringstream in(bytes);
@@ -61,6 +61,7 @@ std::vector<CsvLine> lines_of(const std::string& bytes) {
     for (std::string text; std::getline(in, text);) {
         ++number;
         if (!text.empty() && text.back() == '\r') text.pop_back();
+        if (number == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
         if (text.find_first_not_of(" \t") == std::string::npos) continue;
         lines.push_back({number, cells_of(text)});
     }
@@ -131,8 +132,8 @@ struct RowReader {
         bool ok = parse_timecode(cell.substr(0, dot), rate, tc);
         if (ok && dot != std::string::npos) {
             const std::string digits = cell.substr(dot + 1);
-            ok = !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos;
-            if (ok) fraction = std::stod("0." + digits);
+            ok = !digits.empty() && digits.size() < 10 && digits.find_first_not_of("0123456789") == std::string::npos;
+            for (size_t k = digits.size(); ok && k-- > 0;) fraction = (fraction + (digits[k] - '0')) / 10;
         }
         if (!ok)
             throw InputError(path, columns.place(line.number, c),

@@ -57,7 +57,7 @@ std::string timecode_text_at(double seconds, const FrameRate& rate, bool drop) {
     const double frames = seconds * rate.fps();
     long whole = long(std::floor(frames + 1e-9));
     const double fraction = std::max(0.0, frames - double(whole));
-    std::string text = from_frames(std::max(0L, whole), rate, drop).text();
+    std::string text = from_frames(std::max(0L, whole), rate, drop && drop_frame_allowed(rate)).text();
     if (fraction > 5e-4) {
         char buf[8];
         std::snprintf(buf, sizeof buf, "%.3f", std::min(fraction, 0.999));

@@ -19,8 +19,9 @@ std::string write_take(const test::ScratchDir& dir, const std::string& text) {
     return path;
 }
 
+// With a UTF-8 byte order mark and CRLF at the end, as some editors save it.
 std::string two_rows() {
-    return test::live_link_header() + "\n" +
+    return "\xEF\xBB\xBF" + test::live_link_header() + "\n" +
            test::live_link_row("01:00:00:00", {{"JawOpen", 0.2}, {"JawLeft", 0.7}, {"HeadYaw", 0.1}, {"LeftEyePitch", -0.05}}) +
            "\n" + test::live_link_row("01:00:00:30.500", {{"JawOpen", 0.6}, {"MouthSmileLeft", 1.0}}) + "\r\n\n";
 }
