@@ -15,9 +15,9 @@
 //      solve pull spikes at the mouth corners);
 //   3. the angles: jawOpen turns the jaw by the angle its chin turns about kao's jaw axis (the
 //      dense motion is what the jaw's turn leaves; the lips, which kao turns with the jaw as the
-//      lids with their angles, are left to the turn); the blinks turn the lids by the angle their
-//      lid margin points turn about the eyeball's centre, and keep their lids' own control points
-//      out of the dense motion (the lid angles close the lids
+//      lids with their angles, are left to the turn, the motion fading out toward the seam); the
+//      blinks turn the lids by the angle their lid margin points turn about the eyeball's centre,
+//      their lids' dense motion fading out the same way (the lid angles close the lids
 //      along the eyeball; the model's straight-line lid motion would cut into it); the eye-look
 //      shapes turn their eye by the gaze angles below (the model has no eyeballs to measure).
 // ARKit's tongueOut has no shape in the model and no file: kao's faces have no tongue.
@@ -33,6 +33,7 @@
 #include "io/expression_file.h"
 #include "io/head_model_file.h"
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -145,23 +146,33 @@ Expression encode_shape(const Authoring& a, const ArkitShape& s, double min_moti
     // The posed net with the jaw's turn taken back out (the rebuild turns it in again).
     SplineSurface net = model_shape_net(m, posed);
     turn_jaw(net, f.jaw, -sp.pose.jaw_deg * kPi / 180);
-    // Control points the angles move: a blinking eye's lids, and for the jaw the lips (the lower
-    // lip follows the jaw in full, past the band's share that turn_jaw gives the rest).
-    std::set<std::pair<int, int>> by_angle;
+    // The share of the dense motion the angles leave: a blinking eye's lids, and for the jaw the
+    // lips (the lower lip follows the jaw in full, past the band's share that turn_jaw gives the
+    // rest), go by their angles, so the motion fades out toward their seam the way the openings'
+    // own turns fade in (a sine across the seam's u, linear in w from the region's edge).
+    std::map<std::pair<int, int>, double> kept;
     const std::vector<OpeningRegion>& regions = grid_opening_regions(f.fine_photographed);
     for (const OpeningRegion& r : regions) {
         const bool lids = sp.blink_eye >= 0 && &r == &regions[size_t(sp.blink_eye)];
         const bool lips = r.kind == OpeningKind::Mouth && sp.pose.jaw_deg != 0;
         if (!lids && !lips) continue;
-        for (int i : r.i)
-            for (int j : r.j) by_angle.insert({i, j});
+        for (int j : r.j) {
+            const double g = f.fine_photographed.w().greville(j);
+            const double fade = g < r.seam_w ? std::clamp((g - r.top_w) / (r.seam_w - r.top_w), 0.0, 1.0)
+                                             : std::clamp((r.bottom_w - g) / (r.bottom_w - r.seam_w), 0.0, 1.0);
+            for (int i : r.i) {
+                const double t = (f.fine_photographed.u().greville(i) - r.u0) / (r.u1 - r.u0);
+                kept[{i, j}] = 1 - fade * std::sin(kPi * std::clamp(t, 0.0, 1.0));
+            }
+        }
     }
     const SplineSurface& s0 = f.fine_photographed;
     std::map<std::pair<int, int>, Vec3d> controls;
     for (int j = 1; j < s0.nw(); ++j)
         for (int i = 0; i < s0.nu(); ++i) {
-            const Vec3d d = net.control(i, j) - a.neutral_net.control(i, j);
-            if (d.length() <= min_motion * f.face_width || by_angle.count({i, j})) continue;
+            const auto share = kept.find({i, j});
+            const Vec3d d = (net.control(i, j) - a.neutral_net.control(i, j)) * (share == kept.end() ? 1.0 : share->second);
+            if (d.length() <= min_motion * f.face_width) continue;
             controls[{i, j}] = s0.control(i, j) + d;
         }
     return encode_expression(s.name, f, {}, sp.pose, controls);
