@@ -4,7 +4,9 @@
 #include "base/error.h"
 #include "face/face_layout.h"
 #include "face/landmarks.h"
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace kao {
 
@@ -103,51 +105,64 @@ FacePose blended_pose(const std::vector<WeightedExpression>& blend) {
 }
 
 std::vector<Vec3d> skin_motion(const FaceSurface& neutral, const std::vector<WeightedExpression>& blend) {
-    // Decoding is linear in (alpha, beta, gamma): sum each control point's weighted data first,
-    // then decode once against its frame.
-    std::map<std::pair<int, int>, Vec3d> sum;
-    for (const WeightedExpression& we : blend) {
-        if (we.weight == 0) continue;
-        for (const auto& [ij, abc] : we.expression->controls) sum.emplace(ij, Vec3d(0.0)).first->second += abc * we.weight;
-    }
-    if (sum.empty()) return {};
+    // Decoding is linear in (alpha, beta, gamma): sum each control point's weighted data first
+    // (on the dense grid: a blend of the ARKit set moves some 10^5 entries), then decode each
+    // moved control point once against its frame.
     const SplineSurface& s = neutral.fine_photographed;
-    std::vector<Vec3d> out(size_t(s.nu()) * size_t(s.nw()), Vec3d(0.0));
-    for (const auto& [ij, abc] : sum) {
-        check_control(s, ij);
-        out[size_t(ij.first) + size_t(s.nu()) * size_t(ij.second)] = control_frame(neutral, ij.first, ij.second).decode(abc);
+    const size_t nu = size_t(s.nu());
+    std::vector<Vec3d> sum;
+    std::vector<char> moved;
+    for (const WeightedExpression& we : blend) {
+        if (we.weight == 0 || we.expression->controls.empty()) continue;
+        if (sum.empty()) sum.assign(nu * size_t(s.nw()), Vec3d(0.0)), moved.assign(sum.size(), 0);
+        for (const auto& [ij, abc] : we.expression->controls) {
+            check_control(s, ij);
+            const size_t k = size_t(ij.first) + nu * size_t(ij.second);
+            sum[k] += abc * we.weight;
+            moved[k] = 1;
+        }
     }
-    return out;
+    for (size_t k = 0; k < sum.size(); ++k)
+        if (moved[k]) sum[k] = control_frame(neutral, int(k % nu), int(k / nu)).decode(sum[k]);
+    return sum;
 }
 
-std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
-                                       const std::vector<WeightedExpression>& blend) {
+namespace {
+
+// A motion of the fine grid's control points as a spline (for its value at the nodes).
+SplineSurface motion_spline(const FaceSurface& neutral, const std::vector<Vec3d>& motion) {
+    SplineSurface m = neutral.fine_photographed;
+    for (int j = 0; j < m.nw(); ++j)
+        for (int i = 0; i < m.nu(); ++i) m.control(i, j) = motion[size_t(i) + size_t(m.nu()) * size_t(j)];
+    return m;
+}
+
+// posed_points given the blend's skin_motion `all`.
+std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
+                                           const std::vector<WeightedExpression>& blend, const std::vector<Vec3d>& all) {
     std::vector<FeaturePoint> out = photographed;
     // Where an expression moves control points but does not list a feature point, the point
     // rides on its dense motion (the solve would otherwise pin it where the photos put it);
-    // fixing points [S2.4] stay.
-    std::vector<std::pair<const WeightedExpression*, SplineSurface>> dense;
-    for (const WeightedExpression& we : blend)
-        if (we.weight != 0 && !we.expression->controls.empty()) {
-            SplineSurface m = neutral.fine_photographed;
-            const std::vector<Vec3d> motion = skin_motion(neutral, {{we.expression, 1.0}});
-            for (int j = 0; j < m.nw(); ++j)
-                for (int i = 0; i < m.nu(); ++i) m.control(i, j) = motion[size_t(i) + size_t(m.nu()) * size_t(j)];
-            dense.emplace_back(&we, std::move(m));
-        }
+    // fixing points [S2.4] stay. Linear, so one spline of the whole blend's motion serves, less
+    // the motion of the (few) expressions that list the point.
+    if (all.empty() && std::all_of(blend.begin(), blend.end(), [](const WeightedExpression& we) { return we.expression->points.empty(); }))
+        return out;
+    const std::optional<SplineSurface> dense = all.empty() ? std::nullopt : std::optional<SplineSurface>(motion_spline(neutral, all));
     const FaceLayout& layout = face_layout();
     for (FeaturePoint& p : out) {
         Vec3d d;
         const bool listed = displacement(neutral, p.name, blend, d);
         bool rides = false;
         const std::optional<Landmark> lm = find_landmark(p.name);
-        if (p.name != "v" && lm && !lm->has(kFixing))
-            for (const auto& [we, m] : dense)
-                if (!we->expression->points.count(p.name)) {
-                    const Vec2d uw = layout.node.at(p.name);
-                    d += m.evaluate(uw.x, uw.y) * we->weight;
-                    rides = true;
-                }
+        if (dense && p.name != "v" && lm && !lm->has(kFixing)) {
+            const Vec2d uw = layout.node.at(p.name);
+            Vec3d ride = dense->evaluate(uw.x, uw.y);
+            for (const WeightedExpression& we : blend)  // those that list it move it themselves
+                if (we.weight != 0 && !we.expression->controls.empty() && we.expression->points.count(p.name))
+                    ride -= motion_spline(neutral, skin_motion(neutral, {{we.expression, we.weight}})).evaluate(uw.x, uw.y);
+            d += ride;
+            rides = true;
+        }
         if (!listed && !rides) continue;  // as the photos give it: weight 0 is neutral
         // A listed displacement is a point in space; riding alone, the point keeps the axes its
         // photos gave, so the skin moves exactly by the dense motion (the solve's corrections
@@ -158,12 +173,19 @@ std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::ve
     return out;
 }
 
+}  // namespace
+
+std::vector<FeaturePoint> posed_points(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
+                                       const std::vector<WeightedExpression>& blend) {
+    return points_on_motion(neutral, photographed, blend, skin_motion(neutral, blend));
+}
+
 FaceBuildInput posed_input(const FaceBuildInput& neutral_input, const FaceSurface& neutral,
                            const std::vector<WeightedExpression>& blend) {
     FaceBuildInput in = neutral_input;
-    in.points = posed_points(neutral, neutral_input.points, blend);
-    in.pose = blended_pose(blend);
     in.skin_motion = skin_motion(neutral, blend);
+    in.points = points_on_motion(neutral, neutral_input.points, blend, in.skin_motion);
+    in.pose = blended_pose(blend);
     return in;
 }
 

@@ -26,18 +26,9 @@ double input_at(const std::vector<float>& v, double seconds) {
 
 void write_input_take(const std::string& path) {
     test::GltfBuilder b;
-    const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-    b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", positions}}},
-                                                                 {"targets", json::array({{{"POSITION", positions}},
-                                                                                          {{"POSITION", positions}}})}}})},
-                                    {"extras", {{"targetNames", {"jawOpen", "mouthSmileLeft"}}}}}});
-    b.doc["nodes"] = json::array({{{"mesh", 0}}});
     std::vector<float> weights;
     for (size_t i = 0; i < kTimes.size(); ++i) weights.insert(weights.end(), {kJaw[i], kSmile[i]});
-    const int times = b.floats(kTimes, "SCALAR"), values = b.floats(weights, "SCALAR");
-    b.doc["animations"] = json::array(
-        {{{"samplers", json::array({{{"input", times}, {"output", values}, {"interpolation", "LINEAR"}}})},
-          {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+    test::add_morph_weight_take(b, {"jawOpen", "mouthSmileLeft"}, kTimes, weights);
     b.write_glb(path);
 }
 

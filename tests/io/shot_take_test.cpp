@@ -148,16 +148,7 @@ TEST(TakeShot, AGltfTakeStartsAtTheFirstFrame) {
     const test::ScratchDir dir("kao_take_gltf_shot");
     json shot = take_shot(dir);
     test::GltfBuilder b;
-    const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-    b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", positions}}},
-                                                                 {"targets", json::array({{{"POSITION", positions}},
-                                                                                          {{"POSITION", positions}}})}}})},
-                                    {"extras", {{"targetNames", {"jawOpen", "mouthSmileLeft"}}}}}});
-    b.doc["nodes"] = json::array({{{"mesh", 0}}});
-    const int times = b.floats({0, 0.2f}, "SCALAR"), weights = b.floats({0, 1, 1, 0}, "SCALAR");
-    b.doc["animations"] = json::array(
-        {{{"samplers", json::array({{{"input", times}, {"output", weights}, {"interpolation", "LINEAR"}}})},
-          {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+    test::add_morph_weight_take(b, {"jawOpen", "mouthSmileLeft"}, {0, 0.2f}, {0, 1, 1, 0});
     b.write_glb((dir / "take.glb").string());
     shot["faces"][0]["take"] = {{"gltf", "take.glb"}, {"animation", 0}};
     shot.erase("timecode");  // not needed: a glTF take's time 0 is the first frame

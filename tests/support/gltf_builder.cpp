@@ -68,4 +68,19 @@ std::string write_bytes(const std::string& path, const std::vector<unsigned char
     return path;
 }
 
+void add_morph_weight_take(GltfBuilder& b, const std::vector<std::string>& target_names, const std::vector<float>& times,
+                           const std::vector<float>& weights) {
+    using nlohmann::json;
+    const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    json targets = json::array();
+    for (size_t k = 0; k < target_names.size(); ++k) targets.push_back({{"POSITION", positions}});
+    b.doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", positions}}}, {"targets", targets}}})},
+                                    {"extras", {{"targetNames", target_names}}}}});
+    b.doc["nodes"] = json::array({{{"mesh", 0}}});
+    const int input = b.floats(times, "SCALAR"), output = b.floats(weights, "SCALAR");
+    b.doc["animations"] = json::array(
+        {{{"samplers", json::array({{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}})},
+          {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+}
+
 }  // namespace kao::test

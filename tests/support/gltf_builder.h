@@ -38,6 +38,12 @@ private:
     int accessor_over(int view, int component_type, const char* type, size_t values);
 };
 
+// A morph-weight take in `b`: one mesh (a triangle) with a morph target per name in
+// `target_names` (its extras.targetNames), one node, and animation 0 driving the node's weights
+// linearly at `times` (seconds) with `weights` (target_names.size() per time).
+void add_morph_weight_take(GltfBuilder& b, const std::vector<std::string>& target_names, const std::vector<float>& times,
+                           const std::vector<float>& weights);
+
 // Writes bytes to `path` (which must be in an existing folder); the path.
 std::string write_bytes(const std::string& path, const std::vector<unsigned char>& bytes);
 
