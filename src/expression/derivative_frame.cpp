@@ -68,7 +68,13 @@ DerivativeFrame control_frame(const FaceSurface& face, int i, int j) {
     const auto& bw = s.w().breaks();
     double lu = (u - bu[size_t(ku)]) / (bu[size_t(ku + 1)] - bu[size_t(ku)]);
     lu -= std::floor(lu);  // periodic u
-    return frame_on_span(s, ku, kw, lu, (w - bw[size_t(kw)]) / (bw[size_t(kw + 1)] - bw[size_t(kw)]), face.face_width);
+    DerivativeFrame f = frame_on_span(s, ku, kw, lu, (w - bw[size_t(kw)]) / (bw[size_t(kw + 1)] - bw[size_t(kw)]), face.face_width);
+    // The derivatives' directions at the face's scale: their lengths vary sharply from control
+    // point to control point where the parameterisation is stretched (the mouth corners' G1
+    // joins, where outline pulls bend the jaw), and dense motion decoded on them peaked there.
+    f.su = f.su.normalized() * f.length;
+    f.sw = f.sw.normalized() * f.length;
+    return f;
 }
 
 }  // namespace kao

@@ -24,8 +24,11 @@ struct DerivativeFrame {
 // open seam; a seam landmark (ps, pi, sto) uses its own side's surface.
 DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& landmark, bool forward_u, bool forward_w);
 
-// The frame at a control point of the face's fine grid: the shared spline's derivatives at the
-// control point's Greville abscissae (where it acts most), as photographed.
+// The frame at a control point of the face's fine grid: the directions of the shared spline's
+// derivatives at the control point's Greville abscissae (where it acts most), as photographed,
+// each of the face width's length, and the normal. Dense motion is stored against thousands of
+// these; the derivatives' own lengths jump between neighbouring control points where the
+// parameterisation is stretched, which made decoded motion peak there.
 DerivativeFrame control_frame(const FaceSurface& face, int i, int j);
 
 }  // namespace kao
