@@ -23,8 +23,8 @@ struct Expression {
     std::map<std::string, EncodedDisplacement> points;
     // Control points of the fine grid moved too [S2.4, S5.2] (i around the head, j down from the
     // crown), against the frame at each one's Greville abscissae: the dense motion of the skin
-    // between the feature points, added to the global shape before the S3 solve (a feature point
-    // the expression does not list rides on it).
+    // between the feature points, added to the built surface (which the S3 solve made through
+    // the points less the motion; a feature point the expression does not list rides on it).
     std::map<std::pair<int, int>, Vec3d> controls;
 };
 

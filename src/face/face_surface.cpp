@@ -394,9 +394,9 @@ SplineSurface global_shape(const FaceBuildInput& in) {
     return smoothed_to_fine(coarse, point_targets(in, outline));
 }
 
-// `in` with every feature point less the skin motion at its node: what the global shape is made
-// from, so that the motion, added after, is not counted twice (a point riding on the motion then
-// gives the neutral face's global shape, and the skin moves by exactly the motion).
+// `in` with every feature point less the skin motion at its node: what the surface is built from
+// before the motion is added, so that it is not counted twice (a point riding on the motion then
+// gives the neutral face's surface, and the skin moves by exactly the motion).
 FaceBuildInput less_skin_motion(const FaceBuildInput& in) {
     FaceBuildInput out = in;
     const FaceLayout& layout = face_layout();
@@ -414,11 +414,9 @@ FaceBuildInput less_skin_motion(const FaceBuildInput& in) {
     return out;
 }
 
-// S3.1 and S3.2 on the shared spline: the global shape, the skin motion of an expression, the
-// exact solve and the local corrections.
+// S3.1 and S3.2 on the shared spline: the global shape, the exact solve and the local corrections.
 SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
-    SplineSurface level = in.skin_motion.empty() ? global_shape(in) : global_shape(less_skin_motion(in));
-    add_skin_motion(level, in);
+    SplineSurface level = global_shape(in);
     frozen = solve_points(level, in);
     apply_corrections(level, in);
     return level;
@@ -474,9 +472,25 @@ void turn_eyes(FaceSurface& f, const FacePose& fp) {
 FaceSurface build_face_surface(const FaceBuildInput& in) {
     ControlSet frozen;
     FaceSurface f;
-    f.fine_photographed = build_shared_spline(in, frozen);
-    f.photographed = open_seams(f.fine_photographed, in, frozen, grid_opening_regions(f.fine_photographed));
-    join_corners_g1(f.photographed, f.fine_photographed);  // S3.4: the corners' G1 joins
+    {
+        // An expression's dense motion goes on last, on the shared spline and both sides of every
+        // opening alike: the solve, the seams and the corners' G1 joins (which straighten each
+        // corner's line, not linearly in the motion) run on the points less the motion, so the
+        // skin moves by exactly the motion wherever the points ride on it.
+        const bool moved = !in.skin_motion.empty();
+        const FaceBuildInput base = moved ? less_skin_motion(in) : FaceBuildInput();
+        const FaceBuildInput& b = moved ? base : in;
+        f.fine_photographed = build_shared_spline(b, frozen);
+        f.photographed = open_seams(f.fine_photographed, b, frozen, grid_opening_regions(f.fine_photographed));
+        join_corners_g1(f.photographed, f.fine_photographed);  // S3.4: the corners' G1 joins
+        if (moved) {
+            add_skin_motion(f.fine_photographed, in);
+            for (OpeningSides& o : f.photographed) {
+                add_skin_motion(o.upper, in);
+                add_skin_motion(o.lower, in);
+            }
+        }
+    }
     for (const FeaturePoint& p : in.points) {
         FeatureFit fit{p.name, p.position, f.landmark_point(p.name, true), p.known, 0};
         const Vec3d d = fit.on_surface - fit.target;

@@ -36,9 +36,10 @@ struct FaceBuildInput {
     // (a moved point, a pose, an expression) reuses it.
     std::shared_ptr<const FaceHead> head;
     // An expression blend's dense motion of the skin [S2.4, S5.2]: one displacement per control
-    // point of the fine grid (i + nu * j; empty: none), added to the global shape before the S3
-    // solve, so the skin between the feature points moves with them and the solve still puts the
-    // surface through every (posed) point.
+    // point of the fine grid (i + nu * j; empty: none). The surface is built through the points
+    // less the motion at their nodes, then the motion is added to every control point (the
+    // openings' sides alike), so the skin between the feature points moves with them and the
+    // surface passes through every (posed) point.
     std::vector<Vec3d> skin_motion;
 
     // S4.2's outline adjustment (--snap-outline): silhouettes of the photos, and the mapping.
