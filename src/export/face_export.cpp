@@ -184,9 +184,11 @@ std::map<uint32_t, PartMesh> split_by_slot(const TriangleMesh& mesh, const std::
     return parts;
 }
 
+// The morph targets' names as ARKit-aware tools read them: an ARKit library expression
+// ("arkit/jawOpen") by its ARKit name alone, every other expression by its library name.
 tg::Value target_names(const std::vector<std::string>& names) {
     tg::Value::Array a;
-    for (const std::string& n : names) a.emplace_back(n);
+    for (const std::string& n : names) a.emplace_back(n.rfind("arkit/", 0) == 0 ? n.substr(6) : n);
     tg::Value::Object o;
     o["targetNames"] = tg::Value(a);
     return tg::Value(o);

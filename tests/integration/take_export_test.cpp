@@ -6,7 +6,9 @@
 #include "support/gltf_builder.h"
 #include "support/live_link_csv.h"
 #include "support/run_tool.h"
+#include "io/gltf_model.h"
 #include <gtest/gtest.h>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <fstream>
 
@@ -50,6 +52,14 @@ TEST(TakeExport, AnExportedTakeReadsBackWithItsWeights) {
     const std::string glb = (dir / "out.glb").string();
     const test::ToolRun r = test::run_tool(KAO_BINARY, "export " + (dir / "shot.json").string() + " -o " + glb + " --dicing-rate 16 --texture-size 512", dir);
     ASSERT_EQ(r.code, 0) << r.out << r.err;
+    // The morph targets carry ARKit's own names, so the .glb plays in ARKit-aware tools.
+    const tinygltf::Model model = load_gltf_model(glb);
+    ASSERT_FALSE(model.meshes.empty());
+    std::set<std::string> names;
+    const tinygltf::Value& list = model.meshes[0].extras.Get("targetNames");
+    for (size_t k = 0; k < list.ArrayLen(); ++k) names.insert(list.Get(int(k)).Get<std::string>());
+    EXPECT_TRUE(names.count("jawOpen") && names.count("mouthSmileLeft")) << model.meshes[0].extras.Has("targetNames");
+    EXPECT_FALSE(names.count("arkit/jawOpen"));
     const CaptureTake back = load_gltf_take(glb, GltfTakeChoice{});
     const size_t jaw = size_t(arkit_shape_index("jawOpen")), smile = size_t(arkit_shape_index("mouthSmileLeft"));
     EXPECT_TRUE(back.has_curve[jaw] && back.has_curve[smile]);
