@@ -4,7 +4,6 @@
 #include "base/error.h"
 #include "face/face_layout.h"
 #include "face/landmarks.h"
-#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -145,8 +144,6 @@ std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std
     // rides on its dense motion (the solve would otherwise pin it where the photos put it);
     // fixing points [S2.4] stay. Linear, so one spline of the whole blend's motion serves, less
     // the motion of the (few) expressions that list the point.
-    if (all.empty() && std::all_of(blend.begin(), blend.end(), [](const WeightedExpression& we) { return we.expression->points.empty(); }))
-        return out;
     const std::optional<SplineSurface> dense = all.empty() ? std::nullopt : std::optional<SplineSurface>(motion_spline(neutral, all));
     const FaceLayout& layout = face_layout();
     for (FeaturePoint& p : out) {

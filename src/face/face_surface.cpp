@@ -242,7 +242,8 @@ void apply_corrections(SplineSurface& s, const FaceBuildInput& in) {
     }
 }
 
-// An expression blend's dense motion [S2.4], on the global shape before the solve.
+// An expression blend's dense motion [S2.4], added to a built spline's control points (the
+// shared spline's or an opening side's: they share the fine grid).
 void add_skin_motion(SplineSurface& s, const FaceBuildInput& in) {
     if (in.skin_motion.empty()) return;
     if (in.skin_motion.size() != size_t(s.nu()) * size_t(s.nw()))

@@ -97,7 +97,7 @@ Authoring authoring_face(const HeadModel& m) {
     return a;
 }
 
-// The pose and what it asks the dense motion and the points to leave out.
+// The pose, and the eye whose lids it turns (their dense motion then fades out).
 struct ShapePose {
     FacePose pose;
     int blink_eye = -1;  // 0 the subject's left, 1 right: its lids go by angle
@@ -161,7 +161,7 @@ Expression encode_shape(const Authoring& a, const ArkitShape& s, double min_moti
             const double fade = g < r.seam_w ? std::clamp((g - r.top_w) / (r.seam_w - r.top_w), 0.0, 1.0)
                                              : std::clamp((r.bottom_w - g) / (r.bottom_w - r.seam_w), 0.0, 1.0);
             for (int i : r.i) {
-                const double t = (f.fine_photographed.u().greville(i) - r.u0) / (r.u1 - r.u0);
+                const double t = (f.fine_photographed.u().greville(i) - r.seam_u0) / (r.seam_u1 - r.seam_u0);
                 kept[{i, j}] = 1 - fade * std::sin(kPi * std::clamp(t, 0.0, 1.0));
             }
         }
