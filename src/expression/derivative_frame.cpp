@@ -61,19 +61,29 @@ DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& lan
 }
 
 DerivativeFrame control_frame(const FaceSurface& face, int i, int j) {
-    const SplineSurface& s = face.fine_photographed;
-    const double u = s.u().greville(i), w = std::clamp(s.w().greville(j), 1e-6, 1 - 1e-6);
-    const int ku = s.u().span_of(u), kw = s.w().span_of(w);
-    const auto& bu = s.u().breaks();
-    const auto& bw = s.w().breaks();
-    double lu = (u - bu[size_t(ku)]) / (bu[size_t(ku + 1)] - bu[size_t(ku)]);
-    lu -= std::floor(lu);  // periodic u
-    DerivativeFrame f = frame_on_span(s, ku, kw, lu, (w - bw[size_t(kw)]) / (bw[size_t(kw + 1)] - bw[size_t(kw)]), face.face_width);
-    // The derivatives' directions at the face's scale: their lengths vary sharply from control
-    // point to control point where the parameterisation is stretched (the mouth corners' G1
-    // joins, where outline pulls bend the jaw), and dense motion decoded on them peaked there.
-    f.su = f.su.normalized() * f.length;
-    f.sw = f.sw.normalized() * f.length;
+    // Chords of the global shape's net across (2k + 1) x (2k + 1) control points: their
+    // directions are its derivatives' at the scale of k spans, which turn smoothly over the face
+    // the same way on every face. The surface's own derivatives at a control point turn by up to
+    // 80 degrees between neighbours where the skin creases (the lips' corners): the same (alpha,
+    // beta, gamma) then decode to motions that differ between neighbours on a face whose crease
+    // sits a control point over, and the skin folds (mouthSmileLeft on the demo face: 2441
+    // samples' normals turned past 60 degrees, 449 with k = 8, 422 with k = 12; 415 in fixed
+    // face axes, of which some 380 are the lids' own pose).
+    constexpr int k = kControlFrameSpans;
+    const SplineSurface& g = face.global_shape;
+    const int nu = g.nu(), nw = g.nw();
+    const int j0 = std::max(0, j - k), j1 = std::min(nw - 1, j + k);
+    Vec3d su(0.0), sw(0.0);
+    for (int d = -k; d <= k; ++d) {
+        const int row = std::clamp(j + d, 0, nw - 1), column = ((i + d) % nu + nu) % nu;  // u is periodic
+        su += g.control((i + k) % nu, row) - g.control(((i - k) % nu + nu) % nu, row);
+        sw += g.control(column, j1) - g.control(column, j0);
+    }
+    DerivativeFrame f;
+    f.length = face.face_width > 0 ? face.face_width : 1.0;
+    f.n = su.cross(sw).normalized();
+    f.su = su.normalized() * f.length;
+    f.sw = sw.normalized() * f.length;
     return f;
 }
 

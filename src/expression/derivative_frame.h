@@ -24,11 +24,13 @@ struct DerivativeFrame {
 // open seam; a seam landmark (ps, pi, sto) uses its own side's surface.
 DerivativeFrame derivative_frame(const FaceSurface& face, const std::string& landmark, bool forward_u, bool forward_w);
 
-// The frame at a control point of the face's fine grid: the directions of the shared spline's
-// derivatives at the control point's Greville abscissae (where it acts most), as photographed,
-// each of the face width's length, and the normal. Dense motion is stored against thousands of
-// these; the derivatives' own lengths jump between neighbouring control points where the
-// parameterisation is stretched, which made decoded motion peak there.
+// The frame at a control point of the face's fine grid, for dense motion: the directions of the
+// face's global shape (FaceSurface::global_shape) along u and w at the scale of
+// kControlFrameSpans control spans each way, each of the face width's length, and their normal.
+// The grid is the same on every face, so the frame at (i, j) is the same part of every face;
+// taken at that scale it turns smoothly from control point to control point (the skin's own
+// derivatives turn sharply where it creases), so motion transferred on it keeps its shape.
+constexpr int kControlFrameSpans = 12;
 DerivativeFrame control_frame(const FaceSurface& face, int i, int j);
 
 }  // namespace kao

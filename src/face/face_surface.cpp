@@ -415,9 +415,11 @@ FaceBuildInput less_skin_motion(const FaceBuildInput& in) {
     return out;
 }
 
-// S3.1 and S3.2 on the shared spline: the global shape, the exact solve and the local corrections.
-SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen) {
+// S3.1 and S3.2 on the shared spline: the global shape (kept in `global`), the exact solve and
+// the local corrections.
+SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen, SplineSurface& global) {
     SplineSurface level = global_shape(in);
+    global = level;
     frozen = solve_points(level, in);
     apply_corrections(level, in);
     return level;
@@ -481,7 +483,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
         const bool moved = !in.skin_motion.empty();
         const FaceBuildInput base = moved ? less_skin_motion(in) : FaceBuildInput();
         const FaceBuildInput& b = moved ? base : in;
-        f.fine_photographed = build_shared_spline(b, frozen);
+        f.fine_photographed = build_shared_spline(b, frozen, f.global_shape);
         f.photographed = open_seams(f.fine_photographed, b, frozen, grid_opening_regions(f.fine_photographed));
         join_corners_g1(f.photographed, f.fine_photographed);  // S3.4: the corners' G1 joins
         if (moved) {

@@ -72,6 +72,10 @@ struct FacePatches {
 struct FaceSurface {
     SplineSurface fine;                      // the C2 spline, closed across the openings, posed
     SplineSurface fine_photographed;         // the same as the photos show it (before the pose)
+    // The global shape the S3.2 solve started from (S3.1: the fitted head's net through the
+    // smoothing levels): smooth where the solve and the openings' corners crease the skin, and
+    // made by the same procedure on every face, so dense motion's frames are taken on it.
+    SplineSurface global_shape;
     std::vector<OpeningSides> openings;      // posed (the face file's lids and lips)
     std::vector<OpeningSides> photographed;  // as the photos show them
     MouthInterior mouth;
