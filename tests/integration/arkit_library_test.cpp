@@ -1,9 +1,12 @@
 // The ARKit expression library (scenes/expressions/arkit/, tools/make-arkit-library) [S2.4, S5.2]:
 // one file per ARKit blendshape name but tongueOut, made from the head model's measured shapes;
 // the tool still makes the committed files; the jaw, blink and eye-look shapes carry their angles;
-// the dense motion moves the skin between the feature points, on the side the name says.
+// the dense motion moves the skin between the feature points, on the side the name says, and keeps
+// its shape on faces other than the one it was measured on.
 #include "expression/expression.h"
 #include "face/face_head.h"
+#include "face/neutral_input.h"
+#include "io/face_file.h"
 #include "io/expression_file.h"
 #include "io/head_model_file.h"
 #include "support/model_points.h"
@@ -81,6 +84,38 @@ TEST(ArkitLibrary, ALeftSmileMovesTheLeftCornerAndCheek) {
     EXPECT_GT(moved("ch_l").length(), 3 * moved("ch_r").length());
     EXPECT_GT(moved("cph_l").length(), 0.01 * w);  // the lip beside the corner follows
     for (const FeatureFit& f : posed.fits) EXPECT_LT(f.residual, 1e-9 * w) << f.name;  // through every posed point
+}
+
+// The largest difference between the dense motions of neighbouring control points along u, over
+// the face width: how sharply the motion changes across the grid.
+double steepest_step(const FaceSurface& face, const Expression& e) {
+    const std::vector<Vec3d> m = skin_motion(face, {{&e, 1.0}});
+    const int nu = face.fine_photographed.nu(), nw = face.fine_photographed.nw();
+    double steepest = 0;
+    for (int j = 0; j < nw; ++j)
+        for (int i = 0; i < nu; ++i)
+            steepest = std::max(steepest, (m[size_t((i + 1) % nu + nu * j)] - m[size_t(i + nu * j)]).length());
+    return steepest / face.face_width;
+}
+
+// Transfer [S5.2]: decoded on the demo face and on a test head, the measured mouth shapes change
+// from control point to control point no more sharply than on the face they were measured on.
+// Frames taken from the skin's own derivatives turned by up to 80 degrees between neighbours at
+// the lips' corners, and mouthSmileLeft stepped 0.087 face widths there on the demo face (against
+// 0.011 on the authoring face): the skin folded.
+TEST(ArkitLibrary, TheMouthShapesKeepTheirSmoothnessOnOtherFaces) {
+    FaceBuildInput in(test::model_neutral_points());
+    in.head = fit_face_head(*shared_head_model(), in.points, in.params);
+    const FaceSurface authoring = build_face_surface(in);
+    for (const char* face : {"scenes/faces/lee/face.json", "scenes/faces/test-heads/broad/face.json"}) {
+        const FaceDescription d = load_face_file((fs::path(KAO_SOURCE_DIR) / face).string());
+        const PhotoReconstruction rec = reconstruct_points(d.photos, d.path);
+        const FaceSurface other = build_face_surface(neutral_input(d, rec, face_head(d, rec)));
+        for (const char* name : {"mouthSmileLeft", "mouthPucker", "mouthFunnel", "jawOpen"}) {
+            const Expression e = load_expression_file((kLibrary / (std::string(name) + ".json")).string());
+            EXPECT_LT(steepest_step(other, e), 1.25 * steepest_step(authoring, e)) << face << ", " << name;
+        }
+    }
 }
 
 }  // namespace
