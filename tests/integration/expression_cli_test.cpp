@@ -36,11 +36,12 @@ TEST(ExpressionCli, TheLibrarysSmileAppliesWithItsReport) {
 }
 
 // The report's posed points are on the posed surface, the angles' turns included: the jaw's turn
-// carries the chin down though jaw_open moves no feature point itself.
+// carries the chin down though the expression (an angle alone) moves no feature point itself.
 TEST(ExpressionCli, TheReportsPosedPointsIncludeTheAngles) {
     const test::ScratchDir dir("kao_expr_angles");
-    const std::string report = (dir / "r.json").string();
-    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + kLibrary + "jaw_open.json --report " + report, dir);
+    const std::string report = (dir / "r.json").string(), jaw = (dir / "jaw.json").string();
+    std::ofstream(jaw) << R"({"kao_expression": 1, "name": "jaw", "angles": {"jaw_deg": 18}, "points": {}})";
+    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + jaw + " --report " + report, dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = read_json(report);
     const double width = j["face_width"].get<double>();
@@ -82,16 +83,21 @@ TEST(ExpressionCli, EncodingPosedTargetsAndApplyingThemIsARoundTrip) {
             EXPECT_NEAR(rep["points"][name]["solved"][k].get<double>(), p[k].get<double>(), 1e-9 * width) << name;
 }
 
-TEST(ExpressionCli, EncodingTheLibrarysPosedTargetsGivesTheLibraryFile) {
-    const test::ScratchDir dir("kao_expr_encode_library");
-    const std::string out = (dir / "pucker.json").string();
-    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression encode " + kFace + " " + kLibrary + "posed/pucker.json -o " + out, dir);
+// [S5.2] encode, then apply: the points the posed targets move land on them (the angles' points
+// aside: this target file moves the lips and corners of a pucker, no angles).
+TEST(ExpressionCli, EncodedPosedTargetsApplyBackOntoTheTargets) {
+    const test::ScratchDir dir("kao_expr_encode_apply");
+    const std::string targets = std::string(KAO_SOURCE_DIR) + "/tests/integration/data/posed_pucker.json";
+    const std::string out = (dir / "pucker.json").string(), report = (dir / "report.json").string();
+    const test::ToolRun r = test::run_tool(KAO_BINARY, "expression encode " + kFace + " " + targets + " -o " + out, dir);
     ASSERT_EQ(r.code, 0) << r.err;
-    const nlohmann::json mine = read_json(out), library = read_json(kLibrary + "pucker.json");
-    ASSERT_EQ(mine["points"].size(), library["points"].size());
-    for (const auto& [name, d] : library["points"].items())
-        for (const char* k : {"alpha", "beta", "gamma"})
-            EXPECT_NEAR(mine["points"][name][k].get<double>(), d[k].get<double>(), 1e-9) << name << " " << k;
+    const test::ToolRun a = test::run_tool(KAO_BINARY, "expression apply " + kFace + " " + out + " --report " + report, dir);
+    ASSERT_EQ(a.code, 0) << a.err;
+    const nlohmann::json posed = read_json(targets), rep = read_json(report);
+    ASSERT_FALSE(posed["points"].empty());
+    for (const auto& [name, p] : posed["points"].items())
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(rep["points"][name]["solved"][k].get<double>(), p[k].get<double>(), 1e-6) << name;
 }
 
 TEST(ExpressionCli, TheLibraryActsAlikeOnAnotherFace) {
