@@ -8,6 +8,7 @@
 #include "io/preview_output.h"
 #include "batch/shot_binding.h"
 #include "render/film_camera.h"
+#include "scene/capture_take.h"
 #include "tessellate/dice.h"
 #include <Imath/ImathMatrixAlgo.h>
 #include <OpenImageIO/imageio.h>
@@ -188,7 +189,7 @@ std::map<uint32_t, PartMesh> split_by_slot(const TriangleMesh& mesh, const std::
 // ("arkit/jawOpen") by its ARKit name alone, every other expression by its library name.
 tg::Value target_names(const std::vector<std::string>& names) {
     tg::Value::Array a;
-    for (const std::string& n : names) a.emplace_back(n.rfind("arkit/", 0) == 0 ? n.substr(6) : n);
+    for (const std::string& n : names) a.emplace_back(without_arkit_folder(n));
     tg::Value::Object o;
     o["targetNames"] = tg::Value(a);
     return tg::Value(o);

@@ -128,14 +128,6 @@ std::vector<Vec3d> skin_motion(const FaceSurface& neutral, const std::vector<Wei
 
 namespace {
 
-// A motion of the fine grid's control points as a spline (for its value at the nodes).
-SplineSurface motion_spline(const FaceSurface& neutral, const std::vector<Vec3d>& motion) {
-    SplineSurface m = neutral.fine_photographed;
-    for (int j = 0; j < m.nw(); ++j)
-        for (int i = 0; i < m.nu(); ++i) m.control(i, j) = motion[size_t(i) + size_t(m.nu()) * size_t(j)];
-    return m;
-}
-
 // posed_points given the blend's skin_motion `all`.
 std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std::vector<FeaturePoint>& photographed,
                                            const std::vector<WeightedExpression>& blend, const std::vector<Vec3d>& all) {
@@ -144,7 +136,7 @@ std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std
     // rides on its dense motion (the solve would otherwise pin it where the photos put it);
     // fixing points [S2.4] stay. Linear, so one spline of the whole blend's motion serves, less
     // the motion of the (few) expressions that list the point.
-    const std::optional<SplineSurface> dense = all.empty() ? std::nullopt : std::optional<SplineSurface>(motion_spline(neutral, all));
+    const std::optional<SplineSurface> dense = all.empty() ? std::nullopt : std::optional<SplineSurface>(skin_motion_spline(all));
     const FaceLayout& layout = face_layout();
     for (FeaturePoint& p : out) {
         Vec3d d;
@@ -156,7 +148,7 @@ std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std
             Vec3d ride = dense->evaluate(uw.x, uw.y);
             for (const WeightedExpression& we : blend)  // those that list it move it themselves
                 if (we.weight != 0 && !we.expression->controls.empty() && we.expression->points.count(p.name))
-                    ride -= motion_spline(neutral, skin_motion(neutral, {{we.expression, we.weight}})).evaluate(uw.x, uw.y);
+                    ride -= skin_motion_spline(skin_motion(neutral, {{we.expression, we.weight}})).evaluate(uw.x, uw.y);
             d += ride;
             rides = true;
         }

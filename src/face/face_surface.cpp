@@ -401,12 +401,7 @@ SplineSurface global_shape(const FaceBuildInput& in) {
 FaceBuildInput less_skin_motion(const FaceBuildInput& in) {
     FaceBuildInput out = in;
     const FaceLayout& layout = face_layout();
-    SplineSurface motion(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
-    if (in.skin_motion.size() != size_t(motion.nu()) * size_t(motion.nw()))
-        throw RenderError("skin motion for " + std::to_string(in.skin_motion.size()) + " control points on a grid of " +
-                          std::to_string(motion.nu()) + " x " + std::to_string(motion.nw()));
-    for (int j = 0; j < motion.nw(); ++j)
-        for (int i = 0; i < motion.nu(); ++i) motion.control(i, j) = in.skin_motion[size_t(i) + size_t(motion.nu()) * size_t(j)];
+    const SplineSurface motion = skin_motion_spline(in.skin_motion);
     for (FeaturePoint& p : out.points) {
         const Vec2d uw = layout.node.at(p.name);
         p.position -= motion.evaluate(uw.x, uw.y);
@@ -471,6 +466,17 @@ void turn_eyes(FaceSurface& f, const FacePose& fp) {
 }
 
 }  // namespace
+
+SplineSurface skin_motion_spline(const std::vector<Vec3d>& motion) {
+    const FaceLayout& layout = face_layout();
+    SplineSurface m(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    if (motion.size() != size_t(m.nu()) * size_t(m.nw()))
+        throw RenderError("skin motion for " + std::to_string(motion.size()) + " control points on a grid of " +
+                          std::to_string(m.nu()) + " x " + std::to_string(m.nw()));
+    for (int j = 0; j < m.nw(); ++j)
+        for (int i = 0; i < m.nu(); ++i) m.control(i, j) = motion[size_t(i) + size_t(m.nu()) * size_t(j)];
+    return m;
+}
 
 FaceSurface build_face_surface(const FaceBuildInput& in) {
     ControlSet frozen;

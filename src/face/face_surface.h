@@ -100,4 +100,9 @@ struct FaceSurface {
 
 FaceSurface build_face_surface(const FaceBuildInput& input);
 
+// A skin motion (laid out as FaceBuildInput::skin_motion) as a spline on the fine grid: its value
+// at (u, w) is how far the motion moves the skin's point there. Throws RenderError when the
+// motion does not have one entry per control point of the grid.
+SplineSurface skin_motion_spline(const std::vector<Vec3d>& motion);
+
 }  // namespace kao

@@ -96,14 +96,12 @@ void pose_opening(OpeningSides& sides, const OpeningPose& pose) {
     const std::set<int> seam(r.seam_i.begin(), r.seam_i.end());
     for (int j : r.j) {
         const double g = sides.upper.w().greville(j);
-        const double fade_up = std::clamp((g - r.top_w) / (r.seam_w - r.top_w), 0.0, 1.0);
-        const double fade_down = std::clamp((r.bottom_w - g) / (r.bottom_w - r.seam_w), 0.0, 1.0);
+        const double fade_up = r.upper_share(g), fade_down = r.lower_share(g);
         for (int i : r.i) {
             Vec3d& up = sides.upper.control(i, j);
             Vec3d& lo = sides.lower.control(i, j);
             if (seam.count(i)) {  // only these may part the two sides
-                const double t = (sides.upper.u().greville(i) - r.seam_u0) / (r.seam_u1 - r.seam_u0);
-                const double taper = std::sin(kPi * std::clamp(t, 0.0, 1.0));
+                const double taper = r.seam_taper(sides.upper.u().greville(i));
                 up = pose.center + rotate_about(up - pose.center, axis, -pose.upper_angle * fade_up * taper);
                 if (g > r.seam_w) up += (pose.center - up) * (pose.tuck * taper);
                 const double rigid = pose.lower_rigid ? pose.lower_rigid(g) : 0.0;

@@ -6,7 +6,10 @@
 // everything around it, the two sides meet only at the seam's end corners, and the margins can
 // part: a lid rotates about the eyeball's centre, a lower lip about the jaw axis [S5.1].
 #pragma once
+#include "base/math.h"
 #include "surface/spline_surface.h"
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,6 +32,14 @@ struct OpeningRegion {
     // `seam_i`: those of `i` whose support lies inside the seam's own range, the only ones that
     // may move one side differently from the other.
     std::vector<int> i, j, seam_i;
+
+    // How much of a side's turn acts at the row abscissa w: from 0 at the region's top (bottom)
+    // edge linearly to 1 at the seam, for the upper (lower) side.
+    double upper_share(double w) const { return std::clamp((w - top_w) / (seam_w - top_w), 0.0, 1.0); }
+    double lower_share(double w) const { return std::clamp((bottom_w - w) / (bottom_w - seam_w), 0.0, 1.0); }
+    // The turn's taper along the seam at the column abscissa u: sin(pi t), t from 0 at one corner
+    // to 1 at the other, so the corners stay joined.
+    double seam_taper(double u) const { return std::sin(kPi * std::clamp((u - seam_u0) / (seam_u1 - seam_u0), 0.0, 1.0)); }
 };
 
 // The three openings of the face layout, with the control points of `fine`'s grid they may move.

@@ -183,6 +183,7 @@ CaptureTake load_capture_take_csv(const std::string& path, const FrameRate& rate
     take.file = path;
     take.clock = CaptureTake::Clock::TimeOfDay;
     take.has_curve.fill(true);
+    take.records_eyes = true;
     for (size_t i = 1; i < lines.size(); ++i) {
         check_cell_count(lines[i], columns, path);
         const RowReader row{path, columns, lines[i]};

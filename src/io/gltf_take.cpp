@@ -47,8 +47,7 @@ std::vector<size_t> target_curves(const GltfFile& file, int node) {
     std::vector<size_t> curves;
     for (size_t k = 0; k < names.ArrayLen(); ++k) {
         const tg::Value& n = names.Get(int(k));
-        std::string name = n.IsString() ? n.Get<std::string>() : std::string();
-        if (name.rfind("arkit/", 0) == 0) name = name.substr(6);
+        const std::string name = without_arkit_folder(n.IsString() ? n.Get<std::string>() : std::string());
         const int index = arkit_shape_index(name);
         if (index < 0) {
             const std::string near = closest_name(name, known);

@@ -26,7 +26,15 @@ int arkit_shape_index(const std::string& name) {
     return it == names.end() ? -1 : int(it - names.begin());
 }
 
-std::string arkit_expression_name(size_t shape) { return "arkit/" + arkit_shape_names()[shape]; }
+namespace {
+const std::string kArkitFolder = "arkit/";
+}  // namespace
+
+std::string arkit_expression_name(size_t shape) { return kArkitFolder + arkit_shape_names()[shape]; }
+
+std::string without_arkit_folder(const std::string& expression) {
+    return expression.rfind(kArkitFolder, 0) == 0 ? expression.substr(kArkitFolder.size()) : expression;
+}
 
 namespace {
 

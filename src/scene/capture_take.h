@@ -22,6 +22,9 @@ const std::array<std::string, kArkitShapeCount>& arkit_shape_names();
 int arkit_shape_index(const std::string& name);
 // The expression a curve drives in a face's expression folder: "arkit/<name>".
 std::string arkit_expression_name(size_t shape);
+// The other way: an expression's name without the "arkit/" folder ("arkit/jawOpen": "jawOpen"),
+// any other name as it is; the name ARKit-aware tools give a morph target.
+std::string without_arkit_folder(const std::string& expression);
 // The one curve kao has no shape for (no tongue): ignored.
 constexpr const char* kArkitTongueOut = "tongueOut";
 
@@ -48,6 +51,7 @@ struct CaptureTake {
     Clock clock = Clock::TimeOfDay;
     std::vector<CaptureSample> samples;                 // times strictly increasing, at least one
     std::array<bool, kArkitShapeCount> has_curve{};     // which weights the file records
+    bool records_eyes = false;  // the file records the eyes' turns (Live Link Face does, glTF not)
     double start() const { return samples.front().seconds; }
     double end() const { return samples.back().seconds; }
     // Linear between the neighbouring samples; the first or last sample outside them.

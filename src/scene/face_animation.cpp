@@ -93,6 +93,25 @@ std::optional<CaptureAngles> FaceAnimation::take_angles(double frame) const {
     return take->at(frame).angles;
 }
 
+std::optional<CaptureAngles> FaceAnimation::take_eye_turns(double frame) const {
+    if (!take || !take->take->records_eyes) return std::nullopt;
+    const CaptureSample s = take->at(frame);
+    CaptureAngles turns;
+    for (int k = 0; k < 2; ++k) {
+        turns.eye_yaw_deg[k] = s.angles.eye_yaw_deg[k];
+        turns.eye_pitch_deg[k] = s.angles.eye_pitch_deg[k];
+    }
+    for (size_t c : take->driven) {
+        if (arkit_shape_names()[c].rfind("eyeLook", 0) != 0) continue;
+        const FacePose& gaze = expressions.at(arkit_expression_name(c)).pose;
+        for (int k = 0; k < 2; ++k) {
+            turns.eye_yaw_deg[k] -= s.weights[c] * gaze.eye_yaw_deg[k];
+            turns.eye_pitch_deg[k] -= s.weights[c] * gaze.eye_pitch_deg[k];
+        }
+    }
+    return turns;
+}
+
 void look_at(FacePose& pose, const Eyeball eyes[2], const Vec3d& target) {
     for (int k = 0; k < 2; ++k) {
         const Vec3d d = (target - eyes[k].center).normalized();

@@ -64,6 +64,11 @@ struct FaceAnimation {
     std::optional<Vec3d> gaze_target(double frame, const Vec3d& camera_position) const;
     // The take's head and eye turns at a frame; none without a take.
     std::optional<CaptureAngles> take_angles(double frame) const;
+    // The eyes' turns a take adds at a frame (the head's left at 0): its eye curves less the gaze
+    // its eyeLook* weights give through their expressions, so the eyes turn once, as recorded
+    // (the eyeLook* expressions' skin motion, the lids following the eye, stays). None without a
+    // take, or when the take records no eye turns (a glTF take): its eyeLook* weights turn them.
+    std::optional<CaptureAngles> take_eye_turns(double frame) const;
 };
 
 // The eyes turned toward a target (face frame): yaw and pitch per eye, within the physiological

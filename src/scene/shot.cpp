@@ -77,7 +77,7 @@ FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double f
     const Vec3d eye_world = transform_point(camera.at(frame).camera_to_world, Vec3d(0.0));
     if (const auto target = a.gaze_target(frame, eye_world))
         look_at(in.pose, neutral.eyes, transform_point(face_transform_at(face, frame).inverse(), *target));
-    if (const auto turns = a.take_angles(frame)) {  // the capture's eye curves add to the pose
+    if (const auto turns = a.take_eye_turns(frame)) {  // the capture's eye curves turn the eyes
         for (int k = 0; k < 2; ++k) {
             in.pose.eye_yaw_deg[k] += turns->eye_yaw_deg[k];
             in.pose.eye_pitch_deg[k] += turns->eye_pitch_deg[k];

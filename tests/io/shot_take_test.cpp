@@ -1,6 +1,7 @@
 // Capture takes in shots: a Live Link Face take on the demo face, matched by timecode, gives its
 // weights at fractional frames with the shot's keys added on top, turns the face and its
-// eyeballs about the neck and adds its eye curves to the gaze; a glTF take's seconds start at
+// eyeballs about the neck and turns the eyes by its eye curves (its eyeLook* weights then move
+// only the skin); a glTF take's seconds start at
 // the first frame. A take that misses the shot's frames or shutter, a shot without a timecode,
 // an expression file a curve wants and a bad cell in the CSV are each one message at the take.
 #include "base/error.h"
@@ -24,13 +25,15 @@ using nlohmann::json;
 double jaw_row(int k) { return k % 2 ? 0.5 : 0.1; }
 constexpr int kRows = 13;  // 01:00:00:00 to 01:00:00:12: 0.2 s
 constexpr double kHeadYaw = -0.1, kLeftEyeYaw = -0.02;  // 18 and 3.6 degrees toward the subject's left
+constexpr double kLookOutLeft = 0.4;  // the tracker's eyeLookOutLeft beside that eye yaw
 
 std::string take_text() {
     std::string s = test::live_link_header() + "\n";
     for (int k = 0; k < kRows; ++k) {
         char tc[16];
         std::snprintf(tc, sizeof tc, "01:00:00:%02d", k);
-        s += test::live_link_row(tc, {{"JawOpen", jaw_row(k)}, {"HeadYaw", kHeadYaw}, {"LeftEyeYaw", kLeftEyeYaw}}) + "\n";
+        s += test::live_link_row(tc, {{"JawOpen", jaw_row(k)}, {"HeadYaw", kHeadYaw}, {"LeftEyeYaw", kLeftEyeYaw},
+                                         {"EyeLookOutLeft", kLookOutLeft}}) + "\n";
     }
     return s;
 }
@@ -101,7 +104,11 @@ TEST(TakeShot, WeightsAtFractionalFramesKeysOnTopHeadAndEyesTurn) {
         EXPECT_GT(world.spheres[size_t(k)].center.x, c.x + 0.01) << k;  // in front of the neck: toward +x
         EXPECT_NEAR(yaw_deg(world.spheres[size_t(k)].forward) - yaw_deg(posed.eyes[k].forward), 18, 1e-6) << k;
     }
-    // The eye curves add to the pose: the left eye turns 3.6 degrees more than the neutral's.
+    // The eye curves turn the eyes: the left eye turns 3.6 degrees more than the neutral's, not
+    // 3.6 plus the eyeLookOutLeft expression's gaze at 0.4 (10 degrees) too; that expression
+    // still moves the skin (the lids following the eye).
+    ASSERT_NE(face.animation->expressions.at("arkit/eyeLookOutLeft").pose.eye_yaw_deg[0], 0.0);
+    EXPECT_NEAR(face.animation->weights_at(frame).at("arkit/eyeLookOutLeft"), kLookOutLeft, 1e-9);
     EXPECT_NEAR(yaw_deg(posed.eyes[0].forward) - yaw_deg(face.neutral->eyes[0].forward), 3.6, 0.05);
     EXPECT_NEAR(yaw_deg(posed.eyes[1].forward) - yaw_deg(face.neutral->eyes[1].forward), 0.0, 0.05);
 }

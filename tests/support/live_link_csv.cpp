@@ -42,7 +42,8 @@ std::string live_link_row(const std::string& timecode, const std::map<std::strin
 std::filesystem::path write_arkit_expressions(const std::filesystem::path& folder) {
     const std::filesystem::path library = std::filesystem::path(KAO_SOURCE_DIR) / "scenes/expressions";
     const std::map<std::string, std::string> shaped = {
-        {"jawOpen", "arkit/jawOpen"}, {"mouthSmileLeft", "arkit/mouthSmileLeft"}, {"eyeBlinkLeft", "arkit/eyeBlinkLeft"}};
+        {"jawOpen", "arkit/jawOpen"}, {"mouthSmileLeft", "arkit/mouthSmileLeft"}, {"eyeBlinkLeft", "arkit/eyeBlinkLeft"},
+        {"eyeLookOutLeft", "arkit/eyeLookOutLeft"}};
     std::filesystem::create_directories(folder / "arkit");
     const std::vector<std::string> columns = live_link_columns();
     for (size_t c = 2; c + 9 < columns.size(); ++c) {

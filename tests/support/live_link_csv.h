@@ -17,8 +17,8 @@ std::string live_link_header();
 std::string live_link_row(const std::string& timecode, const std::map<std::string, double>& values = {});
 
 // `folder`/arkit/<name>.json for every ARKit curve but tongueOut: the library's neutral
-// expression, except jawOpen (its jaw_open), mouthSmileLeft (its smile) and eyeBlinkLeft (its
-// blink_left); the folder.
+// expression, except jawOpen, mouthSmileLeft, eyeBlinkLeft and eyeLookOutLeft (copies of the
+// ARKit library's own files); the folder.
 std::filesystem::path write_arkit_expressions(const std::filesystem::path& folder);
 
 }  // namespace kao::test

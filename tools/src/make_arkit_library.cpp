@@ -158,12 +158,8 @@ Expression encode_shape(const Authoring& a, const ArkitShape& s, double min_moti
         if (!lids && !lips) continue;
         for (int j : r.j) {
             const double g = f.fine_photographed.w().greville(j);
-            const double fade = g < r.seam_w ? std::clamp((g - r.top_w) / (r.seam_w - r.top_w), 0.0, 1.0)
-                                             : std::clamp((r.bottom_w - g) / (r.bottom_w - r.seam_w), 0.0, 1.0);
-            for (int i : r.i) {
-                const double t = (f.fine_photographed.u().greville(i) - r.seam_u0) / (r.seam_u1 - r.seam_u0);
-                kept[{i, j}] = 1 - fade * std::sin(kPi * std::clamp(t, 0.0, 1.0));
-            }
+            const double fade = g < r.seam_w ? r.upper_share(g) : r.lower_share(g);
+            for (int i : r.i) kept[{i, j}] = 1 - fade * r.seam_taper(f.fine_photographed.u().greville(i));
         }
     }
     const SplineSurface& s0 = f.fine_photographed;
