@@ -78,16 +78,17 @@ target_compile_options(kao PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao PRIVATE kao_cli)
 
 # --- Tools --------------------------------------------------------------------------------------
-add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp)
+add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/expression_truth.cpp
+               tools/src/motion_truth.cpp tools/src/photographer.cpp tools/src/arkit_shapes.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_bench PRIVATE kao_batch)
-add_executable(kao_photograph tools/src/photograph.cpp)
+add_executable(kao_photograph tools/src/photograph.cpp tools/src/photographer.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_photograph PRIVATE kao_io)
 add_executable(kao_make_head_chart tools/src/make_head_chart.cpp)
 target_compile_options(kao_make_head_chart PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_head_chart PRIVATE kao_io CLI11::CLI11)
-add_executable(kao_make_arkit_library tools/src/make_arkit_library.cpp)
+add_executable(kao_make_arkit_library tools/src/make_arkit_library.cpp tools/src/arkit_shapes.cpp)
 target_compile_options(kao_make_arkit_library PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_arkit_library PRIVATE kao_io kao_expression CLI11::CLI11)
 add_executable(kao_make_environment tools/src/make_environment.cpp)
@@ -101,15 +102,16 @@ if(KAO_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE kao_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   file(GLOB kao_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
-  add_executable(kao_tests ${kao_test_srcs} ${kao_test_support})
-  target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # The tools' measures that tests hold (tests/integration), compiled in beside the layers.
+  add_executable(kao_tests ${kao_test_srcs} ${kao_test_support} tools/src/motion_truth.cpp)
+  target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tools/src)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
   target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main)
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
-    KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>"
+    KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>" KAO_BENCH_BINARY="$<TARGET_FILE:kao_bench>"
     KAO_ARKIT_LIBRARY_BINARY="$<TARGET_FILE:kao_make_arkit_library>")
-  add_dependencies(kao_tests kao kao_photograph kao_make_arkit_library)
+  add_dependencies(kao_tests kao kao_photograph kao_make_arkit_library kao_bench)
   gtest_discover_tests(kao_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   # Render farm: a one-node Slurm cluster started by the test renders demo frames as a job array
   # (tools/farm slurm-submit); needs root or sudo, and installs slurm-wlm and munge when missing.

@@ -139,18 +139,6 @@ double determinant3(const Mat4d& m) {
            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-// Area-weighted vertex normals of triangles [first_index, end) over vertices from first_vertex.
-void compute_normals(TexturedMesh& mesh, size_t first_vertex, size_t first_index) {
-    std::vector<Vec3f> sum(mesh.positions.size() - first_vertex, Vec3f(0.0f));
-    for (size_t k = first_index; k + 2 < mesh.indices.size(); k += 3) {
-        const uint32_t a = mesh.indices[k], b = mesh.indices[k + 1], c = mesh.indices[k + 2];
-        const Vec3f n = (mesh.positions[b] - mesh.positions[a]).cross(mesh.positions[c] - mesh.positions[a]);
-        for (uint32_t v : {a, b, c}) sum[v - first_vertex] += n;
-    }
-    for (size_t v = 0; v < sum.size(); ++v)
-        mesh.normals[first_vertex + v] = sum[v].length() > 0.0f ? sum[v].normalized() : Vec3f(0, 0, 1);
-}
-
 void append_points(const std::vector<double>& values, const Mat4d& m, bool direction, std::vector<Vec3f>& out) {
     for (size_t i = 0; i + 2 < values.size(); i += 3) {
         const Vec3d p(values[i], values[i + 1], values[i + 2]);
@@ -296,6 +284,18 @@ uint32_t material_of(const GltfFile& src, const GltfImageBytes& kept, const tg::
 }
 
 }  // namespace
+
+// Area-weighted vertex normals of triangles [first_index, end) over vertices from first_vertex.
+void compute_normals(TexturedMesh& mesh, size_t first_vertex, size_t first_index) {
+    std::vector<Vec3f> sum(mesh.positions.size() - first_vertex, Vec3f(0.0f));
+    for (size_t k = first_index; k + 2 < mesh.indices.size(); k += 3) {
+        const uint32_t a = mesh.indices[k], b = mesh.indices[k + 1], c = mesh.indices[k + 2];
+        const Vec3f n = (mesh.positions[b] - mesh.positions[a]).cross(mesh.positions[c] - mesh.positions[a]);
+        for (uint32_t v : {a, b, c}) sum[v - first_vertex] += n;
+    }
+    for (size_t v = 0; v < sum.size(); ++v)
+        mesh.normals[first_vertex + v] = sum[v].length() > 0.0f ? sum[v].normalized() : Vec3f(0, 0, 1);
+}
 
 TexturedMesh load_gltf_mesh(const std::string& path, const GltfOptions& options) {
     GltfImageBytes kept;

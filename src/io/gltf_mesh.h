@@ -84,4 +84,8 @@ struct TexturedMesh {
 // sampler index, or a base-colour texture on another set than TEXCOORD_0.
 TexturedMesh load_gltf_mesh(const std::string& path, const GltfOptions& options = {});
 
+// Area-weighted unit vertex normals (+Z where a vertex has no area) of the triangles from index
+// `first_index` over the vertices from `first_vertex` (`normals` already sized like `positions`).
+void compute_normals(TexturedMesh& mesh, size_t first_vertex = 0, size_t first_index = 0);
+
 }  // namespace kao

@@ -1,11 +1,16 @@
 // kao_bench: renders one frame of a shot at 1920x1080 and prints one JSON line with the seconds
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
 // and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
+// Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
+// --expression-truth (the expression library against the head model's truth: expression_truth.h).
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
+#include "expression_truth.h"
+#include "base/exit_codes.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
 #include "expression/expression.h"
+#include "io/expression_file.h"
 #include "io/head_model_file.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
@@ -18,6 +23,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -25,7 +31,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// --face: kao build's stages and repeated rebuilds after moving one point.
+// The ARKit library's expressions, each file loaded once (sorted by name).
+std::vector<kao::Expression> load_expression_folder(const std::string& dir) {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".json") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    std::vector<kao::Expression> out;
+    for (const std::string& f : files) out.push_back(kao::load_expression_file(f));
+    return out;
+}
+
+// --face: kao build's stages, repeated rebuilds after moving one point, and as many rebuilds with
+// every expression of the ARKit library at weight 0.3, timed as an animated frame's (the blend,
+// posed_input and build_face_surface: scene/shot.cpp) [S5.3].
 int bench_face(const std::string& face_path, int rebuilds) {
 
     // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
@@ -38,8 +57,9 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const auto t1m = clock::now();
     const kao::FaceBuildInput first = kao::neutral_input(face, rec, kao::face_head(face, rec));
     const auto t1f = clock::now();
-    kao::FaceSurface s = kao::build_face_surface(first);
+    const kao::FaceSurface neutral = kao::build_face_surface(first);
     const auto t2 = clock::now();
+    kao::FaceSurface s = neutral;
     std::vector<double> times;
     for (int k = 0; k < rebuilds; ++k) {
         // The head is fitted once per face: a moved point does not refit it.
@@ -50,14 +70,29 @@ int bench_face(const std::string& face_path, int rebuilds) {
         times.push_back(std::chrono::duration<double>(clock::now() - a).count());
     }
     std::sort(times.begin(), times.end());
+    const std::vector<kao::Expression> arkit = load_expression_folder("scenes/expressions/arkit");
+    std::vector<double> all_weights;
+    for (int k = 0; k < rebuilds; ++k) {
+        const auto a = clock::now();
+        std::vector<kao::WeightedExpression> blend;
+        for (const kao::Expression& e : arkit) blend.push_back({&e, 0.3});
+        s = kao::build_face_surface(kao::posed_input(kao::neutral_input(face, rec, first.head), neutral, blend));
+        all_weights.push_back(std::chrono::duration<double>(clock::now() - a).count());
+    }
+    std::sort(all_weights.begin(), all_weights.end());
+    const double neutral_median = times[times.size() / 2], all_median = all_weights[all_weights.size() / 2];
     nlohmann::json j = {{"face", face_path},
                 {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
                 {"head_model_load_seconds", std::chrono::duration<double>(t1m - t1).count()},
                 {"head_fit_seconds", std::chrono::duration<double>(t1f - t1m).count()},
                 {"first_build_seconds", std::chrono::duration<double>(t2 - t1f).count()},
                 {"fit_and_build_seconds", std::chrono::duration<double>(t2 - t1m).count()},
-                {"rebuild_seconds_median", times[times.size() / 2]},
+                {"rebuild_seconds_median", neutral_median},
                 {"rebuild_seconds_max", times.back()},
+                {"rebuild_all_weights_expressions", arkit.size()},
+                {"rebuild_all_weights_seconds_median", all_median},
+                {"rebuild_all_weights_seconds_max", all_weights.back()},
+                {"rebuild_all_weights_over_neutral_rebuild", all_median / neutral_median},
                 {"patches", s.patches().patches.size()}};
     std::cout << j.dump() << std::endl;
         return 0;
@@ -125,9 +160,19 @@ int main(int argc, char** argv) {
     app.add_option("--rebuilds", rebuilds, "Rebuilds to time with --face");
     bool animated = false;
     app.add_flag("--animated", animated, "Instead: time every frame's decode + rebuild of the shot's animated faces");
+    bool truth = false;
+    kao::ExpressionTruthOptions t;
+    app.add_flag("--expression-truth", truth,
+                 "Instead: the ARKit library against the head model's own motion on seeded identities (JSON on stdout)");
+    app.add_option("--seed", t.seed, "--expression-truth: the identities' seed (std::mt19937_64)");
+    app.add_option("--heads", t.heads, "--expression-truth: how many identities")->check(CLI::PositiveNumber);
+    app.add_option("--expressions", t.only, "--expression-truth: only these of the library (names)")->delimiter(',');
+    app.add_option("--library", t.library, "--expression-truth: the expression library folder (default scenes/expressions/arkit)");
+    app.add_option("--keep", t.keep, "--expression-truth: keep the identities' photographs in this folder");
     std::string cycles_dir;
     app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
     CLI11_PARSE(app, argc, argv);
+    if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {

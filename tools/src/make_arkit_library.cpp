@@ -21,6 +21,7 @@
 //      along the eyeball; the model's straight-line lid motion would cut into it); the eye-look
 //      shapes turn their eye by the gaze angles below (the model has no eyeballs to measure).
 // ARKit's tongueOut has no shape in the model and no file: kao's faces have no tongue.
+#include "arkit_shapes.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "expression/expression.h"
@@ -47,29 +48,6 @@ using namespace kao;
 // The eye-look shapes' gaze at full weight (degrees): ARKit's eyeLook curves at 1 are the eye's
 // extreme; these are kao's look_* angles (scenes/expressions/look_*.json), a comfortable extreme.
 constexpr double kLookYawDeg = 25, kLookUpDeg = 20, kLookDownDeg = 20;
-
-// One ARKit name and the model's shapes it sums.
-struct ArkitShape {
-    std::string name;
-    std::vector<std::string> model_shapes;
-};
-
-// ARKit's names: the model's "x_L" / "x_R" become "xLeft" / "xRight" (both the subject's own
-// side); browInnerUp and cheekPuff, one each in ARKit, sum the model's two halves.
-std::vector<ArkitShape> arkit_shapes(const HeadModel& m) {
-    std::vector<ArkitShape> out;
-    for (const std::string& s : m.expression_names) {
-        const bool left = s.size() > 2 && s.compare(s.size() - 2, 2, "_L") == 0;
-        const bool right = s.size() > 2 && s.compare(s.size() - 2, 2, "_R") == 0;
-        const std::string base = left || right ? s.substr(0, s.size() - 2) : s;
-        if (base == "browInnerUp" || base == "cheekPuff") {
-            if (left) out.push_back({base, {base + "_L", base + "_R"}});
-            continue;
-        }
-        out.push_back({base + (left ? "Left" : right ? "Right" : ""), {s}});
-    }
-    return out;
-}
 
 // The signed angle that turns `a` into `b` about `axis` through `centre` (right-handed).
 double turn_angle(const Vec3d& a, const Vec3d& b, const Vec3d& centre, const Vec3d& axis) {
@@ -138,9 +116,7 @@ ShapePose shape_pose(const Authoring& a, const ArkitShape& s, const Eigen::Vecto
 
 Expression encode_shape(const Authoring& a, const ArkitShape& s, double min_motion) {
     const HeadModel& m = *a.model;
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(Eigen::Index(m.expression_names.size()));
-    for (const std::string& name : s.model_shapes) e[m.expression_index(name)] = 1.0;
-    const Eigen::VectorXd posed = m.shape(Eigen::VectorXd(), e);
+    const Eigen::VectorXd posed = m.shape(Eigen::VectorXd(), arkit_weights(m, s));
     const ShapePose sp = shape_pose(a, s, posed);
     const FaceSurface& f = a.face;
     // The posed net with the jaw's turn taken back out (the rebuild turns it in again).
