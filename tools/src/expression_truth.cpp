@@ -139,6 +139,9 @@ std::vector<Vec3d> skin_at(const FaceSurface& s, const HeadModel& m, const std::
 
 struct HeadResult {
     double face_width = 0, build_seconds = 0, posed_seconds = 0;
+    // Mean |S_neutral(u, w) - X(c, 0)| over the face's vertices: how near kao's neutral skin at a
+    // vertex's chart coordinates is to the vertex itself (the correspondence's quality).
+    double neutral_distance = 0;
     std::vector<MotionFigures> figures;  // per library expression
 };
 
@@ -155,6 +158,8 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
     r.face_width = neutral.face_width;
     const std::vector<Vec3d> neutral_skin = skin_at(neutral, m, vertices);
     const Eigen::VectorXd model_neutral = m.shape(c, Eigen::VectorXd::Zero(Eigen::Index(m.expression_names.size())));
+    for (size_t k = 0; k < vertices.size(); ++k)
+        r.neutral_distance += (neutral_skin[k] - m.vertex(model_neutral, vertices[k])).length() / double(vertices.size());
     for (const LibraryExpression& e : library) {
         // As kao expression apply does, at weight 1.
         const auto t1 = Clock::now();
@@ -237,6 +242,7 @@ nlohmann::ordered_json report(const ExpressionTruthOptions& o, const std::vector
             head_worst = std::max(head_worst, heads[h].figures[k].mean_error_over_largest);
         }
         per_head.push_back({{"head", h}, {"face_width_cm", heads[h].face_width},
+                            {"neutral_mean_distance_cm", heads[h].neutral_distance},
                             {"build_seconds", heads[h].build_seconds}, {"posed_builds_seconds", heads[h].posed_seconds},
                             {"worst_mean_error_over_largest", head_worst}, {"per_expression", list}});
     }
@@ -294,8 +300,10 @@ int run_expression_truth(const ExpressionTruthOptions& o) {
         const std::string name = "identity-" + std::to_string(h);
         const std::string face = photograph_identity(m, identities[size_t(h)], name, work.path / name, o.photo_size);
         heads.push_back(measure_head(m, identities[size_t(h)], face, library, vertices));
-        std::cerr << "kao_bench: " << name << " built in " << heads.back().build_seconds << " s, " << library.size()
-                  << " posed builds in " << heads.back().posed_seconds << " s" << std::endl;
+        const HeadResult& r = heads.back();
+        std::cerr << "kao_bench: " << name << ": face width " << r.face_width << " cm, neutral skin "
+                  << r.neutral_distance << " cm from the model's vertices (mean); built in " << r.build_seconds
+                  << " s, " << library.size() << " posed builds in " << r.posed_seconds << " s" << std::endl;
     }
     print_table(library, heads);
     std::cout << report(o, library, heads, vertices.size(), seconds_since(t0)).dump(1) << std::endl;
