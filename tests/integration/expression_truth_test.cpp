@@ -2,6 +2,7 @@
 // comparison of kao's motion with the model's (motion_truth.h), and the whole pipeline on one
 // seeded identity with two expressions through kao_bench.
 #include "motion_truth.h"
+#include "io/head_model_file.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,30 @@ TEST(ExpressionTruth, TheFaceIsTheFrontBetweenTheHairlineAndTheChin) {
     EXPECT_FALSE(kao::in_truth_face({0.0, 0.4}));    // the back
 }
 
+// The model's vertex nearest a landmark of its neutral head.
+int nearest_vertex(const kao::HeadModel& m, const std::string& landmark) {
+    const Vec3d p = m.landmark(m.neutral, landmark);
+    int best = 0;
+    for (int v = 1; v < m.vertex_count; ++v)
+        if ((m.vertex(m.neutral, v) - p).length() < (m.vertex(m.neutral, best) - p).length()) best = v;
+    return best;
+}
+
+TEST(ExpressionTruth, TheLipsAndLidsMarginsAreTheirOwnByTheMeshsTopology) {
+    const auto m = kao::shared_head_model();
+    const std::vector<int> mouth = kao::margin_sides(*m, m->openings.mouth);
+    EXPECT_EQ(mouth[size_t(nearest_vertex(*m, "ls"))], 0);  // the upper lip
+    EXPECT_EQ(mouth[size_t(nearest_vertex(*m, "li"))], 1);  // the lower lip
+    const std::vector<int> eye = kao::margin_sides(*m, m->openings.eye[0]);
+    EXPECT_EQ(eye[size_t(nearest_vertex(*m, "ps_l"))], 0);
+    EXPECT_EQ(eye[size_t(nearest_vertex(*m, "pi_l"))], 1);
+    // Each lip's own boundary vertices (the loop less its corners) are at 0 edges from their arc.
+    size_t upper = 0, lower = 0;
+    for (int v : m->openings.mouth) (mouth[size_t(v)] == 0 ? upper : lower) += mouth[size_t(v)] >= 0;
+    EXPECT_GT(upper, 10u);
+    EXPECT_GT(lower, 10u);
+}
+
 // One identity of seed 7, jawOpen and mouthSmileLeft: the document's fields are there and
 // finite, and kao's motion beats standing still (the error is below the model's own mean motion).
 TEST(ExpressionTruth, OneHeadTwoExpressionsThroughTheBench) {
@@ -76,6 +101,7 @@ TEST(ExpressionTruth, OneHeadTwoExpressionsThroughTheBench) {
             << e.at("name");
     }
     EXPECT_TRUE(std::isfinite(j.at("worst_mean_error_over_largest").get<double>()));
+    EXPECT_GT(j.at("per_head")[0].at("seam_side_corrections").get<int>(), 0);  // the lips' contact surfaces
     EXPECT_GE(j.at("expressions_within_target").get<int>(), 0);
     EXPECT_TRUE(std::filesystem::exists(dir / "photos" / "identity-0" / "front.png"));  // --keep keeps them
     const double width = j.at("per_head")[0].at("face_width_cm").get<double>();

@@ -6,6 +6,7 @@
 #include "expression/expression.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
+#include "face/openings.h"
 #include "io/expression_file.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
@@ -127,13 +128,45 @@ std::vector<LibraryExpression> load_library(const HeadModel& m, const Expression
 // ---------------------------------------------------------------------------------------------
 // One head: kao's build, each expression's posed build, the comparison
 
-// The skin at each vertex's chart (u, w), angles included (FaceSurface::evaluate is the posed
-// spline with the openings' sides, which carry the jaw's and the lids' turns: what
-// landmark_point reads).
-std::vector<Vec3d> skin_at(const FaceSurface& s, const HeadModel& m, const std::vector<int>& vertices) {
+// Where each face vertex is sampled on kao's skin: its chart (u, w), except that a vertex the
+// chart put on the wrong side of an opening's seam (by the model's topology: margin_sides) is
+// taken at the seam on its own margin, the nearest skin of its own lip or lid.
+struct SkinSample {
+    double u = 0, w = 0;
+    bool lower = false;  // on a seam: the lower margin
+};
+
+std::vector<SkinSample> skin_samples(const HeadModel& m, const std::vector<int>& vertices, const FaceSurface& s,
+                                     size_t& corrected) {
+    std::vector<std::pair<const OpeningRegion*, std::vector<int>>> openings;
+    for (const OpeningSides& o : s.openings) {
+        const OpeningRegion& r = *o.region;
+        const std::vector<int>& loop = r.kind == OpeningKind::Mouth ? m.openings.mouth
+                                       : r.name == "eye_l"         ? m.openings.eye[0]
+                                                                   : m.openings.eye[1];
+        openings.push_back({&r, margin_sides(m, loop)});
+    }
+    std::vector<SkinSample> out;
+    corrected = 0;
+    for (int v : vertices) {
+        const Vec2d uw = m.chart[size_t(v)];
+        SkinSample sample{uw.x, uw.y, false};
+        for (const auto& [r, sides] : openings) {
+            const int side = sides[size_t(v)];
+            if (side < 0 || uw.x < r->seam_u0 || uw.x > r->seam_u1 || uw.y < r->top_w || uw.y > r->bottom_w) continue;
+            if ((side == 1) != (uw.y > r->seam_w)) sample = {uw.x, r->seam_w, side == 1}, ++corrected;
+        }
+        out.push_back(sample);
+    }
+    return out;
+}
+
+// The skin at each sample, angles included (FaceSurface::evaluate is the posed spline with the
+// openings' sides, which carry the jaw's and the lids' turns: what landmark_point reads).
+std::vector<Vec3d> skin_at(const FaceSurface& s, const std::vector<SkinSample>& samples) {
     std::vector<Vec3d> out;
-    out.reserve(vertices.size());
-    for (int v : vertices) out.push_back(s.evaluate(m.chart[size_t(v)].x, m.chart[size_t(v)].y));
+    out.reserve(samples.size());
+    for (const SkinSample& p : samples) out.push_back(s.evaluate(p.u, p.w, p.lower));
     return out;
 }
 
@@ -142,6 +175,7 @@ struct HeadResult {
     // Mean |S_neutral(u, w) - X(c, 0)| over the face's vertices: how near kao's neutral skin at a
     // vertex's chart coordinates is to the vertex itself (the correspondence's quality).
     double neutral_distance = 0;
+    size_t seam_side_corrections = 0;  // vertices taken on their own margin (skin_samples)
     std::vector<MotionFigures> figures;  // per library expression
 };
 
@@ -156,7 +190,8 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
     const FaceSurface neutral = build_face_surface(neutral_in);
     r.build_seconds = seconds_since(t0);
     r.face_width = neutral.face_width;
-    const std::vector<Vec3d> neutral_skin = skin_at(neutral, m, vertices);
+    const std::vector<SkinSample> samples = skin_samples(m, vertices, neutral, r.seam_side_corrections);
+    const std::vector<Vec3d> neutral_skin = skin_at(neutral, samples);
     const Eigen::VectorXd model_neutral = m.shape(c, Eigen::VectorXd::Zero(Eigen::Index(m.expression_names.size())));
     for (size_t k = 0; k < vertices.size(); ++k)
         r.neutral_distance += (neutral_skin[k] - m.vertex(model_neutral, vertices[k])).length() / double(vertices.size());
@@ -165,7 +200,7 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
         const auto t1 = Clock::now();
         const FaceSurface posed = build_face_surface(posed_input(neutral_in, neutral, {{&e.expression, 1.0}}));
         r.posed_seconds += seconds_since(t1);
-        const std::vector<Vec3d> posed_skin = skin_at(posed, m, vertices);
+        const std::vector<Vec3d> posed_skin = skin_at(posed, samples);
         const Eigen::VectorXd model_posed = m.shape(c, arkit_weights(m, e.shape));
         std::vector<Vec3d> kao_motion, model_motion;
         for (size_t k = 0; k < vertices.size(); ++k) {
@@ -180,14 +215,19 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
 // ---------------------------------------------------------------------------------------------
 // The report
 
-nlohmann::ordered_json figures_json(const std::string& name, const MotionFigures& f) {
+nlohmann::ordered_json figures_json(const std::string& name, const MotionFigures& f, const HeadModel& m,
+                                    const std::vector<int>& vertices) {
+    const int v = vertices[f.largest_error_at];
     return {{"name", name},
             {"largest_cm", f.largest},
             {"mean_error_cm", f.mean_error},
             {"mean_error_over_largest", f.mean_error_over_largest},
             {"moving_mean_error_over_largest", f.moving_mean_error_over_largest},
             {"moving_vertices", f.moving},
-            {"still_mean_over_largest", f.still_mean_over_largest}};
+            {"still_mean_over_largest", f.still_mean_over_largest},
+            {"largest_error_cm", f.largest_error},
+            {"largest_error_vertex", v},
+            {"largest_error_uw", {m.chart[size_t(v)].x, m.chart[size_t(v)].y}}};
 }
 
 // Each figure's largest over the heads. (The model's expression shapes add to any identity
@@ -202,6 +242,7 @@ MotionFigures worst_over(const std::vector<HeadResult>& heads, size_t k) {
         w.moving_mean_error_over_largest = std::max(w.moving_mean_error_over_largest, f.moving_mean_error_over_largest);
         w.moving = std::max(w.moving, f.moving);
         w.still_mean_over_largest = std::max(w.still_mean_over_largest, f.still_mean_over_largest);
+        if (f.largest_error > w.largest_error) w.largest_error = f.largest_error, w.largest_error_at = f.largest_error_at;
     }
     return w;
 }
@@ -222,15 +263,16 @@ void print_table(const std::vector<LibraryExpression>& library, const std::vecto
                          "vertices moving more than %.0f%% of the largest)\n", kTarget, 100 * kMovingShare);
 }
 
-nlohmann::ordered_json report(const ExpressionTruthOptions& o, const std::vector<LibraryExpression>& library,
-                              const std::vector<HeadResult>& heads, size_t face_vertices, double seconds) {
+nlohmann::ordered_json report(const ExpressionTruthOptions& o, const HeadModel& m, const std::vector<int>& vertices,
+                              const std::vector<LibraryExpression>& library, const std::vector<HeadResult>& heads,
+                              double seconds) {
     nlohmann::ordered_json per_expression = nlohmann::ordered_json::array(), per_head = nlohmann::ordered_json::array();
     double worst = 0;
     std::string worst_name;
     int within = 0;
     for (size_t k = 0; k < library.size(); ++k) {
         const MotionFigures w = worst_over(heads, k);
-        per_expression.push_back(figures_json(library[k].shape.name, w));
+        per_expression.push_back(figures_json(library[k].shape.name, w, m, vertices));
         if (w.mean_error_over_largest <= kTarget) ++within;
         if (w.mean_error_over_largest >= worst) worst = w.mean_error_over_largest, worst_name = library[k].shape.name;
     }
@@ -238,11 +280,12 @@ nlohmann::ordered_json report(const ExpressionTruthOptions& o, const std::vector
         nlohmann::ordered_json list = nlohmann::ordered_json::array();
         double head_worst = 0;
         for (size_t k = 0; k < library.size(); ++k) {
-            list.push_back(figures_json(library[k].shape.name, heads[h].figures[k]));
+            list.push_back(figures_json(library[k].shape.name, heads[h].figures[k], m, vertices));
             head_worst = std::max(head_worst, heads[h].figures[k].mean_error_over_largest);
         }
         per_head.push_back({{"head", h}, {"face_width_cm", heads[h].face_width},
                             {"neutral_mean_distance_cm", heads[h].neutral_distance},
+                            {"seam_side_corrections", heads[h].seam_side_corrections},
                             {"build_seconds", heads[h].build_seconds}, {"posed_builds_seconds", heads[h].posed_seconds},
                             {"worst_mean_error_over_largest", head_worst}, {"per_expression", list}});
     }
@@ -253,7 +296,7 @@ nlohmann::ordered_json report(const ExpressionTruthOptions& o, const std::vector
     j["expressions"] = library.size();
     j["units"] = "cm (the head model's)";
     j["face_region"] = "charted model vertices from the hairline (tr) to the chin (me), within 70 degrees of the midline";
-    j["face_vertices"] = face_vertices;
+    j["face_vertices"] = vertices.size();
     j["target_mean_error_over_largest"] = kTarget;
     j["per_expression"] = per_expression;
     j["per_head"] = per_head;
@@ -306,7 +349,7 @@ int run_expression_truth(const ExpressionTruthOptions& o) {
                   << " s, " << library.size() << " posed builds in " << r.posed_seconds << " s" << std::endl;
     }
     print_table(library, heads);
-    std::cout << report(o, library, heads, vertices.size(), seconds_since(t0)).dump(1) << std::endl;
+    std::cout << report(o, m, vertices, library, heads, seconds_since(t0)).dump(1) << std::endl;
     return 0;
 }
 

@@ -20,6 +20,17 @@ namespace kao {
 bool in_truth_face(const Vec2d& uw);
 std::vector<int> truth_face_vertices(const HeadModel& m);
 
+// Which margin of one of the model's openings each vertex belongs to, by the mesh's topology:
+// the opening's boundary loop (face/head_openings: the lips' inner line, a lid margin) is split at
+// its two corners (its vertices of least and greatest x) into the upper and the lower arc, and a
+// vertex belongs to the arc fewer mesh edges away (the loop is a hole: no edge crosses it). Per
+// vertex: 0 the upper margin, 1 the lower, -1 neither (as near both, or not connected).
+// Why: the chart (kao-chart.json) projected the model's neutral head, mouth closed, onto kao's
+// skin, so the lips' contact surfaces (the model's inner lips, pressed together) land on the
+// nearest skin, often the other lip's side of the seam; a jawOpen then moves them with the wrong
+// jaw by 3 to 4 cm.
+std::vector<int> margin_sides(const HeadModel& m, const std::vector<int>& loop);
+
 // The figures of one expression on one head.
 struct MotionFigures {
     double largest = 0;     // the largest |d_model| over the face
@@ -31,6 +42,8 @@ struct MotionFigures {
     // mean |d_model| over the largest: the error of a face that did not move at all, the
     // baseline the mean error has to beat.
     double still_mean_over_largest = 0;
+    double largest_error = 0;    // the largest |d_kao - d_model|, at `largest_error_at` (an index
+    size_t largest_error_at = 0; // into the motions): where kao errs most
     size_t vertices = 0, moving = 0;
 };
 constexpr double kMovingShare = 0.10;
