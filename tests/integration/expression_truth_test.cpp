@@ -109,4 +109,15 @@ TEST(ExpressionTruth, OneHeadTwoExpressionsThroughTheBench) {
     EXPECT_LT(width, 20.0);
 }
 
+TEST(ExpressionTruth, AnExpressionTheLibraryDoesNotHaveIsBadInput) {
+    const auto dir = kao::test::fresh_folder("expression_truth_bad");
+    const std::string library = std::string(KAO_SOURCE_DIR) + "/scenes/expressions/arkit";
+    const auto run = kao::test::run_tool(KAO_BENCH_BINARY,
+                                         "--expression-truth --heads 1 --expressions jawOpen,jawOpne --library " + library, dir);
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.err.find(library), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("jawOpne"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty());
+}
+
 }  // namespace

@@ -165,13 +165,18 @@ int main(int argc, char** argv) {
     app.add_flag("--expression-truth", truth,
                  "Instead: the ARKit library against the head model's own motion on seeded identities (JSON on stdout)");
     app.add_option("--seed", t.seed, "--expression-truth: the identities' seed (std::mt19937_64)");
-    app.add_option("--heads", t.heads, "--expression-truth: how many identities")->check(CLI::PositiveNumber);
+    app.add_option("--heads", t.heads, "--expression-truth: how many identities")->check(CLI::Range(1, 1000));
     app.add_option("--expressions", t.only, "--expression-truth: only these of the library (names)")->delimiter(',');
     app.add_option("--library", t.library, "--expression-truth: the expression library folder (default scenes/expressions/arkit)");
     app.add_option("--keep", t.keep, "--expression-truth: keep the identities' photographs in this folder");
     std::string cycles_dir;
     app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {  // bad options: exit 2 (--help: 0)
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
     if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
