@@ -60,26 +60,28 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const kao::FaceSurface neutral = kao::build_face_surface(first);
     const auto t2 = clock::now();
     kao::FaceSurface s = neutral;
-    std::vector<double> times;
+    const std::vector<kao::Expression> arkit = load_expression_folder("scenes/expressions/arkit");
+    // Interleaved, so that both kinds of rebuild see the same load on a shared machine and their
+    // ratio holds when the absolute times do not.
+    std::vector<double> times, all_weights, all_weights_decode;
     for (int k = 0; k < rebuilds; ++k) {
         // The head is fitted once per face: a moved point does not refit it.
         kao::FaceBuildInput in = kao::neutral_input(face, rec, first.head);
-        in.points[size_t(k) % in.points.size()].position.y += 1e-3 * s.face_width;  // a moved point
+        in.points[size_t(k) % in.points.size()].position.y += 1e-3 * neutral.face_width;  // a moved point
         const auto a = clock::now();
         s = kao::build_face_surface(in);
         times.push_back(std::chrono::duration<double>(clock::now() - a).count());
-    }
-    std::sort(times.begin(), times.end());
-    const std::vector<kao::Expression> arkit = load_expression_folder("scenes/expressions/arkit");
-    std::vector<double> all_weights;
-    for (int k = 0; k < rebuilds; ++k) {
-        const auto a = clock::now();
+        const auto b = clock::now();
         std::vector<kao::WeightedExpression> blend;
         for (const kao::Expression& e : arkit) blend.push_back({&e, 0.3});
-        s = kao::build_face_surface(kao::posed_input(kao::neutral_input(face, rec, first.head), neutral, blend));
-        all_weights.push_back(std::chrono::duration<double>(clock::now() - a).count());
+        const kao::FaceBuildInput posed = kao::posed_input(kao::neutral_input(face, rec, first.head), neutral, blend);
+        all_weights_decode.push_back(std::chrono::duration<double>(clock::now() - b).count());
+        s = kao::build_face_surface(posed);
+        all_weights.push_back(std::chrono::duration<double>(clock::now() - b).count());
     }
+    std::sort(times.begin(), times.end());
     std::sort(all_weights.begin(), all_weights.end());
+    std::sort(all_weights_decode.begin(), all_weights_decode.end());
     const double neutral_median = times[times.size() / 2], all_median = all_weights[all_weights.size() / 2];
     nlohmann::json j = {{"face", face_path},
                 {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
@@ -93,7 +95,9 @@ int bench_face(const std::string& face_path, int rebuilds) {
                 {"rebuild_all_weights_seconds_median", all_median},
                 {"rebuild_all_weights_seconds_max", all_weights.back()},
                 {"rebuild_all_weights_over_neutral_rebuild", all_median / neutral_median},
-                {"patches", s.patches().patches.size()}};
+                // Of which the blend and posed_input (the expressions' decode), the rest the S3 build.
+                {"rebuild_all_weights_decode_seconds_median", all_weights_decode[all_weights_decode.size() / 2]},
+                {"patches", neutral.patches().patches.size()}};
     std::cout << j.dump() << std::endl;
         return 0;
 }
