@@ -33,6 +33,7 @@ TEST(ExpressionTruth, AFaceThatDoesNotMoveErrsByTheModelsWholeMotion) {
     EXPECT_DOUBLE_EQ(f.mean_error_over_largest, 3.1 / 4 / 2);
     EXPECT_DOUBLE_EQ(f.still_mean_over_largest, f.mean_error_over_largest);
     EXPECT_DOUBLE_EQ(f.moving_mean_error_over_largest, 1.5 / 2);  // the 2 and 1 cm vertices
+    EXPECT_DOUBLE_EQ(f.still_moving_mean_over_largest, f.moving_mean_error_over_largest);
 }
 
 TEST(ExpressionTruth, AMotionTheOtherWayErrsByTwiceIt) {
@@ -99,6 +100,8 @@ TEST(ExpressionTruth, OneHeadTwoExpressionsThroughTheBench) {
         EXPECT_GT(e.at("largest_cm").get<double>(), 0.3) << e.at("name");  // both move the skin by cm
         EXPECT_LT(e.at("mean_error_over_largest").get<double>(), e.at("still_mean_over_largest").get<double>())
             << e.at("name");
+        EXPECT_LT(e.at("moving_mean_error_over_largest").get<double>(),
+                  e.at("still_moving_mean_over_largest").get<double>()) << e.at("name");
     }
     EXPECT_TRUE(std::isfinite(j.at("worst_mean_error_over_largest").get<double>()));
     EXPECT_GT(j.at("per_head")[0].at("seam_side_corrections").get<int>(), 0);  // the lips' contact surfaces

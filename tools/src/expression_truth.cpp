@@ -225,6 +225,7 @@ nlohmann::ordered_json figures_json(const std::string& name, const MotionFigures
             {"moving_mean_error_over_largest", f.moving_mean_error_over_largest},
             {"moving_vertices", f.moving},
             {"still_mean_over_largest", f.still_mean_over_largest},
+            {"still_moving_mean_over_largest", f.still_moving_mean_over_largest},
             {"largest_error_cm", f.largest_error},
             {"largest_error_vertex", v},
             {"largest_error_uw", {m.chart[size_t(v)].x, m.chart[size_t(v)].y}}};
@@ -242,25 +243,28 @@ MotionFigures worst_over(const std::vector<HeadResult>& heads, size_t k) {
         w.moving_mean_error_over_largest = std::max(w.moving_mean_error_over_largest, f.moving_mean_error_over_largest);
         w.moving = std::max(w.moving, f.moving);
         w.still_mean_over_largest = std::max(w.still_mean_over_largest, f.still_mean_over_largest);
+        w.still_moving_mean_over_largest = std::max(w.still_moving_mean_over_largest, f.still_moving_mean_over_largest);
         if (f.largest_error > w.largest_error) w.largest_error = f.largest_error, w.largest_error_at = f.largest_error_at;
     }
     return w;
 }
 
 void print_table(const std::vector<LibraryExpression>& library, const std::vector<HeadResult>& heads) {
-    std::fprintf(stderr, "%-22s %9s %9s %8s %8s  mean error / largest per head\n", "expression", "largest", "error",
-                 "ratio", "moving");
-    std::fprintf(stderr, "%-22s %9s %9s %8s %8s\n", "", "cm", "cm", "worst", "worst");
+    std::fprintf(stderr, "%-22s %9s %9s %7s %7s %7s %7s  mean error / largest per head\n", "expression", "largest",
+                 "error", "ratio", "still", "moving", "still");
+    std::fprintf(stderr, "%-22s %9s %9s %7s %7s %7s %7s\n", "", "cm", "cm", "worst", "", "worst", "moving");
     for (size_t k = 0; k < library.size(); ++k) {
         const MotionFigures w = worst_over(heads, k);
-        std::fprintf(stderr, "%-22s %9.4f %9.4f %8.3f %8.3f %s", library[k].shape.name.c_str(), w.largest, w.mean_error,
-                     w.mean_error_over_largest, w.moving_mean_error_over_largest,
+        std::fprintf(stderr, "%-22s %9.4f %9.4f %7.3f %7.3f %7.3f %7.3f %s", library[k].shape.name.c_str(), w.largest,
+                     w.mean_error, w.mean_error_over_largest, w.still_mean_over_largest, w.moving_mean_error_over_largest,
+                     w.still_moving_mean_over_largest,
                      w.mean_error_over_largest <= kTarget ? " " : "*");
         for (const HeadResult& h : heads) std::fprintf(stderr, " %6.3f", h.figures[k].mean_error_over_largest);
         std::fprintf(stderr, "\n");
     }
     std::fprintf(stderr, "(* over the target %.2f; error: mean |d_kao - d_model| over the face; moving: over the "
-                         "vertices moving more than %.0f%% of the largest)\n", kTarget, 100 * kMovingShare);
+                         "vertices moving more than %.0f%% of the largest; still: the figure of a face that does not "
+                         "move, mean |d_model|)\n", kTarget, 100 * kMovingShare);
 }
 
 nlohmann::ordered_json report(const ExpressionTruthOptions& o, const HeadModel& m, const std::vector<int>& vertices,

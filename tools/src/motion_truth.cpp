@@ -80,18 +80,20 @@ MotionFigures compare_motion(const std::vector<Vec3d>& kao_motion, const std::ve
     MotionFigures f;
     f.vertices = model_motion.size();
     for (const Vec3d& d : model_motion) f.largest = std::max(f.largest, d.length());
-    double sum = 0, moving_sum = 0, still_sum = 0;
+    double sum = 0, moving_sum = 0, still_sum = 0, still_moving_sum = 0;
     for (size_t k = 0; k < model_motion.size(); ++k) {
         const double e = (kao_motion[k] - model_motion[k]).length();
         sum += e;
         still_sum += model_motion[k].length();
         if (e > f.largest_error) f.largest_error = e, f.largest_error_at = k;
-        if (model_motion[k].length() > kMovingShare * f.largest) moving_sum += e, ++f.moving;
+        if (model_motion[k].length() > kMovingShare * f.largest)
+            moving_sum += e, still_moving_sum += model_motion[k].length(), ++f.moving;
     }
     f.mean_error = sum / double(f.vertices);
     f.mean_error_over_largest = ratio(f.mean_error, f.largest);
     f.still_mean_over_largest = ratio(still_sum / double(f.vertices), f.largest);
     f.moving_mean_error_over_largest = f.moving ? ratio(moving_sum / double(f.moving), f.largest) : 0.0;
+    f.still_moving_mean_over_largest = f.moving ? ratio(still_moving_sum / double(f.moving), f.largest) : 0.0;
     return f;
 }
 

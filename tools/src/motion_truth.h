@@ -42,6 +42,7 @@ struct MotionFigures {
     // mean |d_model| over the largest: the error of a face that did not move at all, the
     // baseline the mean error has to beat.
     double still_mean_over_largest = 0;
+    double still_moving_mean_over_largest = 0;  // the same over the moving vertices
     double largest_error = 0;    // the largest |d_kao - d_model|, at `largest_error_at` (an index
     size_t largest_error_at = 0; // into the motions): where kao errs most
     size_t vertices = 0, moving = 0;
