@@ -1,8 +1,9 @@
-// The kao command line with CLI11: `render` and `check` here; `build`, `expression encode|apply`
+// The kao command line with CLI11: `render` and `check` here; `build`, `expression encode|apply|sheet`
 // and `export` from their own files (cli/*_command); every error mapped to its exit code.
 #include "cli/cli.h"
 #include "cli/build_command.h"
 #include "cli/expression_command.h"
+#include "cli/expression_sheet_command.h"
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
 #include "base/error.h"
@@ -171,6 +172,7 @@ int run_cli(int argc, char** argv) {
         if (build->parsed()) return build_command(build_req);
         if (expr.encode->parsed()) return expression_encode_command(expr_req);
         if (expr.apply->parsed()) return expression_apply_command(expr_req);
+        if (expr.sheet->parsed()) return expression_sheet_command(expr_req);
         if (exporter->parsed()) return export_command(export_req);
         return 2;
     });

@@ -1,5 +1,6 @@
 // `kao expression`: encode against the authoring face's neutral build; apply on any face's.
 #include "cli/expression_command.h"
+#include "cli/expression_sheet_command.h"
 #include "base/error.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
@@ -28,6 +29,7 @@ ExpressionCommands add_expression_commands(CLI::App& app, ExpressionRequest& r) 
     c.apply->add_option("--weight", r.weight, "The expression's weight (1: as authored)");
     c.apply->add_option("--report", r.report_path, "Write the neutral and posed feature points (JSON) here");
     c.apply->add_option("--inspect", r.inspect_dir, "Write the posed face rendered front and three-quarter here");
+    c.sheet = add_expression_sheet_command(*expr, r);
     return c;
 }
 

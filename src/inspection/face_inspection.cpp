@@ -6,10 +6,8 @@
 #include "inspection/inspection_views.h"
 #include "inspection/turntable.h"
 #include "io/png_output.h"
-#include "batch/shot_binding.h"
 #include "render/frame_renderer.h"
 #include "shaders/photo_projection.h"
-#include "shaders/skin.h"
 #include "shaders/zebra.h"
 #include "surface/bicubic_comparison.h"
 #include "surface/silhouette.h"
@@ -101,13 +99,8 @@ Image photo_of(const FaceInstance& face, bool front, DecodedPhotos& photos) {
 // skin shows that projection instead.
 void render_view(const std::string& path, const FaceInstance& face, const FaceSurface& s, const Vec3d& dir,
                  DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> skin = nullptr) {
-    Shot shot = view_shot(face, s, points_centre(s), dir, 1.6);
-    shot.faces = {face};
-    shot.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
-    shot.faces[0].skin = SkinShading::Photo;                       // the photos as they are, to compare
-    ShotBinding bound = bind_shot(shot, photos);
-    if (skin) bound.shaders.owned[face_slot(shot, 0, FacePart::Skin)] = std::make_unique<SkinShader>(skin, SkinShader::Mode::Photo);
-    write_png(path, bound.renderer()->render(1).film, kInspectionBackground);
+    const Shot view = view_shot(face, s, points_centre(s), dir, 1.6);
+    write_png(path, render_face_view(view, face, s, SkinShading::Photo, photos, std::move(skin)));  // the photos as they are
 }
 
 // [S4.8] Which photo each part of the skin reads: the face's own photo choice over a red front
@@ -143,7 +136,7 @@ void write_face_renders(const std::string& dir, const FaceInstance& face, const 
     namespace fs = std::filesystem;
     fs::create_directories(dir);
     render_view((fs::path(dir) / "model_front.png").string(), face, s, Vec3d(0, 0, 1), photos);
-    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, Vec3d(0.7, 0.25, 0.7), photos);
+    render_view((fs::path(dir) / "model_three_quarter.png").string(), face, s, kThreeQuarterView, photos);
 }
 
 void write_face_inspection(const std::string& dir, const FaceInstance& face, const FaceSurface& s, DecodedPhotos& photos,
@@ -164,24 +157,23 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     write_png(out("front_patches.png"), layout);
 
     const double side = face.reconstruction.mapping.side_sign;
-    const Vec3d three_quarter(0.7, 0.25, 0.7);
     render_view(out("model_front.png"), face, s, Vec3d(0, 0, 1), photos);
     render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001), photos);
-    render_view(out("model_three_quarter.png"), face, s, three_quarter, photos);
+    render_view(out("model_three_quarter.png"), face, s, kThreeQuarterView, photos);
     render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05), photos);
     // Where the side photo is stretched most [S4.8]: the back of the head and the neck, and the
     // side the side photo does not show (its colours mirrored from the shown side).
     render_view(out("model_back.png"), face, s, Vec3d(0, 0.15, -1), photos);
     render_view(out("model_far_side.png"), face, s, Vec3d(side > 0 ? 1 : -1, 0, 0.0001), photos);
     const auto choice = photo_choice_colours(face, s);
-    render_view(out("photo_choice.png"), face, s, three_quarter, photos, choice);
+    render_view(out("photo_choice.png"), face, s, kThreeQuarterView, photos, choice);
     render_view(out("photo_choice_back.png"), face, s, Vec3d(-0.7, 0.25, -0.7), photos, choice);
 
     const std::vector<BiquarticPatch> c2 = skin_patches(s, false);
     std::vector<BiquarticPatch> g1;
     for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
-    render_zebra(out("zebra_c2.png"), face, s, c2, three_quarter);
-    render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), three_quarter);
+    render_zebra(out("zebra_c2.png"), face, s, c2, kThreeQuarterView);
+    render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), kThreeQuarterView);
     write_turntable(out("turntable.png"), face, s, photos);
 }
 

@@ -1,6 +1,9 @@
-// Inspection views: a look-at camera four frame sizes away, one distant light.
+// Inspection views: a look-at camera four frame sizes away, one distant light; the face bound
+// and rendered through the shot binding.
 #include "inspection/inspection_views.h"
+#include "batch/shot_binding.h"
 #include "render/film_crop.h"
+#include "shaders/skin.h"
 
 namespace kao {
 
@@ -38,6 +41,18 @@ Image film_image(const Film& frame, const Vec3f& bg) {
         for (int c = 0; c < 3; ++c) img.rgb[3 * i + size_t(c)] = p[c] + (1 - p[3]) * bg[c];
     }
     return img;
+}
+
+Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s, SkinShading skin,
+                       DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> projection) {
+    view.faces = {face};
+    view.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
+    view.faces[0].skin = skin;
+    ShotBinding bound = bind_shot(view, photos);
+    if (projection)
+        bound.shaders.owned[face_slot(view, 0, FacePart::Skin)] =
+            std::make_unique<SkinShader>(projection, SkinShader::Mode::Photo);
+    return film_image(bound.renderer()->render(1).film);
 }
 
 }  // namespace kao

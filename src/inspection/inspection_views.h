@@ -1,15 +1,22 @@
 // The inspection pictures' views (kao build --inspect): the square shot that frames the built head
-// from a direction, where it looks, and a rendered film as an image to draw into or tile. Shared
-// by the model renders, the zebra, the reference heat maps and the turntable.
+// from a direction, where it looks, the face rendered in such a shot (the one renderer of the
+// model renders, the photo-choice renders, the turntable and the expression sheet's tiles), and a
+// rendered film as an image to draw into or tile. Shared by the model renders, the zebra, the
+// reference heat maps, the turntable and the expression sheet.
 #pragma once
 #include "face/face_surface.h"
+#include "io/decoded_photos.h"
 #include "render/film.h"
 #include "render/image.h"
 #include "scene/shot.h"
+#include "shaders/photo_projection.h"
+#include <memory>
 
 namespace kao {
 
 const Vec3f kInspectionBackground(0.18f, 0.18f, 0.18f);
+// The model renders' three-quarter view direction (the subject's left, a little from above).
+const Vec3d kThreeQuarterView(0.7, 0.25, 0.7);
 
 // The feature points' centre: where the head renders look.
 Vec3d points_centre(const FaceSurface& s);
@@ -22,5 +29,11 @@ Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& cent
 
 // The film's display window over a flat background (scene-linear).
 Image film_image(const Film& film, const Vec3f& background = kInspectionBackground);
+
+// [Fig. 11/19] The face built as `s` rendered in `view` (a view_shot, its format the picture's
+// size), its skin as `skin` says (Photo: the photos as they are, to compare; Lit: as a shot
+// renders it); with `projection`, the skin shows that projection of colours instead (photo mode).
+Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s, SkinShading skin,
+                       DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> projection = nullptr);
 
 }  // namespace kao

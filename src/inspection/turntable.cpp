@@ -2,7 +2,6 @@
 #include "inspection/turntable.h"
 #include "inspection/inspection_views.h"
 #include "io/png_output.h"
-#include "batch/shot_binding.h"
 #include <algorithm>
 #include <cmath>
 
@@ -12,11 +11,8 @@ namespace {
 
 Image render_turn(const FaceInstance& face, const FaceSurface& s, double degrees, DecodedPhotos& photos) {
     const double a = degrees * kPi / 180.0;
-    Shot shot = view_shot(face, s, points_centre(s), Vec3d(std::sin(a), 0.0, std::cos(a)), 1.6);
-    shot.faces = {face};
-    shot.faces[0].built = std::make_shared<const FaceSurface>(s);
-    shot.faces[0].skin = SkinShading::Lit;  // as a shot renders it
-    return film_image(bind_shot(shot, photos).renderer()->render(1).film);
+    const Shot view = view_shot(face, s, points_centre(s), Vec3d(std::sin(a), 0.0, std::cos(a)), 1.6);
+    return render_face_view(view, face, s, SkinShading::Lit, photos);  // as a shot renders it
 }
 
 }  // namespace

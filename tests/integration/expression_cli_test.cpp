@@ -1,6 +1,8 @@
 // `kao expression encode` and `apply` on the demo face [S5]: the report's contract, the library's
 // round trip, bad input as exit code 2 with one message naming the place, warnings for angles
-// beyond a face's range.
+// beyond a face's range; `kao expression sheet`'s contact sheet (issue 13): its grid, the tiles
+// against the neutral's, its bad input.
+#include "io/image_input.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -148,6 +150,91 @@ TEST(ExpressionCli, BadInputIsExitTwoNamingThePlace) {
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("/angles/jaw_deg: 50"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("-5 to 35"), std::string::npos) << r.err;
+}
+
+// The contact sheet's tiles (inspection/expression_sheet's default layout: 8 to a row, 240x260
+// pictures over 40 px bands).
+constexpr int kTileColumns = 8, kTileWidth = 240, kPictureHeight = 260, kTileHeight = 300;
+
+// The share of tile `a`'s and tile `b`'s pixels in the picture's rectangle [x0, x1) x [y0, y1) that
+// differ by more than 0.05 on some channel.
+double differing_share(const Image& sheet, int a, int b, int x0, int y0, int x1, int y1) {
+    size_t n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const Vec3f pa = sheet.texel(a % kTileColumns * kTileWidth + x, a / kTileColumns * kTileHeight + y);
+            const Vec3f pb = sheet.texel(b % kTileColumns * kTileWidth + x, b / kTileColumns * kTileHeight + y);
+            n += std::abs(pa.x - pb.x) > 0.05f || std::abs(pa.y - pb.y) > 0.05f || std::abs(pa.z - pb.z) > 0.05f;
+        }
+    return double(n) / double((x1 - x0) * (y1 - y0));
+}
+
+// Pixels of tile `t`'s name band brighter than 0.3 (the name written in light grey on near-black).
+size_t label_pixels(const Image& sheet, int t) {
+    size_t n = 0;
+    for (int y = kPictureHeight; y < kTileHeight; ++y)
+        for (int x = 0; x < kTileWidth; ++x)
+            n += sheet.texel(t % kTileColumns * kTileWidth + x, t / kTileColumns * kTileHeight + y).y > 0.3f;
+    return n;
+}
+
+// A small library (a folder of three, one a mix of the ARKit set, and one file named on its own):
+// the neutral face first, the folder's files by name, then the file; neutral.json's tile is the
+// neutral's pixel for pixel, jaw_open's and the mixed smile's differ from it around the mouth but
+// not on the forehead (one camera for every tile), and every tile is named.
+TEST(ExpressionCli, TheSheetTilesTheNeutralFaceAndEachExpression) {
+    const test::ScratchDir dir("kao_expr_sheet");
+    const std::filesystem::path lib = dir / "lib";
+    std::filesystem::create_directories(lib);
+    for (const char* name : {"neutral.json", "jaw_open.json"}) std::filesystem::copy_file(kLibrary + name, lib / name);
+    const std::string arkit = kLibrary + "arkit/";
+    std::ofstream(lib / "smile_mix.json") << nlohmann::json{
+        {"kao_expression", 1}, {"name", "smile_mix"},
+        {"mix", {{arkit + "mouthSmileLeft", 1.0}, {arkit + "mouthSmileRight", 1.0}}}}.dump();
+    const std::string out = (dir / "sheet").string();
+    const test::ToolRun r = test::run_tool(
+        KAO_BINARY, "expression sheet " + kFace + " " + lib.string() + " " + arkit + "eyeBlinkLeft.json --inspect " + out, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("5 tiles"), std::string::npos) << r.out;
+    const Image front = load_image(out + "/contact-sheet.png", "sRGB");
+    const Image three_quarter = load_image(out + "/contact-sheet-three-quarter.png", "sRGB");
+    for (const Image* sheet : {&front, &three_quarter}) {  // one row of 8 tiles
+        EXPECT_EQ(sheet->width, kTileColumns * kTileWidth);
+        EXPECT_EQ(sheet->height, kTileHeight);
+        for (int t = 0; t < 5; ++t) EXPECT_GT(label_pixels(*sheet, t), 50u) << t;
+        for (int t = 5; t < 8; ++t) EXPECT_EQ(label_pixels(*sheet, t), 0u) << t;  // the row's empty tiles
+    }
+    // Tiles: 0 the neutral face, 1 jaw_open, 2 neutral, 3 smile_mix, 4 eyeBlinkLeft.
+    EXPECT_EQ(differing_share(front, 2, 0, 0, 0, kTileWidth, kPictureHeight), 0.0);
+    EXPECT_EQ(differing_share(three_quarter, 2, 0, 0, 0, kTileWidth, kPictureHeight), 0.0);
+    const int mouth[4] = {70, 150, 170, 235}, forehead[4] = {70, 15, 170, 60};
+    // (Measured on lee: 58% of jaw_open's mouth area, 10% of the mixed smile's, none of their foreheads.)
+    for (const auto& [t, least] : {std::pair<int, double>{1, 0.3}, {3, 0.05}}) {
+        EXPECT_GT(differing_share(front, t, 0, mouth[0], mouth[1], mouth[2], mouth[3]), least) << t;
+        EXPECT_LT(differing_share(front, t, 0, forehead[0], forehead[1], forehead[2], forehead[3]), 0.01) << t;
+    }
+    EXPECT_GT(differing_share(front, 1, 3, mouth[0], mouth[1], mouth[2], mouth[3]), 0.3);  // not the same motion
+    EXPECT_GT(differing_share(front, 4, 0, 0, 0, kTileWidth, kPictureHeight), 0.005);   // the left lid closes
+}
+
+TEST(ExpressionCli, ASheetOfAnEmptyFolderOrABadFileIsExitTwoNamingIt) {
+    const test::ScratchDir dir("kao_expr_sheet_bad");
+    const std::filesystem::path empty = dir / "empty", broken = dir / "broken";
+    std::filesystem::create_directories(empty);
+    std::filesystem::create_directories(broken);
+    std::ofstream(empty / "README.md") << "no expressions here\n";
+    std::ofstream(broken / "smile.json") << "{\"kao_expression\": 1, \"name\": ";
+    const std::string out = " --inspect " + (dir / "out").string();
+    test::ToolRun r = test::run_tool(KAO_BINARY, "expression sheet " + kFace + " " + empty.string() + out, dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(empty.string() + ": no expression files"), std::string::npos) << r.err;
+    r = test::run_tool(KAO_BINARY, "expression sheet " + kFace + " " + kLibrary + "smile.json " + broken.string() + out, dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find((broken / "smile.json").string()), std::string::npos) << r.err;
+    r = test::run_tool(KAO_BINARY, "expression sheet " + kFace + " " + (dir / "missing.json").string() + out, dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("missing.json: no expression file or library folder here"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / "contact-sheet.png"));
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+// Expression sheet: one posed rebuild per expression, each rendered from the two sheets' cameras.
+#include "inspection/expression_sheet.h"
+#include "inspection/inspection_views.h"
+#include "io/png_output.h"
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace kao {
+
+namespace {
+
+// The tiles' tessellation edge on screen: twice a shot's (a tile is small, its silhouettes stay
+// smooth) for a quarter of the triangles: the sheet's time is mostly dicing and tracing.
+constexpr double kTileDicingPixels = 2.0;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Shot face_tile_shot(const FaceInstance& face, const FaceSurface& neutral, const Vec3d& dir, const ContactSheetLayout& layout) {
+    auto at = [&](const char* name) { return neutral.fit(name)->on_surface; };
+    const Vec3d brow = at("g"), chin = at("me"), span = brow - chin;
+    // Up and down: from a quarter of the span above the brows (a raised brow stays in) to a sixth
+    // below the chin (an open jaw's stays in).
+    const double frame_height = span.length() * 1.45;
+    const Vec3d middle = chin + span * 0.55;
+    // Across: centred between the face's outermost points as the camera sees them (from the nose
+    // tip to an ear in a three-quarter view), its width the picture's at that height.
+    const Vec3d across = Vec3d(0, 1, 0).cross(dir).normalized();  // the picture's left to right
+    double left = 1e300, right = -1e300;
+    for (const char* name : {"prn", "zy_l", "zy_r", "t_l", "t_r"}) {
+        left = std::min(left, across.dot(at(name)));
+        right = std::max(right, across.dot(at(name)));
+    }
+    const Vec3d centre = middle + across * ((left + right) / 2 - across.dot(middle));
+    const double frame_width = frame_height * layout.picture_width / layout.picture_height;  // horizontal fit
+    const double head = (at("v") - chin).length();  // view_shot's unit
+    Shot shot = view_shot(face, neutral, centre, dir, frame_width / head);
+    shot.format = Format{layout.picture_width, layout.picture_height, 1.0};
+    shot.settings.dicing_rate_px = kTileDicingPixels;
+    return shot;
+}
+
+ExpressionSheetTimes write_expression_sheets(const std::string& dir, const FaceInstance& face,
+                                             const FaceBuildInput& neutral_input, const FaceSurface& neutral,
+                                             const std::vector<SheetExpression>& expressions, double weight,
+                                             DecodedPhotos& photos, const ContactSheetLayout& layout) {
+    namespace fs = std::filesystem;
+    struct SheetView {
+        const char* file;
+        Shot shot;
+        ContactSheet sheet;
+    };
+    ExpressionSheetTimes times;
+    times.tiles = expressions.size() + 1;
+    SheetView views[] = {{"contact-sheet.png", face_tile_shot(face, neutral, Vec3d(0, 0, 1), layout), {times.tiles, layout}},
+                         {"contact-sheet-three-quarter.png", face_tile_shot(face, neutral, kThreeQuarterView, layout),
+                          {times.tiles, layout}}};
+    auto place = [&](size_t index, const FaceSurface& s, const std::string& label) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (SheetView& v : views) v.sheet.place(index, render_face_view(v.shot, face, s, SkinShading::Photo, photos), label);
+        times.render_seconds += seconds_since(t0);
+    };
+    place(0, neutral, kNeutralTileLabel);
+    for (size_t k = 0; k < expressions.size(); ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const FaceSurface posed = build_face_surface(posed_input(neutral_input, neutral, {{expressions[k].expression, weight}}));
+        times.build_seconds += seconds_since(t0);
+        place(k + 1, posed, expressions[k].label);
+    }
+    fs::create_directories(dir);
+    for (const SheetView& v : views) write_png((fs::path(dir) / v.file).string(), v.sheet.image());
+    return times;
+}
+
+}  // namespace kao
