@@ -28,7 +28,8 @@ Shot face_tile_shot(const FaceInstance& face, const FaceSurface& neutral, const 
     const double frame_height = span.length() * 1.45;
     const Vec3d middle = chin + span * 0.55;
     // Across: centred between the face's outermost points as the camera sees them (from the nose
-    // tip to an ear in a three-quarter view), its width the picture's at that height.
+    // tip to an ear in a three-quarter view), with a margin: the side nearer the camera (the nose
+    // in a three-quarter view) looks larger in perspective.
     const Vec3d across = Vec3d(0, 1, 0).cross(dir).normalized();  // the picture's left to right
     double left = 1e300, right = -1e300;
     for (const char* name : {"prn", "zy_l", "zy_r", "t_l", "t_r"}) {
@@ -36,7 +37,8 @@ Shot face_tile_shot(const FaceInstance& face, const FaceSurface& neutral, const 
         right = std::max(right, across.dot(at(name)));
     }
     const Vec3d centre = middle + across * ((left + right) / 2 - across.dot(middle));
-    const double frame_width = frame_height * layout.picture_width / layout.picture_height;  // horizontal fit
+    const double frame_width =
+        std::max(frame_height * layout.picture_width / layout.picture_height, (right - left) * 1.3);  // horizontal fit
     const double head = (at("v") - chin).length();  // view_shot's unit
     Shot shot = view_shot(face, neutral, centre, dir, frame_width / head);
     shot.format = Format{layout.picture_width, layout.picture_height, 1.0};
