@@ -217,6 +217,17 @@ TEST(ExpressionCli, TheSheetTilesTheNeutralFaceAndEachExpression) {
     EXPECT_GT(differing_share(front, 4, 0, 0, 0, kTileWidth, kPictureHeight), 0.005);   // the left lid closes
 }
 
+// --weight reaches every tile: at 0, jaw_open's and smile's tiles are the neutral's pixel for pixel.
+TEST(ExpressionCli, TheSheetsWeightActsOnEveryTile) {
+    const test::ScratchDir dir("kao_expr_sheet_weight");
+    const std::string out = (dir / "sheet").string();
+    const test::ToolRun r = test::run_tool(
+        KAO_BINARY, "expression sheet " + kFace + " " + kLibrary + "jaw_open.json " + kLibrary + "smile.json --weight 0 --inspect " + out, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Image front = load_image(out + "/contact-sheet.png", "sRGB");
+    for (int t : {1, 2}) EXPECT_EQ(differing_share(front, t, 0, 0, 0, kTileWidth, kPictureHeight), 0.0) << t;
+}
+
 TEST(ExpressionCli, ASheetOfAnEmptyFolderOrABadFileIsExitTwoNamingIt) {
     const test::ScratchDir dir("kao_expr_sheet_bad");
     const std::filesystem::path empty = dir / "empty", broken = dir / "broken";
