@@ -36,7 +36,10 @@ Shot face_tile_shot(const FaceInstance& face, const FaceSurface& neutral, const 
         left = std::min(left, across.dot(at(name)));
         right = std::max(right, across.dot(at(name)));
     }
-    const Vec3d centre = middle + across * ((left + right) / 2 - across.dot(middle));
+    // A fifth of the way from the middle toward the nose tip: the lips and an open jaw reach past
+    // it in a three-quarter view (none of the way from the front, where the nose is the middle).
+    const double mid = (left + right) / 2, toward_nose = 0.2 * (across.dot(at("prn")) - mid);
+    const Vec3d centre = middle + across * (mid + toward_nose - across.dot(middle));
     const double frame_width =
         std::max(frame_height * layout.picture_width / layout.picture_height, (right - left) * 1.3);  // horizontal fit
     const double head = (at("v") - chin).length();  // view_shot's unit
