@@ -180,14 +180,15 @@ size_t label_pixels(const Image& sheet, int t) {
 
 // A small library (a folder of three, one a mix of the ARKit set, and one file named on its own):
 // the neutral face first, the folder's files by name, then the file; neutral.json's tile is the
-// neutral's pixel for pixel, jaw_open's and the mixed smile's differ from it around the mouth but
+// neutral's pixel for pixel, jawOpen's and the mixed smile's differ from it around the mouth but
 // not on the forehead (one camera for every tile), and every tile is named.
 TEST(ExpressionCli, TheSheetTilesTheNeutralFaceAndEachExpression) {
     const test::ScratchDir dir("kao_expr_sheet");
     const std::filesystem::path lib = dir / "lib";
     std::filesystem::create_directories(lib);
-    for (const char* name : {"neutral.json", "jaw_open.json"}) std::filesystem::copy_file(kLibrary + name, lib / name);
     const std::string arkit = kLibrary + "arkit/";
+    std::filesystem::copy_file(kLibrary + "neutral.json", lib / "neutral.json");  // plain files (a copied mix
+    std::filesystem::copy_file(arkit + "jawOpen.json", lib / "jawOpen.json");     // would lose its parts)
     std::ofstream(lib / "smile_mix.json") << nlohmann::json{
         {"kao_expression", 1}, {"name", "smile_mix"},
         {"mix", {{arkit + "mouthSmileLeft", 1.0}, {arkit + "mouthSmileRight", 1.0}}}}.dump();
@@ -204,11 +205,11 @@ TEST(ExpressionCli, TheSheetTilesTheNeutralFaceAndEachExpression) {
         for (int t = 0; t < 5; ++t) EXPECT_GT(label_pixels(*sheet, t), 50u) << t;
         for (int t = 5; t < 8; ++t) EXPECT_EQ(label_pixels(*sheet, t), 0u) << t;  // the row's empty tiles
     }
-    // Tiles: 0 the neutral face, 1 jaw_open, 2 neutral, 3 smile_mix, 4 eyeBlinkLeft.
+    // Tiles: 0 the neutral face, 1 jawOpen, 2 neutral, 3 smile_mix, 4 eyeBlinkLeft.
     EXPECT_EQ(differing_share(front, 2, 0, 0, 0, kTileWidth, kPictureHeight), 0.0);
     EXPECT_EQ(differing_share(three_quarter, 2, 0, 0, 0, kTileWidth, kPictureHeight), 0.0);
     const int mouth[4] = {70, 150, 170, 235}, forehead[4] = {70, 15, 170, 60};
-    // (Measured on lee: 58% of jaw_open's mouth area, 10% of the mixed smile's, none of their foreheads.)
+    // (Measured on lee: 62% of jawOpen's mouth area, 10% of the mixed smile's, none of their foreheads.)
     for (const auto& [t, least] : {std::pair<int, double>{1, 0.3}, {3, 0.05}}) {
         EXPECT_GT(differing_share(front, t, 0, mouth[0], mouth[1], mouth[2], mouth[3]), least) << t;
         EXPECT_LT(differing_share(front, t, 0, forehead[0], forehead[1], forehead[2], forehead[3]), 0.01) << t;
