@@ -1,6 +1,8 @@
 // Expression and posed-target files through JsonDocument; written atomically.
 #include "io/expression_file.h"
+#include "face/face_layout.h"
 #include "face/landmarks.h"
+#include "surface/quartic_spline.h"
 #include "io/json_document.h"
 #include "base/error.h"
 #include <cmath>
@@ -69,6 +71,16 @@ nlohmann::json angles_json(const FacePose& p) {
             {"eye_pitch_deg", {p.eye_pitch_deg[0], p.eye_pitch_deg[1]}}};
 }
 
+// A control point index [i, j] on the fine grid (the same grid on every face): i a column, j a row
+// below the crown's pole row 0.
+std::pair<int, int> fine_control(const JsonField& i, const JsonField& j) {
+    const FaceLayout& layout = face_layout();
+    const int nu = QuarticSpline(layout.fine_u, true).control_count(), nw = QuarticSpline(layout.fine_w, false).control_count();
+    return std::make_pair(i.integer_in(0, nu - 1, "a column i in 0.." + std::to_string(nu - 1) + " of the fine grid"),
+                          j.integer_in(1, nw - 1, "a row j in 1.." + std::to_string(nw - 1) +
+                                                      " of the fine grid (row 0 is the crown's pole)"));
+}
+
 // A list of {control: [i, j], ...}: `read(ij, item)` for each.
 template <class Read>
 void read_controls(const JsonField& root, const std::string& what, std::initializer_list<const char*> known, const Read& read) {
@@ -80,9 +92,7 @@ void read_controls(const JsonField& root, const std::string& what, std::initiali
         item.expect_object(known, what);
         const JsonField c = item.required("control", "the fine control point [i, j]");
         c.expect_array("a control point index [i, j]", 2);
-        read(std::make_pair(c.at(size_t(0)).integer_in(0, 100000, "an index i >= 0"),
-                            c.at(size_t(1)).integer_in(1, 100000, "a row j >= 1 (row 0 is the crown's pole)")),
-             item);
+        read(fine_control(c.at(size_t(0)), c.at(size_t(1))), item);
     }
 }
 
@@ -92,10 +102,7 @@ void read_encoded_controls(const JsonField& root, Expression& e) {
     if (!root.has("controls")) return;
     const JsonField list = root.at("controls");
     const size_t n = list.expect_array("a list of encoded control points [i, j, alpha, beta, gamma]");
-    auto index = [](const JsonField& i, const JsonField& j) {
-        return std::make_pair(i.integer_in(0, 100000, "an index i >= 0"),
-                              j.integer_in(1, 100000, "a row j >= 1 (row 0 is the crown's pole)"));
-    };
+    const auto index = fine_control;
     for (size_t k = 0; k < n; ++k) {
         const JsonField item = list.at(k);
         if (item.value().is_array()) {

@@ -57,7 +57,8 @@ TEST(ExpressionFile, ControlRowsAndTheirMistakes) {
     EXPECT_EQ(e.controls.at({7, 8}), Vec3d(1, 2, 3));
     for (const auto& [text, pointer] : std::vector<std::pair<std::string, std::string>>{
              {R"([[5, 6, 0.5, 1]])", "/controls/0"}, {R"([[1, 2, 3, 4, 5], [5, 0, 0.5, 1, 2]])", "/controls/1/1"},
-             {R"([[5, 6, "a", 1, 2]])", "/controls/0/2"}}) {
+             {R"([[5, 6, "a", 1, 2]])", "/controls/0/2"}, {R"([[156, 6, 0.5, 1, 2]])", "/controls/0/0"},
+             {R"([[5, 131, 0.5, 1, 2]])", "/controls/0/1"}}) {  // the fine grid is 156 x 131
         std::ofstream(path) << R"({"kao_expression": 1, "name": "x", "controls": )" + text + "}";
         try {
             load_expression_file(path);
