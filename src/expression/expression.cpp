@@ -133,17 +133,19 @@ std::vector<FeaturePoint> points_on_motion(const FaceSurface& neutral, const std
                                            const std::vector<WeightedExpression>& blend, const std::vector<Vec3d>& all) {
     std::vector<FeaturePoint> out = photographed;
     // Where an expression moves control points but does not list a feature point, the point
-    // rides on its dense motion (the solve would otherwise pin it where the photos put it);
-    // fixing points [S2.4] stay. Linear, so one spline of the whole blend's motion serves, less
-    // the motion of the (few) expressions that list the point.
+    // rides on its dense motion (the solve would otherwise pin it where the photos put it).
+    // Fixing points [S2.4] ride too: no expression lists them, but measured motion moves them
+    // (a puffed upper lip carries the subnasale 0.6 cm forward), and held they dented the skin
+    // (tools/bench --expression-truth, cheekPuff: mean error over the moving skin 0.123 of the
+    // largest motion held, 0.104 riding). Linear, so one spline of the whole blend's motion
+    // serves, less the motion of the (few) expressions that list the point.
     const std::optional<SplineSurface> dense = all.empty() ? std::nullopt : std::optional<SplineSurface>(skin_motion_spline(all));
     const FaceLayout& layout = face_layout();
     for (FeaturePoint& p : out) {
         Vec3d d;
         const bool listed = displacement(neutral, p.name, blend, d);
         bool rides = false;
-        const std::optional<Landmark> lm = find_landmark(p.name);
-        if (dense && p.name != "v" && lm && !lm->has(kFixing)) {
+        if (dense && p.name != "v" && find_landmark(p.name)) {
             const Vec2d uw = layout.node.at(p.name);
             Vec3d ride = dense->evaluate(uw.x, uw.y);
             for (const WeightedExpression& we : blend)  // those that list it move it themselves

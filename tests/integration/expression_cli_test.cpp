@@ -30,11 +30,23 @@ TEST(ExpressionCli, TheLibrarysSmileAppliesWithItsReport) {
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = read_json(report);
     for (const char* key : {"face_width", "points", "rebuild_seconds"}) EXPECT_TRUE(j.contains(key)) << key;
-    const auto& ch = j["points"]["ch_l"];
-    EXPECT_GT(ch["posed"][1].get<double>(), ch["neutral"][1].get<double>() + 0.01 * j["face_width"].get<double>());  // up
-    EXPECT_GT(ch["posed"][0].get<double>(), ch["neutral"][0].get<double>());  // out toward the subject's left
-    for (int k = 0; k < 3; ++k)  // the nose tip stays
-        EXPECT_NEAR(j["points"]["prn"]["posed"][k].get<double>(), j["points"]["prn"]["neutral"][k].get<double>(), 1e-12);
+    // Issue 13's target: both corners up and outward by at least 6% of the face width, the cheeks
+    // (orbitale) up; the nose tip, which rides on the measured motion, by far less.
+    const double width = j["face_width"].get<double>();
+    auto moved = [&](const char* name) {
+        const auto& p = j["points"][name];
+        return Vec3d(p["posed"][0].get<double>() - p["neutral"][0].get<double>(), p["posed"][1].get<double>() - p["neutral"][1].get<double>(),
+                     p["posed"][2].get<double>() - p["neutral"][2].get<double>()) / width;
+    };
+    for (const char* side : {"_l", "_r"}) {
+        const Vec3d corner = moved(("ch" + std::string(side)).c_str()), cheek = moved(("or" + std::string(side)).c_str());
+        const double out = side[1] == 'l' ? corner.x : -corner.x;  // toward the corner's own side
+        EXPECT_GT(corner.y, 0.0) << side;
+        EXPECT_GT(out, 0.0) << side;
+        EXPECT_GE(std::hypot(out, corner.y), 0.06) << side;
+        EXPECT_GT(cheek.y, 0.01) << side;
+    }
+    EXPECT_LT(moved("prn").length(), 0.01);
 }
 
 // The report's posed points are on the posed surface, the angles' turns included: the jaw's turn
