@@ -99,6 +99,7 @@ target_link_libraries(kao_make_environment PRIVATE kao_render OpenEXR::OpenEXR)
 if(KAO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(ZLIB REQUIRED)  # the image input test writes PNG chunks by hand
   include(GoogleTest)
   file(GLOB_RECURSE kao_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   file(GLOB kao_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
@@ -106,7 +107,7 @@ if(KAO_BUILD_TESTS)
   add_executable(kao_tests ${kao_test_srcs} ${kao_test_support} tools/src/motion_truth.cpp)
   target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tools/src)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
-  target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main)
+  target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main ZLIB::ZLIB)
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
     KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>" KAO_BENCH_BINARY="$<TARGET_FILE:kao_bench>"

@@ -8,7 +8,10 @@
 #include <unistd.h>
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <string>
 
 namespace kao {
 
@@ -44,20 +47,43 @@ void check_color_space(const std::string& color_space, const ColorConfig& color,
     color.to_working(none, color_space, file);  // throws, naming the spaces the config has
 }
 
+// The header's size against the limit, before any pixel is allocated.
+void check_image_size(const OIIO::ImageSpec& spec, const std::string& file, const std::string& where) {
+    constexpr int kMaxChannels = 64;
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > kMaxChannels)
+        throw InputError(file, where, "the image's header claims " + std::to_string(spec.width) + " x " +
+                                          std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+                                          " channels: expected a positive size and 1 to 64 channels");
+    const unsigned long long pixels = (unsigned long long)spec.width * (unsigned long long)spec.height;
+    if (pixels > max_image_pixels())
+        throw InputError(file, where, "the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                                          " pixels, more than kao's limit of " + std::to_string(max_image_pixels()) +
+                                          " pixels (set KAO_MAX_IMAGE_PIXELS to raise it)");
+}
+
 // The opened image's first subimage as RGB (grey repeated, alpha dropped) in the working space.
 Image read_rgb(std::unique_ptr<OIIO::ImageInput> in, const std::string& color_space, const ColorConfig& color,
                const std::string& file, const std::string& where) {
-    ++g_images_decoded;
     const OIIO::ImageSpec spec = in->spec();
+    check_image_size(spec, file, where);
+    ++g_images_decoded;
     std::vector<float> all(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    std::string why;
+    std::string why, damaged;
     {
         const QuietStderr quiet;
         if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) why = oiio_error_line(in->geterror());
+        else damaged = oiio_error_line(in->geterror());  // read, but the decoder complained (libjpeg's warnings)
         in.reset();  // a reader closed with errors left prints them: inside the quiet scope
         OIIO::geterror();
     }
     if (!why.empty()) throw InputError(file, where, "cannot read the image's pixels: " + why);
+    if (!damaged.empty()) {
+        const std::string what = "the image's data is damaged (the decoder reported: " + damaged + ")";
+        if (!damaged_images_accepted())
+            throw InputError(file, where, what + "; set KAO_ACCEPT_DAMAGED_IMAGES=1 to render it anyway");
+        std::cerr << "kao: warning: " << file << (where.empty() ? "" : ": " + where) << ": " << what
+                  << ", rendered anyway (KAO_ACCEPT_DAMAGED_IMAGES=1)" << std::endl;
+    }
     Image img;
     img.width = spec.width;
     img.height = spec.height;
@@ -84,6 +110,22 @@ std::string extension_of_mime(const std::string& mime) {
 }  // namespace
 
 size_t images_decoded() { return g_images_decoded; }
+
+size_t max_image_pixels() {
+    constexpr size_t kDefault = size_t(8192) * 8192;
+    const char* v = std::getenv("KAO_MAX_IMAGE_PIXELS");
+    if (!v || !*v) return kDefault;
+    char* end = nullptr;
+    const unsigned long long n = std::strtoull(v, &end, 10);
+    if (*end != '\0' || n == 0 || v[0] == '-')
+        throw InputError("KAO_MAX_IMAGE_PIXELS", "", std::string("\"") + v + "\": expected a positive whole number of pixels");
+    return size_t(n);
+}
+
+bool damaged_images_accepted() {
+    const char* v = std::getenv("KAO_ACCEPT_DAMAGED_IMAGES");
+    return v && std::string(v) == "1";
+}
 
 Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
     check_color_space(color_space, color, path);

@@ -9,7 +9,11 @@
 
 namespace kao {
 
-// Throws InputError naming the file when it cannot be read or the colour space is unknown.
+// Throws InputError naming the file when it cannot be read or the colour space is unknown, when
+// its header claims more pixels than max_image_pixels() (checked before anything is allocated: a
+// damaged or hostile header cannot exhaust memory), or when the decoder reports damaged data (a
+// JPEG's corrupt entropy-coded segment decodes to garbage without failing) unless
+// damaged_images_accepted(), which turns that into a warning on stderr.
 Image load_image(const std::string& path, const std::string& color_space,
                  const ColorConfig& color = ColorConfig::default_config());
 
@@ -18,6 +22,12 @@ Image load_image(const std::string& path, const std::string& color_space,
 Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std::string& format_hint,
                              const std::string& color_space, const ColorConfig& color, const std::string& file,
                              const std::string& where);
+
+// The largest image kao decodes, in pixels: $KAO_MAX_IMAGE_PIXELS, or 67108864 (8192 x 8192, 1 GiB
+// as float RGBA) when it is unset. A value that is not a positive integer is an InputError.
+size_t max_image_pixels();
+// Whether $KAO_ACCEPT_DAMAGED_IMAGES is set to 1: damaged image data is then a warning.
+bool damaged_images_accepted();
 
 // How many images this process has decoded (files and in-memory ones): what a test counts to
 // hold a command to decoding each photo once (io/decoded_photos).

@@ -37,13 +37,18 @@ void read_version(const JsonField& root) {
     if (version.number(expectation) != kShotFileVersion) version.expected(expectation);
 }
 
+constexpr double kMinPixelAspect = 0.25, kMaxPixelAspect = 4.0;
+
 Format read_format(const JsonField& f) {
     const std::string side = "a positive integer up to " + std::to_string(kMaxImageSide);
     f.expect_object({"width", "height", "pixel_aspect"}, "an object {width, height, pixel_aspect}");
     Format format;
     format.width = f.required("width", side).integer_in(1, kMaxImageSide, side);
     format.height = f.required("height", side).integer_in(1, kMaxImageSide, side);
-    if (f.has("pixel_aspect")) format.pixel_aspect = f.at("pixel_aspect").positive_number();
+    // Anamorphic squeezes are 1.33 to 2; a wild value would stretch the film to billions of
+    // pixels' worth of work (issue 16: 9.2e18 grew a 64x36 render to 24 GB).
+    if (f.has("pixel_aspect"))
+        format.pixel_aspect = f.at("pixel_aspect").number_in(kMinPixelAspect, kMaxPixelAspect, "a pixel aspect ratio from 0.25 to 4");
     return format;
 }
 

@@ -208,6 +208,16 @@ TEST(ShotFileErrors, SyntaxErrorGivesLineAndColumn) {
               "expected string literal");
 }
 
+// Issue 16: a huge pixel aspect was accepted and a 64x36 render grew to 24 GB.
+TEST(ShotFileErrors, APixelAspectOutsideAnamorphicRangeIsRefused) {
+    for (const double aspect : {9223372036854775808.0, 4.5, 0.2}) {
+        json shot = minimal_shot();
+        shot["format"]["pixel_aspect"] = aspect;
+        const std::string m = load_error("pixel_aspect", shot, "/format/pixel_aspect");
+        EXPECT_NE(m.find("expected a pixel aspect ratio from 0.25 to 4"), std::string::npos) << m;
+    }
+}
+
 TEST(ShotFileErrors, DuplicateKey) {
     const std::string path = write_shot_text("duplicate", R"({"kao_shot": 1, "fps": 25, "fps": 30})");
     EXPECT_EQ(load_error(path, "/fps"), "duplicate key \"fps\"");
