@@ -22,9 +22,9 @@ struct Expression {
     FacePose pose;  // angles [S5.1]
     std::map<std::string, EncodedDisplacement> points;
     // Control points of the fine grid moved too [S2.4, S5.2] (i around the head, j down from the
-    // crown), against the frame at each one's Greville abscissae: the dense motion of the skin
-    // between the feature points, added to the built surface (which the S3 solve made through
-    // the points less the motion; a feature point the expression does not list rides on it).
+    // crown), each against its control_frame (expression/derivative_frame.h): the dense motion of
+    // the skin between the feature points, added to the built surface (which the S3 solve made
+    // through the points less the motion; a feature point the expression does not list rides on it).
     std::map<std::pair<int, int>, Vec3d> controls;
 };
 

@@ -124,4 +124,9 @@ const FaceLayout& face_layout() {
     return layout;
 }
 
+SplineSurface fine_grid() {
+    const FaceLayout& l = face_layout();
+    return SplineSurface(QuarticSpline(l.fine_u, true), QuarticSpline(l.fine_w, false));
+}
+
 }  // namespace kao

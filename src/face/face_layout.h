@@ -5,6 +5,7 @@
 // w from the crown (0, a pole) down to the neck (1, open).
 #pragma once
 #include "base/math.h"
+#include "surface/spline_surface.h"
 #include <map>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct FaceLayout {
 
 // The layout (computed once; the same for every face).
 const FaceLayout& face_layout();
+
+// A spline on the layout's fine grid (u periodic), every control point at the origin: the grid
+// every face's fine spline, head net and skin motion share (control point (i, j) at i + nu * j).
+SplineSurface fine_grid();
 
 // The angle around the head of parameter u, from the front toward the subject's left.
 inline double face_angle(double u) { return 2.0 * kPi * (u - 0.5); }

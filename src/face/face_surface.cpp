@@ -468,8 +468,7 @@ void turn_eyes(FaceSurface& f, const FacePose& fp) {
 }  // namespace
 
 SplineSurface skin_motion_spline(const std::vector<Vec3d>& motion) {
-    const FaceLayout& layout = face_layout();
-    SplineSurface m(QuarticSpline(layout.fine_u, true), QuarticSpline(layout.fine_w, false));
+    SplineSurface m = fine_grid();
     if (motion.size() != size_t(m.nu()) * size_t(m.nw()))
         throw RenderError("skin motion for " + std::to_string(motion.size()) + " control points on a grid of " +
                           std::to_string(m.nu()) + " x " + std::to_string(m.nw()));

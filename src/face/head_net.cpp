@@ -9,15 +9,6 @@
 
 namespace kao {
 
-namespace {
-
-SplineSurface fine_grid() {
-    const FaceLayout& l = face_layout();
-    return SplineSurface(QuarticSpline(l.fine_u, true), QuarticSpline(l.fine_w, false));
-}
-
-}  // namespace
-
 HeadNetFitter::Basis HeadNetFitter::basis_at(const Vec2d& uw) const {
     const SplineSurface::Support s = grid_.support(uw.x, uw.y);
     Basis out;

@@ -2,7 +2,6 @@
 #include "io/expression_file.h"
 #include "face/face_layout.h"
 #include "face/landmarks.h"
-#include "surface/quartic_spline.h"
 #include "io/json_document.h"
 #include "base/error.h"
 #include <cmath>
@@ -74,8 +73,8 @@ nlohmann::json angles_json(const FacePose& p) {
 // A control point index [i, j] on the fine grid (the same grid on every face): i a column, j a row
 // below the crown's pole row 0.
 std::pair<int, int> fine_control(const JsonField& i, const JsonField& j) {
-    const FaceLayout& layout = face_layout();
-    const int nu = QuarticSpline(layout.fine_u, true).control_count(), nw = QuarticSpline(layout.fine_w, false).control_count();
+    static const SplineSurface grid = fine_grid();  // the layout's, fixed: made once
+    const int nu = grid.nu(), nw = grid.nw();
     return std::make_pair(i.integer_in(0, nu - 1, "a column i in 0.." + std::to_string(nu - 1) + " of the fine grid"),
                           j.integer_in(1, nw - 1, "a row j in 1.." + std::to_string(nw - 1) +
                                                       " of the fine grid (row 0 is the crown's pole)"));

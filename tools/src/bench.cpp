@@ -23,24 +23,12 @@
 #include <chrono>
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// The ARKit library's expressions, each file loaded once (sorted by name).
-std::vector<kao::Expression> load_expression_folder(const std::string& dir) {
-    std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".json") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    std::vector<kao::Expression> out;
-    for (const std::string& f : files) out.push_back(kao::load_expression_file(f));
-    return out;
-}
 
 // --face: kao build's stages, repeated rebuilds after moving one point, and as many rebuilds with
 // every expression of the ARKit library at weight 0.3, timed as an animated frame's (the blend,
@@ -60,7 +48,8 @@ int bench_face(const std::string& face_path, int rebuilds) {
     const kao::FaceSurface neutral = kao::build_face_surface(first);
     const auto t2 = clock::now();
     kao::FaceSurface s = neutral;
-    const std::vector<kao::Expression> arkit = load_expression_folder("scenes/expressions/arkit");
+    std::vector<kao::Expression> arkit;  // the ARKit library, each file loaded once
+    for (auto& [name, e] : kao::load_expression_folder("scenes/expressions/arkit")) arkit.push_back(std::move(e));
     // Interleaved, so that both kinds of rebuild see the same load on a shared machine and their
     // ratio holds when the absolute times do not.
     std::vector<double> times, all_weights, all_weights_decode;

@@ -103,20 +103,14 @@ struct LibraryExpression {
 std::vector<LibraryExpression> load_library(const HeadModel& m, const ExpressionTruthOptions& o) {
     std::map<std::string, ArkitShape> by_name;
     for (const ArkitShape& s : arkit_shapes(m)) by_name[s.name] = s;
-    std::vector<fs::path> files;
-    std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(o.library, ec))
-        if (e.path().extension() == ".json") files.push_back(e.path());
-    if (ec) throw InputError(o.library, "", "cannot read the expression library folder: " + ec.message());
-    std::sort(files.begin(), files.end());
     std::vector<LibraryExpression> out;
-    for (const fs::path& f : files) {
-        const std::string name = f.stem().string();
+    for (auto& [name, e] : load_expression_folder(o.library)) {  // by name
         if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), name) == o.only.end()) continue;
         const auto it = by_name.find(name);
         if (it == by_name.end())
-            throw InputError(f.string(), "", "no expression shape of the head model has this ARKit name");
-        out.push_back({load_expression_file(f.string()), it->second});
+            throw InputError((fs::path(o.library) / (name + ".json")).string(), "",
+                             "no expression shape of the head model has this ARKit name");
+        out.push_back({std::move(e), it->second});
     }
     for (const std::string& name : o.only)
         if (std::none_of(out.begin(), out.end(), [&](const LibraryExpression& e) { return e.shape.name == name; }))

@@ -46,7 +46,8 @@ namespace {
 using namespace kao;
 
 // The eye-look shapes' gaze at full weight (degrees): ARKit's eyeLook curves at 1 are the eye's
-// extreme; these are kao's look_* angles (scenes/expressions/look_*.json), a comfortable extreme.
+// extreme; these are a comfortable extreme (the angles kao's hand-made look_* expressions had,
+// which are now mixes of these shapes).
 constexpr double kLookYawDeg = 25, kLookUpDeg = 20, kLookDownDeg = 20;
 
 // The signed angle that turns `a` into `b` about `axis` through `centre` (right-handed).
