@@ -11,6 +11,21 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(KAO_BUILD_TESTS "Build the GoogleTest suites" ON)
+# tools/test --sanitize: every target built with AddressSanitizer and UndefinedBehaviorSanitizer,
+# undefined behaviour fatal (a test that meets it fails).
+option(KAO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# tools/fuzz: the libFuzzer targets of tests/fuzz (clang only), sanitizers included.
+option(KAO_FUZZ "Build the libFuzzer targets (tests/fuzz) with clang" OFF)
+if(KAO_SANITIZE OR KAO_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(KAO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KAO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # --- Dependencies (Debian 12 packages, installed by tools/setup) -------------------------------
 find_package(embree 3 REQUIRED)
@@ -94,6 +109,16 @@ target_link_libraries(kao_make_arkit_library PRIVATE kao_io kao_expression CLI11
 add_executable(kao_make_environment tools/src/make_environment.cpp)
 target_compile_options(kao_make_environment PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_make_environment PRIVATE kao_render OpenEXR::OpenEXR)
+
+# --- Fuzzing: one libFuzzer binary for every reader (tests/support/fuzz_readers), run by tools/fuzz
+if(KAO_FUZZ)
+  add_executable(kao_fuzz tests/fuzz/reader_fuzz.cpp tests/support/fuzz_readers.cpp)
+  target_include_directories(kao_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_options(kao_fuzz PRIVATE ${KAO_WARNINGS})
+  target_compile_definitions(kao_fuzz PRIVATE KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(kao_fuzz PRIVATE kao_io)
+  target_link_options(kao_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
 
 # --- Tests: tests/ mirrors src/ -----------------------------------------------------------------
 if(KAO_BUILD_TESTS)

@@ -11,9 +11,10 @@ class InputError : public std::runtime_error {
 public:
     // file: the path as the user gave it; where: a JSON pointer or other locator ("" if none).
     InputError(const std::string& file, const std::string& where, const std::string& what)
-        : std::runtime_error(format(file, where, what)), file_(file), where_(where) {}
+        : std::runtime_error(format(file, where, what)), file_(file), where_(where), problem_(what) {}
     const std::string& file() const { return file_; }
     const std::string& where() const { return where_; }
+    const std::string& problem() const { return problem_; }  // what() without the file and place
 
 private:
     static std::string format(const std::string& file, const std::string& where,
@@ -22,7 +23,7 @@ private:
         if (!where.empty()) s += (s.empty() ? "" : ": ") + where;
         return s + (s.empty() ? "" : ": ") + what;
     }
-    std::string file_, where_;
+    std::string file_, where_, problem_;
 };
 
 class RenderError : public std::runtime_error {

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <thread>
 #include <memory>
 
@@ -46,10 +47,11 @@ void add_request_options(CLI::App& cmd, RenderRequest& r) {
     cmd.add_option("shot", r.shot_path, "Shot file (JSON)")->required();
     cmd.add_option("--frames", r.frames, "Frames to render: 1-100, 1-100x5, 1,5,9-12 (default: the shot's)");
     cmd.add_option("--out", r.out, "Output pattern, #### or %04d for the frame (default: the shot's)");
-    cmd.add_option("--samples", r.samples, "Samples per pixel")->check(CLI::Range(1, 65536));
+    cmd.add_option("--samples", r.samples, "Samples per pixel")->check(CLI::Range(1, kMaxSamples));
     cmd.add_option("--resolution", r.resolution, "Image size WxH, e.g. 1920x1080");
     cmd.add_option("--compression", r.compression, "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab");
-    cmd.add_option("--dicing-rate", r.dicing_rate, "Tessellation edge length in pixels")->check(CLI::PositiveNumber);
+    cmd.add_option("--dicing-rate", r.dicing_rate, "Tessellation edge length in pixels (at least 0.25)")
+        ->check(CLI::Range(kMinDicingRatePx, std::numeric_limits<double>::max()));
     cmd.add_option("--threads", r.threads, "Worker threads (default: SLURM_CPUS_PER_TASK, else all cores)")
         ->check(CLI::Range(1, 1024));
     cmd.add_option("--preview", r.preview.format, "Also write png or jpg previews beside the EXRs (dailies)");
@@ -71,7 +73,7 @@ Shot overridden_shot(const RenderRequest& r, DecodedPhotos& photos) {
     Shot shot = load_shot(r.shot_path, photos);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
-    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
+    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.settings.overscan_percent, shot.format);
     if (!r.compression.empty()) shot.settings.compression = parse_exr_compression(r.compression, "--compression");
     return shot;
 }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 namespace kao {
 
@@ -22,11 +23,11 @@ CLI::App* add_export_command(CLI::App& app, ExportRequest& r) {
     cmd->add_option("input", r.input_path, "Shot file, or face file (kao_face)")->required();
     cmd->add_option("-o,--out", r.output_path, "The .glb to write")->required();
     cmd->add_option("--frames", r.frames, "Frames of the animation: 1-100 (default: the shot's)");
-    cmd->add_option("--dicing-rate", r.dicing_rate, "Triangle edge length in pixels of the shot's film (default 4)")
-        ->check(CLI::PositiveNumber);
+    cmd->add_option("--dicing-rate", r.dicing_rate, "Triangle edge length in pixels of the shot's film (default 4, at least 0.25)")
+        ->check(CLI::Range(kMinDicingRatePx, std::numeric_limits<double>::max()));
     cmd->add_option("--resolution", r.resolution, "The film the dicing rate is measured on, WxH (default: the shot's)");
     cmd->add_option("--texture-size", r.texture_px, "The baked texture's width and height (default 2048)")
-        ->check(CLI::Range(64, 16384));
+        ->check(CLI::Range(64, kMaxTextureSide));
     cmd->add_option("--expressions", r.expressions_dir,
                     "With a face file: the expression library to export as morph targets");
     return cmd;
@@ -78,7 +79,7 @@ int export_command(const ExportRequest& r) {
     DecodedPhotos photos;  // the head fit's silhouettes and the bake's photos, decoded once
     Shot shot = is_face_file(r.input_path) ? face_shot(r, photos) : load_shot(r.input_path, photos);
     if (shot.faces.empty()) throw InputError(r.input_path, "/faces", "no face to export");
-    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.format);
+    if (!r.resolution.empty()) apply_resolution(r.resolution, shot.settings.overscan_percent, shot.format);
     FaceExportOptions options;
     if (!r.frames.empty()) options.frames = parse_frame_range(r.frames, "--frames");
     options.dicing_rate_px = r.dicing_rate;

@@ -1,17 +1,22 @@
 // --resolution: WIDTHxHEIGHT.
 #include "cli/resolution_option.h"
 #include "base/error.h"
+#include "io/shot_limits.h"
 #include <regex>
 
 namespace kao {
 
-void apply_resolution(const std::string& text, Format& format) {
+void apply_resolution(const std::string& text, double overscan_percent, Format& format) {
     static const std::regex wxh("([0-9]{1,5})x([0-9]{1,5})");
     std::smatch m;
-    if (!std::regex_match(text, m, wxh) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
-        throw InputError("--resolution", "", "expected WIDTHxHEIGHT like 1920x1080, got \"" + text + "\"");
+    const auto side_ok = [&](int side) { return side >= 1 && side <= kMaxImageSide; };
+    if (!std::regex_match(text, m, wxh) || !side_ok(std::stoi(m[1])) || !side_ok(std::stoi(m[2])))
+        throw InputError("--resolution", "",
+                         "expected WIDTHxHEIGHT like 1920x1080, each side 1.." + std::to_string(kMaxImageSide) +
+                             ", got \"" + text + "\"");
     format.width = std::stoi(m[1]);
     format.height = std::stoi(m[2]);
+    check_frame_pixels(format, overscan_percent, "--resolution", "");
 }
 
 }  // namespace kao

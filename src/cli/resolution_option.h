@@ -5,7 +5,8 @@
 
 namespace kao {
 
-// InputError naming --resolution for anything but WIDTHxHEIGHT with both at least 1.
-void apply_resolution(const std::string& text, Format& format);
+// InputError naming --resolution for anything but WIDTHxHEIGHT with both sides 1..kMaxImageSide
+// and the frame, with the shot's overscan, within kMaxFramePixels (io/shot_limits.h).
+void apply_resolution(const std::string& text, double overscan_percent, Format& format);
 
 }  // namespace kao

@@ -2,6 +2,7 @@
 #include "io/face_animation_file.h"
 #include "base/error.h"
 #include "io/expression_file.h"
+#include "io/shot_limits.h"
 #include "io/shot_take.h"
 #include <iostream>
 
@@ -89,6 +90,9 @@ void read_gaze(const JsonField& gaze, FaceAnimation& a) {
 void need_expression(FaceAnimation& a, const std::string& name, const std::filesystem::path& folder, const JsonField& at) {
     if (a.expressions.count(name)) return;
     if (folder.empty()) at.fail("expression \"" + name + "\" but the face has no \"expressions\" folder");
+    if (a.expressions.size() >= size_t(kMaxExpressionsPerFace))
+        at.fail("expression \"" + name + "\": a face's animation may name at most " +
+                std::to_string(kMaxExpressionsPerFace) + " expressions");
     const std::filesystem::path p = folder / (name + ".json");
     if (!std::filesystem::exists(p)) at.fail("unknown expression \"" + name + "\": no " + p.string());
     std::vector<std::string> warnings;

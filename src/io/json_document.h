@@ -21,6 +21,7 @@ public:
 
     const nlohmann::json& value() const { return value_; }
     const std::string& pointer() const { return pointer_; }
+    const std::string& file() const { return file_; }
 
     [[noreturn]] void fail(const std::string& what) const;
     // Fails with "expected <expectation>, got <the value's JSON, shortened>".

@@ -45,6 +45,18 @@ std::string file_path(const JsonField& f, const char* key, const Shot& shot) {
     return (p.is_absolute() ? p : std::filesystem::path(shot.path).parent_path() / p).lexically_normal().string();
 }
 
+// A camera file's own mistake, told with the place in the shot that names the file as well, so
+// the message leads from the file (its glTF pointer or line) back to the shot's "/camera/...".
+template <class Read>
+auto named_by_shot(const JsonField& names, Read&& read) {
+    try {
+        return read();
+    } catch (const InputError& e) {
+        throw InputError(e.file(), e.where(), e.problem() + " (the camera file of " + names.file() + ": " +
+                                                  names.pointer() + ")");
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // glTF
 
@@ -59,14 +71,17 @@ CameraPath read_gltf(const JsonField& f, const Shot& shot) {
     NodeCamera node;
     node.start_frame = f.has("start_frame") ? f.at("start_frame").number("a frame number") : shot.frame_start;
     node.rate = shot.rate;
-    GltfCamera camera = load_gltf_camera(request);
+    const JsonField names = f.at("gltf");
+    GltfCamera camera = named_by_shot(names, [&] { return load_gltf_camera(request); });
     const double aspect = display_aspect(shot.format);
     if (camera.aspect_ratio > 0 && std::abs(camera.aspect_ratio / aspect - 1) > 0.01)
-        throw InputError(request.path, camera.lens_pointer + "/perspective/aspectRatio",
-                         "the camera's aspect ratio is " + number_text(camera.aspect_ratio) + ", the shot's format (" +
-                             std::to_string(shot.format.width) + "x" + std::to_string(shot.format.height) +
-                             ", pixel aspect " + number_text(shot.format.pixel_aspect) + ") is " + number_text(aspect) +
-                             ": the match-move was solved for another picture");
+        named_by_shot(names, [&] {
+            throw InputError(request.path, camera.lens_pointer + "/perspective/aspectRatio",
+                             "the camera's aspect ratio is " + number_text(camera.aspect_ratio) + ", the shot's format (" +
+                                 std::to_string(shot.format.width) + "x" + std::to_string(shot.format.height) +
+                                 ", pixel aspect " + number_text(shot.format.pixel_aspect) + ") is " +
+                                 number_text(aspect) + ": the match-move was solved for another picture");
+        });
     node.focal_mm = focal_for_fov(camera.yfov_deg, back.width / aspect);
     node.chain = std::move(camera.chain);
     return CameraPath(std::move(node), back.width, back.height);
@@ -85,7 +100,8 @@ CameraPath read_chan(const JsonField& f, const Shot& shot) {
     const std::string path = file_path(f, "chan", shot);
     const double offset = f.has("frame_offset") ? f.at("frame_offset").number("a number of frames") : 0.0;
     const Filmback back = read_filmback(f, shot.format);
-    const ChanFile file = load_chan_file(path);
+    const JsonField names = f.at("chan");
+    const ChanFile file = named_by_shot(names, [&] { return load_chan_file(path); });
     if (file.has_vfov && f.has("focal_mm"))
         f.at("focal_mm").fail("expected no \"focal_mm\": " + path + " gives the field of view on every line");
     if (!file.has_vfov && !f.has("focal_mm"))
@@ -93,10 +109,12 @@ CameraPath read_chan(const JsonField& f, const Shot& shot) {
     const double focal = file.has_vfov ? 0.0 : f.at("focal_mm").positive_number();
     const double first = file.samples.front().frame + offset, last = file.samples.back().frame + offset;
     if (first > shot.frame_start || last < shot.frame_end)
-        throw InputError(path, "", "its lines run from frame " + number_text(first) + " to " + number_text(last) +
-                                       " (frame_offset " + number_text(offset) + "), the shot's frames from " +
-                                       std::to_string(shot.frame_start) + " to " + std::to_string(shot.frame_end) +
-                                       ": expected a line for every frame of the shot");
+        named_by_shot(names, [&] {
+            throw InputError(path, "", "its lines run from frame " + number_text(first) + " to " + number_text(last) +
+                                           " (frame_offset " + number_text(offset) + "), the shot's frames from " +
+                                           std::to_string(shot.frame_start) + " to " +
+                                           std::to_string(shot.frame_end) + ": expected a line for every frame of the shot");
+        });
     std::vector<CameraKey> keys;
     for (const ChanSample& s : file.samples) {
         CameraKey k;

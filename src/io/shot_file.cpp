@@ -94,6 +94,9 @@ void read_frames(const JsonField& f, Shot& shot) {
     shot.frame_start = f.at(size_t(0)).integer_in(-kMaxFrame, kMaxFrame, "an integer frame");
     shot.frame_end = f.at(size_t(1)).integer_in(-kMaxFrame, kMaxFrame, "an integer frame");
     if (shot.frame_start > shot.frame_end) f.expected(expectation);
+    if (shot.frame_end - shot.frame_start + 1 > kMaxShotFrames)
+        f.expected("a range of at most " + std::to_string(kMaxShotFrames) + " frames, got " +
+                   std::to_string(shot.frame_end - shot.frame_start + 1));
 }
 
 // The output pattern, relative paths taken from the shot file's folder.
@@ -163,10 +166,15 @@ RenderSettings read_render(const JsonField& f) {
                     "an object of render settings");
     RenderSettings s;
     if (f.has("samples")) s.samples = f.at("samples").integer_in(1, kMaxSamples, samples);
-    if (f.has("dicing_rate_px")) s.dicing_rate_px = f.at("dicing_rate_px").positive_number();
+    // A rate of 0.001 px asked every patch for 256 x 256 quads: billions of triangles.
+    if (f.has("dicing_rate_px"))
+        s.dicing_rate_px = f.at("dicing_rate_px").number_in(kMinDicingRatePx, std::numeric_limits<double>::max(),
+                                                            "a triangle edge length of at least 0.25 pixels");
     if (f.has("offscreen_dicing_scale"))
-        s.offscreen_dicing_scale = f.at("offscreen_dicing_scale").positive_number();
-    if (f.has("filter_width_px")) s.filter_width_px = f.at("filter_width_px").positive_number();
+        s.offscreen_dicing_scale = f.at("offscreen_dicing_scale").number_in(
+            kMinOffscreenDicingScale, kMaxOffscreenDicingScale, "a scale from 1 to 1000 (offscreen dicing is coarser)");
+    if (f.has("filter_width_px"))
+        s.filter_width_px = f.at("filter_width_px").number_in(0.01, kMaxFilterWidthPx, "a filter width from 0.01 to 16 pixels");
     if (f.has("compression")) {
         const JsonField c = f.at("compression");
         const std::string name = c.string("an EXR compression name like \"zip\"");
@@ -375,6 +383,7 @@ Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& ph
     read_frames(root.required("frames", "[start, end]"), shot);
     shot.output = read_output(root, path);
     if (root.has("render")) shot.settings = read_render(root.at("render"));
+    check_frame_pixels(shot.format, shot.settings.overscan_percent, path, "/format");
     if (root.has("timecode")) {
         const JsonField t = root.at("timecode");
         Timecode tc;

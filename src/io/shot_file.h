@@ -2,14 +2,13 @@
 // InputError naming the file, the JSON pointer and what was expected.
 #pragma once
 #include "io/decoded_photos.h"
+#include "io/shot_limits.h"
 #include "scene/shot.h"
 #include <string>
 
 namespace kao {
 
 constexpr int kShotFileVersion = 1;  // the "kao_shot" value this reader understands
-constexpr int kMaxImageSide = 16384;
-constexpr int kMaxSamples = 65536;
 
 // Reads the shot file at `path` (once: Shot::hash is taken from the same bytes). The format, briefly (all keys checked; unknown keys are errors):
 //   kao_shot: 1                                         required

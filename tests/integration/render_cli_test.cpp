@@ -168,6 +168,24 @@ TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
     EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));  // check renders nothing
 }
 
+// Issue 16: the command line's overrides have the shot file's limits (io/shot_limits.h).
+TEST(RenderCli, OverridesThatWouldExhaustTheMachineAreExitTwoNamingTheOption) {
+    const kao::test::ScratchDir dir("limits");
+    write(dir / "shot.json", square_shot("out.####.exr"));
+    const std::string shot = (dir / "shot.json").string();
+    kao::test::ToolRun r = run_kao("render " + shot + " --frames 1 --resolution 20000x20", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("kao: --resolution: expected WIDTHxHEIGHT like 1920x1080, each side 1..16384"), std::string::npos)
+        << r.err;
+    r = run_kao("render " + shot + " --frames 1 --resolution 16000x9000", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("kao: --resolution: expected a frame of at most 35389440 pixels"), std::string::npos) << r.err;
+    r = run_kao("render " + shot + " --frames 1 --dicing-rate 0.001", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--dicing-rate"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));
+}
+
 TEST(RenderCli, VersionAndHelp) {
     const kao::test::ScratchDir dir("version");
     kao::test::ToolRun r = run_kao("--version", dir);

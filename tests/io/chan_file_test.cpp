@@ -126,9 +126,15 @@ TEST(ChanCamera, BadLinesNameTheFileAndTheLine) {
                             "line 4");
     EXPECT_NE(m.find("frame 3 after frame 3 on line 3"), std::string::npos) << m;
 
-    m = test::load_error_in(shot_with("short", chan_text(1, 20), json::object()), chan_path("short"), "");
+    const std::string short_shot = shot_with("short", chan_text(1, 20), json::object());
+    m = test::load_error_in(short_shot, chan_path("short"), "");
     EXPECT_NE(m.find("its lines run from frame 1 to 20 (frame_offset 0), the shot's frames from 1 to 30"),
               std::string::npos) << m;
+    // Issue 16: and the shot's place that names the file.
+    EXPECT_NE(m.find("(the camera file of " + short_shot + ": /camera/chan)"), std::string::npos) << m;
+    m = test::load_error_in(shot_with("word_named", "1 0 0 five 0 0 0 30\n", json::object()), chan_path("word_named"),
+                            "line 1");
+    EXPECT_NE(m.find(": /camera/chan)"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -130,6 +130,22 @@ TEST(GltfCamera, AMissingOrWrongCameraNodeNamesTheFileAndTheNode) {
               std::string::npos) << m;
 }
 
+// Issue 16: the message leads back from the glTF's place to the shot's that names the file.
+TEST(GltfCamera, AnUnusableCameraNamesTheShotsPlaceBesideTheGltfPointer) {
+    test::GltfBuilder ortho = rig();
+    ortho.doc["cameras"][0] = {{"type", "orthographic"},
+                               {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 100}}}};
+    const std::string shot = shot_with("ortho_named", ortho, json::object());
+    std::string m = test::load_error_in(shot, glb_path("ortho_named"), "/cameras/0/type");
+    EXPECT_NE(m.find("(the camera file of " + shot + ": /camera/gltf)"), std::string::npos) << m;
+
+    test::GltfBuilder square = rig();
+    square.doc["cameras"][0]["perspective"]["aspectRatio"] = 4.0 / 3.0;
+    const std::string aspect = shot_with("aspect_named", square, json::object());
+    m = test::load_error_in(aspect, glb_path("aspect_named"), "/cameras/0/perspective/aspectRatio");
+    EXPECT_NE(m.find("(the camera file of " + aspect + ": /camera/gltf)"), std::string::npos) << m;
+}
+
 TEST(GltfCamera, BadAnimationDataNamesTheFileAndThePlace) {
     test::GltfBuilder matrix = animated_rig();
     matrix.doc["nodes"][1].erase("translation");

@@ -218,6 +218,51 @@ TEST(ShotFileErrors, APixelAspectOutsideAnamorphicRangeIsRefused) {
     }
 }
 
+// Issue 16: each value that could make a render exhaust memory or time has a limit (io/shot_limits.h).
+TEST(ShotFileErrors, RenderValuesThatWouldExhaustTheMachineAreRefused) {
+    struct Case {
+        const char* section;
+        const char* key;
+        json value;
+        const char* pointer;
+        const char* expectation;
+    };
+    const Case cases[] = {
+        {"render", "dicing_rate_px", 0.001, "/render/dicing_rate_px", "a triangle edge length of at least 0.25 pixels"},
+        {"render", "offscreen_dicing_scale", 1e-9, "/render/offscreen_dicing_scale", "a scale from 1 to 1000"},
+        {"render", "filter_width_px", 1e6, "/render/filter_width_px", "a filter width from 0.01 to 16 pixels"},
+        {"render", "samples", 65537, "/render/samples", "an integer from 1 to 65536"},
+    };
+    for (const Case& c : cases) {
+        json shot = minimal_shot();
+        shot[c.section][c.key] = c.value;
+        const std::string m = load_error(c.key, shot, c.pointer);
+        EXPECT_NE(m.find(c.expectation), std::string::npos) << m;
+    }
+}
+
+TEST(ShotFileErrors, AFrameOfTooManyPixelsIsRefusedWithItsSizeAndTheLimit) {
+    json shot = minimal_shot();
+    shot["format"]["width"] = 16384;
+    shot["format"]["height"] = 9216;
+    std::string m = load_error("huge_frame", shot, "/format");
+    EXPECT_NE(m.find("at most 35389440 pixels (8192 x 4320), got 16384 x 9216 = 150994944 pixels"), std::string::npos) << m;
+    // 8K DCI itself is allowed; 50% overscan on it is not.
+    shot["format"]["width"] = 8192;
+    shot["format"]["height"] = 4320;
+    EXPECT_NO_THROW(load_shot(write_shot("frame_8k", shot)));
+    shot["render"]["overscan_percent"] = 50;
+    m = load_error("frame_8k_overscan", shot, "/format");
+    EXPECT_NE(m.find("with 50% overscan per side = 141557760 pixels"), std::string::npos) << m;
+}
+
+TEST(ShotFileErrors, AFrameRangeOfMoreThanAMillionFramesIsRefused) {
+    json shot = minimal_shot();
+    shot["frames"] = {-100000000, 100000000};
+    const std::string m = load_error("long_range", shot, "/frames");
+    EXPECT_NE(m.find("a range of at most 1000000 frames, got 200000001"), std::string::npos) << m;
+}
+
 TEST(ShotFileErrors, DuplicateKey) {
     const std::string path = write_shot_text("duplicate", R"({"kao_shot": 1, "fps": 25, "fps": 30})");
     EXPECT_EQ(load_error(path, "/fps"), "duplicate key \"fps\"");
