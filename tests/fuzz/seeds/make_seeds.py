@@ -2,8 +2,10 @@
 """tests/fuzz/seeds/make_seeds.py: writes the hand-made seed inputs of the readers that scenes/ has
 no file for (tools/fuzz also seeds each reader from scenes/ and tests/): a .chan camera, a Live Link
 CSV take, glTF files (a camera with an animation, a textured prop, a morph-target take) as text
-and as GLB, a small JPEG and PNG. Run from anywhere; it writes beside itself. Needs python3-pil."""
-import base64, io, json, os, struct
+and as GLB, a small JPEG and PNG, a 16x9 EXR frame (oiiotool) and a short expression cut from the
+ARKit library's jawOpen (the library's own files are 124 KB each: slow to mutate). Run from
+anywhere; it writes beside itself. Needs python3-pil and openimageio-tools."""
+import base64, io, json, os, struct, subprocess, tempfile
 from PIL import Image
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -138,3 +140,18 @@ write("take", {"scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"name": "face"
                            "weights": [0, 0], "extras": {"targetNames": ["jawOpen", "mouthSmileLeft"]}}],
                "animations": [{"name": "take", "samplers": [{"input": times, "output": weights, "interpolation": "LINEAR"}],
                                "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}]}]}, b)
+
+# A 16 x 9 frame with the channels of a finished one (RGBA and Z).
+os.makedirs(os.path.join(here, "exr"), exist_ok=True)
+with tempfile.TemporaryDirectory() as tmp:
+    subprocess.run(["oiiotool", "--pattern", "checker", "16x9", "4", "--ch", "R,G,B,A", "--ch", "R,G,B,A,Z=0",
+                    "-o", os.path.join(tmp, "small.exr")], check=True)
+    put("exr", "small.exr", open(os.path.join(tmp, "small.exr"), "rb").read())
+
+# Every 600th control row of jawOpen, its angles and points.
+library = os.path.join(here, "..", "..", "..", "scenes", "expressions", "arkit", "jawOpen.json")
+jaw = json.load(open(library))
+cut = {k: jaw[k] for k in ("kao_expression", "length_scale", "angles", "points")}
+cut["name"] = "jaw_open_cut"
+cut["controls"] = jaw["controls"][::600][:20]
+put("expression", "controls.json", json.dumps(cut, indent=1))
