@@ -25,10 +25,10 @@ const fs::path kFuzzDir = fs::path(KAO_SOURCE_DIR) / "tests" / "fuzz";
 // A valid file of each reader's kind: the seeds the fuzzer starts from.
 const std::map<std::string, std::vector<fs::path>>& valid_seeds() {
     static const std::map<std::string, std::vector<fs::path>> seeds = {
-        {"shot", {fs::path(KAO_SOURCE_DIR) / "scenes/demo/face.json"}},
-        {"face", {fs::path(KAO_SOURCE_DIR) / "scenes/faces/lee/face.json"}},
-        {"expression", {fs::path(KAO_SOURCE_DIR) / "scenes/expressions/smile.json",
-                        fs::path(KAO_SOURCE_DIR) / "scenes/expressions/arkit/jawOpen.json"}},
+        {"shot", {kFuzzDir / "seeds/shot/keys.json", kFuzzDir / "seeds/shot/gltf_camera_props_lights.json",
+                  kFuzzDir / "seeds/shot/chan_camera.json", fs::path(KAO_SOURCE_DIR) / "scenes/demo/face.json"}},
+        {"face", {fs::path(KAO_SOURCE_DIR) / "scenes/faces/lee/face.json",
+                  fs::path(KAO_SOURCE_DIR) / "scenes/faces/test-heads/broad/face.json"}},
         {"chan", {kFuzzDir / "seeds/chan/dolly.chan", kFuzzDir / "seeds/chan/no-vfov.chan"}},
         {"gltf_prop", {kFuzzDir / "seeds/gltf/prop.gltf", kFuzzDir / "seeds/gltf/prop.glb"}},
         {"gltf_camera", {kFuzzDir / "seeds/gltf/camera.gltf", kFuzzDir / "seeds/gltf/camera.glb"}},
@@ -36,7 +36,10 @@ const std::map<std::string, std::vector<fs::path>>& valid_seeds() {
         {"take_gltf", {kFuzzDir / "seeds/gltf/take.gltf", kFuzzDir / "seeds/gltf/take.glb"}},
         {"image", {kFuzzDir / "seeds/image/small.png", kFuzzDir / "seeds/image/small.jpg",
                    fs::path(KAO_SOURCE_DIR) / "scenes/environments/studio.exr"}},
-        {"exr_check", {fs::path(KAO_SOURCE_DIR) / "tests/golden/face_frame.exr"}},
+        {"exr_check", {fs::path(KAO_SOURCE_DIR) / "tests/golden/face_frame.exr", kFuzzDir / "seeds/exr/small.exr"}},
+        {"expression", {fs::path(KAO_SOURCE_DIR) / "scenes/expressions/smile.json",
+                        fs::path(KAO_SOURCE_DIR) / "scenes/expressions/arkit/jawOpen.json",
+                        kFuzzDir / "seeds/expression/controls.json"}},
     };
     return seeds;
 }

@@ -4,8 +4,10 @@
 #include "io/capture_take_file.h"
 #include "io/chan_file.h"
 #include "io/decoded_photos.h"
+#include "face/photo_reconstruction.h"
 #include "io/expression_file.h"
 #include "io/exr_frame_check.h"
+#include "io/face_file.h"
 #include "io/gltf_camera.h"
 #include "io/gltf_mesh.h"
 #include "io/gltf_take.h"
@@ -85,11 +87,15 @@ const ExpectedFrame& demo_frame() {
 std::vector<FuzzReader> make_readers() {
     std::vector<FuzzReader> r;
     // A shot: the whole reader (format, frames, render, camera, lights, props, faces and their
-    // animation and takes), from scenes/demo so the demo's relative paths resolve.
+    // animation and takes), from scenes/demo so the demo's relative paths resolve. A shot with a
+    // face builds it (the head fit: 40 s under the sanitizers), so the seeds have none.
     r.push_back({"shot", "demo", named("fuzz-shot.json"), [](const std::string& p) { load_shot(p, photos()); }});
-    // A face file as a shot places it: read, its points reconstructed [S4.3], the head model fitted.
-    r.push_back({"face", "faces/lee", named("fuzz-face.json"),
-                 [](const std::string& p) { load_face_instance(p, "face", photos()); }});
+    // A face file: read and its points reconstructed [S4.3]. The head fit after it (what a shot's
+    // face gets, load_face_instance) is a solve, not a reader: 40 s an input under the sanitizers.
+    r.push_back({"face", "faces/lee", named("fuzz-face.json"), [](const std::string& p) {
+                     const FaceDescription face = load_face_file(p);
+                     reconstruct_points(face.photos, p);
+                 }});
     // An expression: control rows, dense motion, or a mix of other files of its folder.
     r.push_back({"expression", "expressions", named("fuzz-expression.json"),
                  [](const std::string& p) { load_expression_file(p); }});
@@ -138,6 +144,8 @@ const std::string& scratch_scenes() {
         const fs::path root = fs::temp_directory_path() / ("kao-fuzz-" + std::to_string(getpid()));
         fs::remove_all(root);
         mirror(fs::path(KAO_SOURCE_DIR) / "scenes", root / "scenes");
+        // The hand-made seeds, where the seed shots name them ("../fuzz/gltf/camera.glb").
+        mirror(fs::path(KAO_SOURCE_DIR) / "tests" / "fuzz" / "seeds", root / "scenes" / "fuzz");
         scratch_root = root.string();
         std::atexit(remove_scratch);
         return (root / "scenes").string();

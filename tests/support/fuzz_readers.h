@@ -4,7 +4,8 @@
 //    fuzzed shot or face file finds the photos, expressions and head model it names by the same
 //    relative paths as the files it was seeded from;
 //  - a scratch copy of the repository's scenes/ (real folders, every file a symbolic link) that the
-//    inputs are written into, so nothing a reader is given reaches scenes/ itself;
+//    inputs are written into, so nothing a reader is given reaches scenes/ itself; tests/fuzz/seeds
+//    is in it as scenes/fuzz/, for the seed shots that name a camera or prop file;
 //  - the rule a reader is held to: bad input is refused with an InputError (exit code 2 in the
 //    CLI) and nothing else.
 #pragma once

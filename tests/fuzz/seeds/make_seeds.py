@@ -3,7 +3,9 @@
 no file for (tools/fuzz also seeds each reader from scenes/ and tests/): a .chan camera, a Live Link
 CSV take, glTF files (a camera with an animation, a textured prop, a morph-target take) as text
 and as GLB, a small JPEG and PNG, a 16x9 EXR frame (oiiotool) and a short expression cut from the
-ARKit library's jawOpen (the library's own files are 124 KB each: slow to mutate). Run from
+ARKit library's jawOpen (the library's own files are 124 KB each: slow to mutate), and shots
+without faces (a face is built, 40 s under the sanitizers) that name these seeds as the fuzzer's
+scratch scenes/ holds them, under scenes/fuzz/ (tests/support/fuzz_readers.cpp). Run from
 anywhere; it writes beside itself. Needs python3-pil and openimageio-tools."""
 import base64, io, json, os, struct, subprocess, tempfile
 from PIL import Image
@@ -145,7 +147,7 @@ write("take", {"scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"name": "face"
 os.makedirs(os.path.join(here, "exr"), exist_ok=True)
 with tempfile.TemporaryDirectory() as tmp:
     subprocess.run(["oiiotool", "--pattern", "checker", "16x9", "4", "--ch", "R,G,B,A", "--ch", "R,G,B,A,Z=0",
-                    "-o", os.path.join(tmp, "small.exr")], check=True)
+                    "--eraseattrib", "DateTime", "-o", os.path.join(tmp, "small.exr")], check=True)
     put("exr", "small.exr", open(os.path.join(tmp, "small.exr"), "rb").read())
 
 # Every 600th control row of jawOpen, its angles and points.
@@ -155,3 +157,27 @@ cut = {k: jaw[k] for k in ("kao_expression", "length_scale", "angles", "points")
 cut["name"] = "jaw_open_cut"
 cut["controls"] = jaw["controls"][::600][:20]
 put("expression", "controls.json", json.dumps(cut, indent=1))
+
+# Shots read from scenes/demo/ of the scratch copy; "../fuzz/" there is this folder.
+patch = [[x - 2, y - 2, 0.1 * x * y] for y in range(5) for x in range(5)]
+base = {"kao_shot": 1, "format": {"width": 320, "height": 180}, "fps": 25, "frames": [1, 3],
+        "surfaces": [{"name": "card", "degree": 4, "patches": [patch],
+                      "transform": {"translate": [0, 0, -1], "rotate_deg": [0, 10, 0], "scale": 1.5}}]}
+keys = dict(base, render={"samples": 4, "dicing_rate_px": 2, "aovs": ["N", "P", "motion", "albedo"],
+                          "overscan_percent": 5, "motion_blur": {"shutter": 0.5, "steps": 3}},
+            camera={"filmback_mm": [36, 20.25], "keys": [
+                {"frame": 1, "position": [0, 0, 8], "look_at": [0, 0, 0], "focal_mm": 40},
+                {"frame": 3, "position": [1, 0.5, 7], "look_at": [0, 0, 0], "roll_deg": 2, "focal_mm": 45}]},
+            light={"direction": [0.3, 0.5, 1], "color": [1, 0.95, 0.9], "intensity": 1.5},
+            sky={"color": [0.2, 0.25, 0.3], "intensity": 0.5, "visible": True}, timecode="10:00:00:00")
+put("shot", "keys.json", json.dumps(keys, indent=1))
+lights = dict(base, camera={"gltf": "../fuzz/gltf/camera.glb", "start_frame": 1},
+              props=[{"gltf": "../fuzz/gltf/prop.gltf", "transform": {"translate": [0, -1, 0]},
+                      "material": {"roughness": 0.5, "shadow_catcher": False}}],
+              lights=[{"type": "sphere", "position": [2, 3, 4], "radius": 0.5, "color": [1, 1, 1], "intensity": 20},
+                      {"type": "rect", "center": [0, 3, 2], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1],
+                       "color": [1, 1, 1], "intensity": 10, "samples": 2},
+                      {"type": "environment", "image": "../environments/studio.exr", "intensity": 0.5}])
+put("shot", "gltf_camera_props_lights.json", json.dumps(lights, indent=1))
+chan = dict(base, frames=[1, 5], camera={"chan": "../fuzz/chan/dolly.chan", "filmback_mm": [36, 24]})
+put("shot", "chan_camera.json", json.dumps(chan, indent=1))
