@@ -97,6 +97,10 @@ MotionSpan span_of(const MotionStates& motion, const RayScene& scene, const Moti
 
 }  // namespace
 
+DicingRate frame_dicing_rate(const RenderSettings& settings) {
+    return DicingRate::for_frame(settings.dicing_rate_px, settings.offscreen_dicing_scale);
+}
+
 FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders,
                              std::vector<const Emitter*> emitters)
     : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
@@ -124,10 +128,9 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     throw_if_stopped(stop);
 
     t0 = std::chrono::steady_clock::now();
-    DicingRate rate;
-    rate.pixels = shot_.settings.dicing_rate_px;
-    rate.offscreen_scale = shot_.settings.offscreen_dicing_scale;
-    TriangleMesh mesh = dice(*state.network, camera.dicing_camera(), rate);
+    const std::vector<PatchDicing> plan = plan_dicing(*state.network, camera.dicing_camera(), frame_dicing_rate(shot_.settings));
+    r.seconds.dicing_plan = since(t0);
+    TriangleMesh mesh = dice(*state.network, plan);
     r.triangles = mesh.triangle_count();
     // The same vertices on every time's network: Embree's steps when blurring, else the motion
     // AOV's two ends.

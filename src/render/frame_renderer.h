@@ -16,12 +16,18 @@
 #include "render/integrator.h"
 #include "render/ray_scene.h"
 #include "scene/shot.h"
+#include "tessellate/dicing_camera.h"
 
 namespace kao {
 
 struct FrameTimings {
     double evaluate = 0, tessellate = 0, bvh = 0, trace = 0;
+    double dicing_plan = 0;  // of `tessellate`: the segment counts (plan_dicing) before the mesh is made
 };
+
+// The dicing rate of a frame rendered with `settings` (DicingRate::for_frame): the one rate of
+// FrameRenderer and of whatever must trace the very same triangles (tools/bench --vs-cycles).
+DicingRate frame_dicing_rate(const RenderSettings& settings);
 
 struct FrameResult {
     Film film;

@@ -1,11 +1,14 @@
 // Adaptive dicing: accuracy at the dicing rate, agreement across shared borders, a closed
 // manifold (no cracks, no T-junctions), and rays aimed exactly at shared borders never passing
-// through the surface.
+// through the surface; a rendered frame's rate (DicingRate::for_frame): fewer segments where the
+// surface is flat on screen, coarser where the camera does not see it, the same guarantees.
 #include "render/ray_scene.h"
 #include "support/patches.h"
 #include "surface/spline_surface.h"
 #include "tessellate/dice.h"
 #include "tessellate/edge_factor.h"
+#include "tessellate/normal_turn.h"
+#include "tessellate/patch_visibility.h"
 #include "scene/camera_path.h"
 #include <gtest/gtest.h>
 #include <map>
@@ -31,13 +34,33 @@ struct Diced {
     TriangleMesh mesh;
 };
 
-Diced dice_ring(double rate_px, const Vec3d& eye = Vec3d(0.4, 1.6, 3.2)) {
+Diced dice_ring_at(const DicingRate& rate, const Vec3d& eye = Vec3d(0.4, 1.6, 3.2)) {
     Diced d{PatchNetwork(test::ring_patches(8, 6)), camera_at(eye), {}, {}};
-    DicingRate rate;
-    rate.pixels = rate_px;
     d.plan = plan_dicing(d.net, d.cam, rate);
     d.mesh = dice(d.net, d.plan);
     return d;
+}
+
+Diced dice_ring(double rate_px, const Vec3d& eye = Vec3d(0.4, 1.6, 3.2)) {
+    DicingRate rate;
+    rate.pixels = rate_px;
+    return dice_ring_at(rate, eye);
+}
+
+// Every undirected mesh edge is used by exactly two triangles, in opposite directions: no
+// cracks, no T-junctions, consistent winding.
+void expect_closed_manifold(const TriangleMesh& mesh, const std::string& what) {
+    std::map<std::pair<uint32_t, uint32_t>, int> directed;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
+            ASSERT_NE(a, b) << "degenerate triangle " << t << " " << what;
+            ++directed[{a, b}];
+        }
+    for (const auto& [e, n] : directed) {
+        ASSERT_EQ(n, 1) << "edge used twice in one direction " << what;
+        ASSERT_EQ(directed.count({e.second, e.first}), 1u) << "open edge " << what;
+    }
 }
 
 TEST(Dice, SharedBordersGetTheSameSegmentCountFromBothSides) {
@@ -50,22 +73,10 @@ TEST(Dice, SharedBordersGetTheSameSegmentCountFromBothSides) {
 }
 
 TEST(Dice, ClosedNetworkGivesAClosedManifold) {
-    // Every undirected mesh edge is used by exactly two triangles, in opposite directions: no
-    // cracks, no T-junctions, consistent winding.
-    for (double rate : {1.0, 3.0, 17.0}) {
-        const Diced d = dice_ring(rate);
-        std::map<std::pair<uint32_t, uint32_t>, int> directed;
-        for (size_t t = 0; t < d.mesh.triangle_count(); ++t)
-            for (int k = 0; k < 3; ++k) {
-                const uint32_t a = d.mesh.indices[3 * t + k], b = d.mesh.indices[3 * t + (k + 1) % 3];
-                ASSERT_NE(a, b) << "degenerate triangle " << t;
-                ++directed[{a, b}];
-            }
-        for (const auto& [e, n] : directed) {
-            ASSERT_EQ(n, 1) << "edge used twice in one direction at rate " << rate;
-            ASSERT_EQ(directed.count({e.second, e.first}), 1u) << "open edge at rate " << rate;
-        }
-    }
+    for (double rate : {1.0, 3.0, 17.0}) expect_closed_manifold(dice_ring(rate).mesh, "at rate " + std::to_string(rate));
+    // A frame's rate: the flatness rule and hidden patches coarser, from near, far and inside.
+    for (const Vec3d& eye : {Vec3d(0.4, 1.6, 3.2), Vec3d(0.1, 0.3, 1.6), Vec3d(3, 9, 20), Vec3d(0, 0, 0)})
+        expect_closed_manifold(dice_ring_at(DicingRate::for_frame(1.0, 4.0), eye).mesh, "with a frame's rate");
 }
 
 // A dome: a periodic-by-open spline surface whose first control row is one point (a pole, like the
@@ -113,29 +124,156 @@ TEST(Dice, APoleBecomesOneVertexAndTheMeshStaysManifold) {
         }
 }
 
-TEST(Dice, TrianglesStayWithinHalfAPixelOfTheSurface) {
-    const Diced d = dice_ring(1.0);
+// The largest on-screen distance between a triangle's point and the surface at the same (u, w)
+// (what the shading and the texture see), and the largest angle between the interpolated
+// corner normals and the surface's normal there, over the on-screen triangles of the patches
+// that `counts` says (all when it is empty).
+struct SurfaceError {
+    double pixels = 0, normal_radians = 0;
+};
+SurfaceError surface_error(const Diced& d, const std::vector<bool>& counts = {}) {
     const TriangleMesh& m = d.mesh;
-    double worst = 0;
-    const double bary[4][3] = {{1 / 3.0, 1 / 3.0, 1 / 3.0}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}};
+    SurfaceError worst;
+    const double bary[7][3] = {{1 / 3.0, 1 / 3.0, 1 / 3.0}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5},
+                               {0.25, 0.25, 0.5},         {0.5, 0.25, 0.25}, {0.25, 0.5, 0.25}};
     for (size_t t = 0; t < m.triangle_count(); ++t) {
+        if (!counts.empty() && !counts[m.triangle_patch[t]]) continue;
         const BiquarticPatch& patch = d.net.patch(m.triangle_patch[t]);
         for (const auto& b : bary) {
-            Vec3d flat(0.0);
+            Vec3d flat(0.0), n(0.0);
             Vec2d uw(0.0);
             for (int k = 0; k < 3; ++k) {
                 flat += Vec3d(m.positions[m.indices[3 * t + k]]) * b[k];
+                n += Vec3d(m.normals[m.indices[3 * t + k]]) * b[k];
                 uw += Vec2d(m.corner_uw[3 * t + k]) * b[k];
             }
             Vec2d r0, r1;
             double z0, z1;
             if (!d.cam.project(flat, r0, z0) || !d.cam.project(patch.evaluate(uw.x, uw.y), r1, z1)) continue;
             if (r1.x < 0 || r1.y < 0 || r1.x > d.cam.width || r1.y > d.cam.height) continue;
-            worst = std::max(worst, (r0 - r1).length());
+            worst.pixels = std::max(worst.pixels, (r0 - r1).length());
+            const Vec3d truth = patch.normal(uw.x, uw.y);
+            worst.normal_radians = std::max(worst.normal_radians, std::atan2(n.cross(truth).length(), n.dot(truth)));
         }
     }
-    EXPECT_LT(worst, 0.5);
-    EXPECT_GT(worst, 0.0);
+    return worst;
+}
+
+TEST(Dice, TrianglesStayWithinHalfAPixelOfTheSurface) {
+    const SurfaceError e = surface_error(dice_ring(1.0));
+    EXPECT_LT(e.pixels, 0.5);
+    EXPECT_GT(e.pixels, 0.0);
+}
+
+// The patches that a frame's rate dices at its own rate (not hidden).
+std::vector<bool> seen_patches(const Diced& d) {
+    const std::vector<uint8_t> hidden = hidden_patches(d.net, d.cam);
+    std::vector<bool> seen(d.net.size());
+    for (uint32_t p = 0; p < d.net.size(); ++p) seen[p] = !hidden[p];
+    return seen;
+}
+
+TEST(Dice, TheFlatnessRuleDicesFewerTrianglesWithinAQuarterOfAPixel) {
+    for (const Vec3d& eye : {Vec3d(0.4, 1.6, 3.2), Vec3d(0.1, 0.5, 1.4)}) {
+        const Diced fine = dice_ring(1.0, eye), flat = dice_ring_at(DicingRate::for_frame(1.0, 4.0), eye);
+        EXPECT_LT(flat.mesh.triangle_count() * 4, fine.mesh.triangle_count()) << "fewer than a quarter";
+        // Where the camera sees the ring: the chords within the flatness tolerance (0.25 px), and
+        // the shading normal within a degree of the surface's.
+        const SurfaceError e = surface_error(flat, seen_patches(flat));
+        EXPECT_LT(e.pixels, 0.25);
+        EXPECT_GT(e.pixels, 0.02) << "the rule lets the chords stray further than 1-pixel edges do";
+        EXPECT_LT(e.normal_radians, 0.0175);
+        // Hidden patches: at offscreen_scale (4) times the tolerance.
+        std::vector<bool> hidden = seen_patches(flat);
+        hidden.flip();
+        EXPECT_LT(surface_error(flat, hidden).pixels, 1.0);
+    }
+}
+
+TEST(Dice, AFlatPatchGetsTheSmallestGridAndATwistingOneSegmentsForItsNormal) {
+    // A square 2 units wide 4 units in front of the camera: some 300 pixels wide on screen.
+    const DicingCamera cam = camera_at(Vec3d(0, 0, 4));
+    BiquarticPatch flat, twisted;
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i) {
+            const double x = -1 + 0.5 * i, y = -1 + 0.5 * j;
+            flat.cp(i, j) = Vec3d(x, y, 0);
+            twisted.cp(i, j) = Vec3d(x, y, 0.5 * x * y);  // a saddle: straight borders, a turning normal
+        }
+    const DicingRate rate = DicingRate::for_frame(1.0, 4.0);
+    const PatchDicing f = plan_dicing(PatchNetwork({flat}), cam, rate)[0];
+    EXPECT_EQ(f.nu, 2);
+    EXPECT_EQ(f.nw, 2);
+    for (int e = 0; e < 4; ++e) EXPECT_EQ(f.edge[e], 1);
+    EXPECT_GT(plan_dicing(PatchNetwork({flat}), cam, DicingRate{})[0].edge[0], 200) << "the length rule alone";
+    // The saddle's borders are straight lines, but the normal turns along them by about 48 degrees
+    // (from (0.5, 0.5, 1) to (0.5, -0.5, 1)): the turn rule asks for 0.2 radians per segment.
+    const PatchDicing t = plan_dicing(PatchNetwork({twisted}), cam, rate)[0];
+    const NormalTurn turn = normal_turn(twisted);
+    for (int e = 0; e < 4; ++e) {
+        EXPECT_NEAR(turn.edge[e], std::acos(2.0 / 3.0), 1e-3);
+        EXPECT_EQ(t.edge[e], int(std::ceil(turn.edge[e] / 0.2)));
+    }
+    EXPECT_GE(t.nu, 5);
+    EXPECT_GE(t.nw, 5);
+}
+
+TEST(Dice, PatchesBehindOthersOrOutsideTheFrameAreHidden) {
+    const DicingCamera cam = camera_at(Vec3d(0, 0, 4));
+    // A dome in front, another dome the same size right behind it, one far right of the frame,
+    // one behind the camera, and one facing away with nothing in front of it.
+    auto dome = [](const Vec3d& at, double side, bool flip) {
+        BiquarticPatch p;
+        for (int j = 0; j < 5; ++j)
+            for (int i = 0; i < 5; ++i) {
+                const double a = side * (-0.5 + 0.25 * i), b = side * (-0.5 + 0.25 * j);
+                p.cp(i, j) = at + (flip ? Vec3d(b, a, 0) : Vec3d(a, b, 0)) - Vec3d(0, 0, 0.3 * (a * a + b * b));
+            }
+        return p;
+    };
+    const PatchNetwork net({dome(Vec3d(0, 0, 0), 1.0, false), dome(Vec3d(0, 0, -1), 0.9, false),
+                            dome(Vec3d(12, 0, 0), 1.0, false), dome(Vec3d(0, 0, 8), 1.0, false),
+                            dome(Vec3d(-1.2, 0, 0), 1.0, true)});
+    const std::vector<uint8_t> hidden = hidden_patches(net, cam);
+    EXPECT_EQ(hidden, (std::vector<uint8_t>{0, 1, 1, 1, 0}));
+    // Peeking out by about 4 pixels (a buffer cell) past the front dome's outline, the one behind
+    // is seen.
+    const PatchNetwork peeking({dome(Vec3d(0, 0, 0), 1.0, false), dome(Vec3d(0.2, 0, -1), 0.9, false)});
+    EXPECT_EQ(hidden_patches(peeking, cam), (std::vector<uint8_t>{0, 0}));
+    // A hidden patch is diced coarser than the same patch seen (the length rule: 4 times the
+    // edge length, a sixteenth of the grid).
+    DicingRate rate;
+    rate.coarser_hidden = true;
+    const std::vector<PatchDicing> plan = plan_dicing(net, cam, rate);
+    const std::vector<PatchDicing> seen = plan_dicing(PatchNetwork({net.patch(1)}), cam, rate);
+    EXPECT_GT(seen[0].edge[0], 100);
+    EXPECT_NEAR(plan[1].edge[0], seen[0].edge[0] / 4.0, 1.0);
+    EXPECT_LT(plan[1].nu * plan[1].nw * 10, seen[0].nu * seen[0].nw);
+}
+
+TEST(Dice, TheCameraNeverSeesAHiddenPatch) {
+    // Rays through every pixel of the frame, against the ring diced at the length rule alone:
+    // none may land on a patch the frame's rate dices as hidden, from near and far.
+    for (const Vec3d& eye : {Vec3d(0.4, 1.6, 3.2), Vec3d(2.5, 0.2, 0.4), Vec3d(0.1, 0.5, 1.4)}) {
+        const Diced d = dice_ring(2.0, eye);
+        const std::vector<bool> seen = seen_patches(d);
+        EXPECT_LT(std::count(seen.begin(), seen.end(), true), int(seen.size())) << "some patches are hidden";
+        RayDevice device;
+        const RayScene scene(device, d.mesh, std::vector<uint32_t>(d.net.size(), 0));
+        const Mat4d to_world = d.cam.world_to_camera.inverse();
+        int hits = 0;
+        for (int y = 0; y < d.cam.height; ++y)
+            for (int x = 0; x < d.cam.width; ++x) {
+                const Vec3d dir_cam((x + 0.5 - 0.5 * d.cam.width) / d.cam.focal_px,
+                                    -(y + 0.5 - 0.5 * d.cam.height) / d.cam.focal_px, -1.0);
+                const Vec3d dir = transform_direction(to_world, dir_cam).normalized();
+                const RayHit hit = scene.intersect(Ray{Vec3f(d.cam.eye()), Vec3f(dir)});
+                if (!hit.found()) continue;
+                ++hits;
+                ASSERT_TRUE(seen[d.mesh.triangle_patch[hit.element]]) << "pixel " << x << ", " << y;
+            }
+        EXPECT_GT(hits, 1000);
+    }
 }
 
 TEST(Dice, EveryVertexKnowsWhereOnWhichPatchItWasEvaluated) {
@@ -217,9 +355,7 @@ double exact_hit_near(const TriangleMesh& mesh, const Vec3d& o, const Vec3d& d, 
     return -1;
 }
 
-TEST(Dice, RaysAimedAtSharedBordersNeverPassThrough) {
-    const Vec3d eye(0.4, 1.6, 3.2);
-    const Diced d = dice_ring(1.0, eye);
+void expect_no_ray_through_a_border(const Diced& d, const Vec3d& eye, int min_rays) {
     const TriangleMesh& mesh = d.mesh;
     RayDevice device;
     const RayScene scene(device, mesh, std::vector<uint32_t>(d.net.size(), 0));
@@ -268,10 +404,22 @@ TEST(Dice, RaysAimedAtSharedBordersNeverPassThrough) {
             }
         }
     }
-    EXPECT_GT(rays, 20000);
+    EXPECT_GT(rays, min_rays);
     EXPECT_EQ(failures, 0) << "of " << rays << " rays";
     EXPECT_LT(grazing, rays / 200) << "silhouette grazes";
     EXPECT_LT(embree_vertex_misses, rays / 200) << "Embree misses at exact vertex hits";
+}
+
+TEST(Dice, RaysAimedAtSharedBordersNeverPassThrough) {
+    const Vec3d eye(0.4, 1.6, 3.2);
+    expect_no_ray_through_a_border(dice_ring(1.0, eye), eye, 20000);
+}
+
+TEST(Dice, RaysAimedAtSharedBordersNeverPassThroughAFramesCoarserMesh) {
+    // Seen patches beside hidden ones, flat ones beside curved ones: the borders' counts are
+    // still made once per border, so the coarser mesh is as closed.
+    const Vec3d eye(0.4, 1.6, 3.2);
+    expect_no_ray_through_a_border(dice_ring_at(DicingRate::for_frame(1.0, 4.0), eye), eye, 2000);
 }
 
 }  // namespace

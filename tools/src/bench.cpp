@@ -91,6 +91,16 @@ int bench_face(const std::string& face_path, int rebuilds) {
         return 0;
 }
 
+// The pixels of the display window (the delivered format, overscan left out) that the frame
+// covers: alpha > 0 in the frame's own filtered alpha, so an edge pixel that any sample hit counts.
+size_t covered_pixels(const kao::Film& film) {
+    size_t covered = 0;
+    for (int y = -film.y0; y < -film.y0 + film.display_height; ++y)
+        for (int x = -film.x0; x < -film.x0 + film.display_width; ++x)
+            covered += film.rgba[4 * film.index(x, y) + 3] > 0.0f;
+    return covered;
+}
+
 // The median and the largest of a list of times.
 nlohmann::json spread(std::vector<double> t) {
     std::sort(t.begin(), t.end());
@@ -196,13 +206,17 @@ int main(int argc, char** argv) {
 
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
+        const size_t covered = covered_pixels(r.film);
         const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
         nlohmann::json j = {
             {"shot", shot_path}, {"frame", frame}, {"width", width}, {"height", height}, {"samples", samples},
             {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
+                         {"dicing_plan", r.seconds.dicing_plan},
                          {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
                          {"total", total}}},
-            {"triangles", r.triangles}, {"rays", r.stats.rays},
+            {"triangles", r.triangles}, {"covered_pixels", covered},
+            {"triangles_per_covered_pixel", covered ? double(r.triangles) / double(covered) : 0.0},
+            {"rays", r.stats.rays},
             {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
             {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
             {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};

@@ -2,6 +2,7 @@
 // written for Blender.
 #include "cycles_scene.h"
 #include "render/film_camera.h"
+#include "render/frame_renderer.h"
 #include "tessellate/dice.h"
 #include <nlohmann/json.hpp>
 #include <algorithm>
@@ -80,10 +81,7 @@ CyclesExport export_cycles_scene(const Shot& shot, int frame, const std::vector<
     std::filesystem::create_directories(dir);
     const FrameState state = evaluate(shot, build_world_surfaces(shot, frame), frame);
     const FilmCamera camera(state.camera, shot.format);
-    DicingRate rate;
-    rate.pixels = shot.settings.dicing_rate_px;
-    rate.offscreen_scale = shot.settings.offscreen_dicing_scale;
-    const TriangleMesh mesh = dice(*state.network, camera.dicing_camera(), rate);
+    const TriangleMesh mesh = dice(*state.network, camera.dicing_camera(), frame_dicing_rate(shot.settings));
 
     // Each vertex's albedo: its corners' shader albedos (patch, (u, w), reference point), averaged
     // over the triangles that share it.
