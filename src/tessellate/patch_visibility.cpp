@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kGrid = 8;            // segments per direction of a patch's coarse grid
 constexpr int kPoints = kGrid + 1;  // grid points per direction
-constexpr double kCellPx = 4.0;     // frame pixels per buffer cell, each way
+constexpr double kCellPx = 2.0;     // frame pixels per buffer cell, each way
 
 // A patch's coarse grid on the buffer: points in cell units with their depths, and how far the
 // grid may stray from the patch (world units, the flatness bound at kGrid segments).
@@ -49,14 +49,16 @@ ProjectedGrid project_grid(const BiquarticPatch& patch, const DicingCamera& cam,
 }
 
 // Calls f(cell index, depth) for every buffer cell whose centre lies in the triangle (a, b, c) of
-// the grid, with the depth interpolated as 1/depth is (linear on screen), and for the cells of
-// its three corners (a triangle smaller than a cell is not lost).
+// the grid, with the depth interpolated as 1/depth is (linear on screen), and with `corners` for
+// the cells of its three corners too (a seen triangle smaller than a cell is not lost; an
+// occluder must not fill a cell it only touches).
 template <class F>
-void rasterise(const ProjectedGrid& g, int a, int b, int c, const DepthBuffer& buf, const F& f) {
+void rasterise(const ProjectedGrid& g, int a, int b, int c, const DepthBuffer& buf, bool corners, const F& f) {
     const int v[3] = {a, b, c};
     for (int k : v) {
         const int cx = int(std::floor(g.x[k])), cy = int(std::floor(g.y[k]));
-        if (cx >= 0 && cy >= 0 && cx < buf.width && cy < buf.height) f(size_t(cy) * buf.width + cx, g.depth[k]);
+        if (corners && cx >= 0 && cy >= 0 && cx < buf.width && cy < buf.height)
+            f(size_t(cy) * buf.width + cx, g.depth[k]);
     }
     const double ax = g.x[a], ay = g.y[a], bx = g.x[b], by = g.y[b], cx = g.x[c], cy = g.y[c];
     const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
@@ -79,12 +81,12 @@ void rasterise(const ProjectedGrid& g, int a, int b, int c, const DepthBuffer& b
 
 // Every triangle of the grid (two per cell).
 template <class F>
-void rasterise_grid(const ProjectedGrid& g, const DepthBuffer& buf, const F& f) {
+void rasterise_grid(const ProjectedGrid& g, const DepthBuffer& buf, bool corners, const F& f) {
     for (int j = 0; j < kGrid; ++j)
         for (int i = 0; i < kGrid; ++i) {
             const int a = i + kPoints * j, b = a + 1, c = a + 1 + kPoints, d = a + kPoints;
-            rasterise(g, a, b, c, buf, f);
-            rasterise(g, a, c, d, buf, f);
+            rasterise(g, a, b, c, buf, corners, f);
+            rasterise(g, a, c, d, buf, corners, f);
         }
 }
 
@@ -122,7 +124,8 @@ std::vector<uint8_t> hidden_patches(const PatchNetwork& net, const DicingCamera&
     // The occluders, in patch order (a minimum: the same buffer whatever the order).
     for (const ProjectedGrid& g : grids) {
         if (g.in_front < kPoints * kPoints) continue;
-        rasterise_grid(g, buf, [&](size_t cell, double depth) { buf.far[cell] = std::min(buf.far[cell], depth + g.stray); });
+        rasterise_grid(g, buf, false,
+                       [&](size_t cell, double depth) { buf.far[cell] = std::min(buf.far[cell], depth + g.stray); });
     }
     const std::vector<double> far = widened(buf);
     std::vector<uint8_t> hidden(net.size(), 0);
@@ -133,7 +136,8 @@ std::vector<uint8_t> hidden_patches(const PatchNetwork& net, const DicingCamera&
             return;
         }
         bool seen = false;
-        rasterise_grid(g, buf, [&](size_t cell, double depth) { seen = seen || depth - g.stray <= far[cell] * (1 + 1e-6); });
+        rasterise_grid(g, buf, true,
+                       [&](size_t cell, double depth) { seen = seen || depth - g.stray <= far[cell] * (1 + 1e-6); });
         hidden[p] = !seen;
     });
     return hidden;
