@@ -165,10 +165,8 @@ TEST(MotionBlur, ShutterClosedIsTheStillPathBitForBit) {
     // The still path by hand: the frame's state, diced, traced from its camera alone.
     const FrameState state = evaluate(shot, build_world_surfaces(shot), 10);
     const FilmCamera camera(state.camera, shot.format);
-    DicingRate rate;
-    rate.pixels = shot.settings.dicing_rate_px;
     RayDevice device;
-    const RayScene scene(device, dice(*state.network, camera.dicing_camera(), rate), {0});
+    const RayScene scene(device, dice(*state.network, camera.dicing_camera(), frame_dicing_rate(shot.settings)), {0});
     IntegratorSettings is;
     is.samples = shot.settings.samples;
     is.frame_key = 10;
