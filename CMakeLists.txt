@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(Threads REQUIRED)
 # Debian 12's CMake configs for OpenImageIO and OpenColorIO are broken (docs/ARCHITECTURE.md:
 # Build): pkg-config.
 find_package(PkgConfig REQUIRED)
@@ -68,7 +69,22 @@ kao_layer(batch      USES kao_io kao_shaders)
 # The face's two products beside rendering: the glTF export and the inspection pictures.
 kao_layer(export     USES kao_batch)
 kao_layer(inspection USES kao_batch)
-kao_layer(cli        USES kao_export kao_inspection kao_batch CLI11::CLI11)
+# `kao edit`: the browser editor of a face's feature points, its page embedded (src/edit/page/).
+# cpp-httplib (libcpp-httplib-dev): Debian builds it as a library, with its pkg-config file.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Only the files that include httplib.h get its flags (its -D options change its classes' layout).
+kao_layer(edit       USES kao_inspection kao_batch nlohmann_json::nlohmann_json)
+target_link_libraries(kao_edit PRIVATE PkgConfig::HTTPLIB)
+file(GLOB kao_edit_page CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/edit/page/*)
+list(JOIN kao_edit_page "|" kao_edit_page_joined)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/edit/page_files.cpp
+                   COMMAND ${CMAKE_COMMAND} "-DFILES=${kao_edit_page_joined}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/edit/page_files.cpp
+                           -P ${CMAKE_CURRENT_SOURCE_DIR}/src/edit/embed_page.cmake
+                   DEPENDS ${kao_edit_page} ${CMAKE_CURRENT_SOURCE_DIR}/src/edit/embed_page.cmake
+                   COMMENT "Embedding the kao edit page" VERBATIM)
+target_sources(kao_edit PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/edit/page_files.cpp)
+target_link_libraries(kao_edit PUBLIC Threads::Threads)
+kao_layer(cli        USES kao_edit kao_export kao_inspection kao_batch CLI11::CLI11)
 target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
 target_compile_definitions(kao_io PRIVATE KAO_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/scenes/ocio/config.ocio"
                                           KAO_DEFAULT_HEAD_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/scenes/head-model")
@@ -107,7 +123,10 @@ if(KAO_BUILD_TESTS)
   add_executable(kao_tests ${kao_test_srcs} ${kao_test_support} tools/src/motion_truth.cpp)
   target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tools/src)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
-  target_link_libraries(kao_tests PRIVATE kao_export kao_inspection kao_batch GTest::gtest_main ZLIB::ZLIB)
+  target_link_libraries(kao_tests PRIVATE kao_edit kao_export kao_inspection kao_batch GTest::gtest_main ZLIB::ZLIB)
+  # The tests that talk HTTP (httplib's client) compile with its flags; the library comes with kao_edit.
+  set_source_files_properties(tests/edit/edit_server_test.cpp tests/edit/edit_command_test.cpp
+                              PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS_OTHER}")
   target_compile_definitions(kao_tests PRIVATE
     KAO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" KAO_BINARY="$<TARGET_FILE:kao>"
     KAO_PHOTOGRAPH_BINARY="$<TARGET_FILE:kao_photograph>" KAO_BENCH_BINARY="$<TARGET_FILE:kao_bench>"
@@ -119,4 +138,10 @@ if(KAO_BUILD_TESTS)
   add_test(NAME Farm.SlurmJobArrayMatchesLocalRender
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:kao>)
   set_tests_properties(Farm.SlurmJobArrayMatchesLocalRender PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # kao edit in a real browser: headless chromium driven by puppeteer-core (tools/setup installs
+  # both); skipped (exit 77) with a message when either is missing. Screenshots in the folder.
+  add_test(NAME Edit.BrowserDragSaveAndError
+           COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/tests/edit/edit_browser_test.js $<TARGET_FILE:kao>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/node ${CMAKE_CURRENT_BINARY_DIR}/edit-browser-test)
+  set_tests_properties(Edit.BrowserDragSaveAndError PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

@@ -1,7 +1,8 @@
-// The kao command line with CLI11: `render` and `check` here; `build`, `expression encode|apply|sheet`
-// and `export` from their own files (cli/*_command); every error mapped to its exit code.
+// The kao command line with CLI11: `render` and `check` here; `build`, `expression encode|apply|sheet`,
+// `export` and `edit` from their own files (cli/*_command); every error mapped to its exit code.
 #include "cli/cli.h"
 #include "cli/build_command.h"
+#include "cli/edit_command.h"
 #include "cli/expression_command.h"
 #include "cli/expression_sheet_command.h"
 #include "cli/export_command.h"
@@ -160,6 +161,8 @@ int run_cli(int argc, char** argv) {
     const ExpressionCommands expr = add_expression_commands(app, expr_req);
     ExportRequest export_req;
     CLI::App* exporter = add_export_command(app, export_req);
+    EditRequest edit_req;
+    CLI::App* edit = add_edit_command(app, edit_req);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -174,6 +177,7 @@ int run_cli(int argc, char** argv) {
         if (expr.apply->parsed()) return expression_apply_command(expr_req);
         if (expr.sheet->parsed()) return expression_sheet_command(expr_req);
         if (exporter->parsed()) return export_command(export_req);
+        if (edit->parsed()) return edit_command(edit_req);
         return 2;
     });
 }

@@ -20,12 +20,6 @@ std::vector<std::string> landmark_names() {
     return names;
 }
 
-// Whether the table puts `l` on this photo.
-bool belongs_on(const Landmark& l, bool front, ShownSide shows) {
-    if (front) return l.on_front;
-    return l.on_side && (l.side == Side::Medial || (l.side == Side::Right) == (shows == ShownSide::Right));
-}
-
 std::string photo_image(const JsonField& f, const std::string& face_path, FacePhoto& photo) {
     const JsonField img = f.required("image", "the photo's image file");
     const std::string rel = img.string("an image path");
@@ -47,7 +41,7 @@ PhotoCalibration read_calibration(const JsonField& f) {
     return c;
 }
 
-void read_points(const JsonField& f, bool front, ShownSide shows, FacePhoto& photo) {
+void read_points(const JsonField& f, bool front, ShownSide shows, FacePoints required, FacePhoto& photo) {
     if (!f.value().is_object()) f.expected("an object of landmark names to pixels [x, y]");
     const std::string which = front ? "front" : "side";
     for (const auto& item : f.value().items()) {
@@ -58,7 +52,7 @@ void read_points(const JsonField& f, bool front, ShownSide shows, FacePhoto& pho
             p.fail("unknown landmark \"" + item.key() + "\"" +
                    (near.empty() ? std::string(" (see the landmark table in the README)") : " (did you mean \"" + near + "\"?)"));
         }
-        if (!belongs_on(*l, front, shows))
+        if (!entered_on(*l, front, shows))
             p.fail("landmark \"" + l->name + "\" is not entered on the " + which + " photo" +
                    (front ? "" : shows == ShownSide::Right ? " (it shows the subject's right side)" : " (it shows the subject's left side)"));
         p.expect_array("a pixel [x, y]", 2);
@@ -69,12 +63,14 @@ void read_points(const JsonField& f, bool front, ShownSide shows, FacePhoto& pho
                    std::to_string(photo.height) + ")");
         photo.points[l->name] = px;
     }
+    if (required == FacePoints::AsPlaced) return;
     for (const Landmark& l : landmark_table())
-        if (belongs_on(l, front, shows) && !photo.points.count(l.name))
+        if (entered_on(l, front, shows) && !photo.points.count(l.name))
             f.fail("missing landmark \"" + l.name + "\" (" + l.description + ")");
 }
 
-FacePhoto read_photo(const JsonField& f, const std::string& face_path, bool front, ShownSide& shows) {
+FacePhoto read_photo(const JsonField& f, const std::string& face_path, bool front, FacePoints required,
+                     ShownSide& shows) {
     if (front)
         f.expect_object({"image", "color_space", "calibration", "points"}, "the front photo");
     else
@@ -89,7 +85,7 @@ FacePhoto read_photo(const JsonField& f, const std::string& face_path, bool fron
         shows = v == "right" ? ShownSide::Right : ShownSide::Left;
     }
     if (f.has("calibration")) photo.calibration = read_calibration(f.at("calibration"));
-    read_points(f.required("points", "the feature points entered on this photo"), front, shows, photo);
+    read_points(f.required("points", "the feature points entered on this photo"), front, shows, required, photo);
     return photo;
 }
 
@@ -192,8 +188,17 @@ void read_parameters(const JsonField& root, FaceParameters& p) {
 
 }  // namespace
 
+bool entered_on(const Landmark& l, bool front, ShownSide shows) {
+    if (front) return l.on_front;
+    return l.on_side && (l.side == Side::Medial || (l.side == Side::Right) == (shows == ShownSide::Right));
+}
+
 FaceDescription load_face_file(const std::string& path) {
-    const JsonDocument doc = load_json_file(path, "face file");
+    return read_face_file(read_text_file(path, "face file"), path);
+}
+
+FaceDescription read_face_file(const std::string& text, const std::string& path, FacePoints points) {
+    const JsonDocument doc(text, path);
     const JsonField root = doc.root();
     root.expect_object({"kao_face", "name", "photos", "eyes", "mouth", "teeth", "texture", "head_model",
                         "global_offsets", "local_corrections"},
@@ -207,10 +212,10 @@ FaceDescription load_face_file(const std::string& path) {
     photos.expect_object({"front", "side"}, "the photos {front, side}");
     ShownSide shows = ShownSide::Right;
     // The side photo first: which side it shows is part of checking its points.
-    face.photos.side = read_photo(photos.required("side", "the side photo"), path, false, shows);
+    face.photos.side = read_photo(photos.required("side", "the side photo"), path, false, points, shows);
     face.photos.shows = shows;
     const JsonField front = photos.required("front", "the front photo");
-    face.photos.front = read_photo(front, path, true, shows);
+    face.photos.front = read_photo(front, path, true, points, shows);
     check_sides(front.at("points"), face.photos.front);
     read_parameters(root, face.params);
     return face;

@@ -1,0 +1,151 @@
+// FacePreview: the rebuild, the predictions and the views behind `kao edit`'s page.
+#include "edit/face_preview.h"
+#include "base/error.h"
+#include "face/neutral_input.h"
+#include "inspection/inspection_views.h"
+#include "io/face_file.h"
+#include "io/head_model_file.h"
+#include "render/frame_renderer.h"
+#include "shaders/zebra.h"
+#include "surface/silhouette.h"
+#include <chrono>
+#include <cmath>
+
+namespace kao {
+
+namespace {
+
+// The direction each photo's parallel camera looks from (toward it from the head) [S4.2].
+Vec3d photo_view(const PhotoMapping& m, bool front) { return front ? Vec3d(0, 0, 1) : Vec3d(m.side_sign < 0 ? 1 : -1, 0, 0); }
+
+// The view direction of a yaw and pitch in degrees: yaw 0, pitch 0 is the front.
+Vec3d view_direction(double yaw_deg, double pitch_deg) {
+    const double yaw = yaw_deg * kPi / 180, pitch = std::clamp(pitch_deg, -85.0, 85.0) * kPi / 180;
+    return Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+}
+
+FaceInstance preview_instance(const FaceDescription& face, const PhotoReconstruction& rec, const FaceBuildInput& input) {
+    FaceInstance f;
+    f.id = face.name;
+    f.description = face;
+    f.reconstruction = rec;
+    f.head = input.head;
+    return f;
+}
+
+// The face's skin (no mouth interior) with reflection lines, unlit, framed on the face.
+Image render_zebra(const FaceInstance& face, const FaceSurface& s, const Vec3d& dir, int size) {
+    Shot shot = view_shot(face, s, face_centre(s), dir, 1.0);
+    shot.format = Format{size, size, 1.0};
+    shot.settings.samples = 4;
+    std::vector<BiquarticPatch> skin = s.patches().patches;
+    skin.resize(s.skin_patch_count());
+    shot.surfaces = {Surface{"face", std::move(skin), face.transform, {}}};
+    const ZebraShader zebra;
+    const FrameRenderer renderer(shot, {&zebra}, {});
+    return film_image(renderer.render(1).film);
+}
+
+}  // namespace
+
+bool all_points_placed(const FaceDescription& face) {
+    for (const Landmark& l : landmark_table())
+        for (bool front : {true, false})
+            if (entered_on(l, front, face.photos.shows) && !(front ? face.photos.front : face.photos.side).points.count(l.name))
+                return false;
+    return true;
+}
+
+FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, bool head_model,
+                         const FacePreview* keep_head_of)
+    : face_(face), head_fitted_(!head_model) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!all_points_placed(face_)) {
+        // Still being placed: suggestions once the head can be fitted (two points on both photos
+        // for S4.3, four for the fit); until then, none and no error.
+        try {
+            rec_ = reconstruct_points(face_.photos, face_.path);
+            if (head_model) {
+                const std::shared_ptr<const HeadModel> model = shared_head_model();
+                predict_unplaced(fit_head(*model, rec_.points), *model);
+            }
+        } catch (const InputError&) {
+        }
+    } else {
+        try {
+            rec_ = reconstruct_points(face_.photos, face_.path);
+            warnings_ = rec_.warnings;
+            FittedHead fit;
+            std::shared_ptr<const FaceHead> head;
+            auto t = std::chrono::steady_clock::now();
+            const auto lap = [&t](double& total) {
+                const auto now = std::chrono::steady_clock::now();
+                total += std::chrono::duration<double>(now - t).count();
+                t = now;
+            };
+            if (head_model && keep_head_of && keep_head_of->built() && keep_head_of->input_.head) {
+                head = keep_head_of->input_.head;
+                head_warnings_ = keep_head_of->head_warnings_;
+            } else if (head_model) {
+                head = face_head(face_, rec_, &fit, photos.silhouette(face_.photos.front).get(),
+                                 photos.silhouette(face_.photos.side).get());
+                head_warnings_ = fit.warnings;
+                head_fitted_ = true;
+            }
+            warnings_.insert(warnings_.end(), head_warnings_.begin(), head_warnings_.end());
+            lap(stages_["head_fit"]);
+            input_ = neutral_input(face_, rec_, std::move(head));
+            surface_ = std::make_shared<const FaceSurface>(build_face_surface(input_));
+            lap(stages_["surface"]);
+        } catch (const InputError& e) {
+            error_ = {{e.what(), e.where()}};
+        } catch (const std::exception& e) {
+            error_ = {{e.what(), ""}};
+        }
+    }
+    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void FacePreview::predict_unplaced(const FittedHead& fit, const HeadModel& model) {
+    const Eigen::VectorXd shape = model.shape(fit.identity, fit.expression);
+    for (const Landmark& l : landmark_table()) {
+        if (!model.landmarks.count(l.name)) continue;
+        const Vec3d world = fit.to_world(model.landmark(shape, l.name));
+        if (entered_on(l, true, face_.photos.shows) && !face_.photos.front.points.count(l.name))
+            front_guess_[l.name] = rec_.mapping.front_pixel(world);
+        if (entered_on(l, false, face_.photos.shows) && !face_.photos.side.points.count(l.name))
+            side_guess_[l.name] = rec_.mapping.side_pixel(world);
+    }
+}
+
+std::vector<PhotoSegment> FacePreview::outline(bool front) const {
+    std::vector<PhotoSegment> out;
+    if (!surface_) return out;
+    std::vector<BiquarticPatch> skin = surface_->patches().reference;  // the skin as photographed
+    skin.resize(surface_->skin_patch_count());
+    const PhotoMapping& m = rec_.mapping;
+    for (const SilhouetteSegment& seg : silhouette_segments(skin, photo_view(m, front), 4))
+        out.push_back(front ? PhotoSegment{m.front_pixel(seg.a), m.front_pixel(seg.b)}
+                            : PhotoSegment{m.side_pixel(seg.a), m.side_pixel(seg.b)});
+    return out;
+}
+
+Image FacePreview::render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
+                          DecodedPhotos& photos) const {
+    if (!surface_) throw InputError(face_.path, "", "the face is not built yet");
+    std::shared_ptr<const FaceSurface> shown = surface_;
+    if (!view.expression.empty() && view.weight != 0) {
+        const auto e = library.find(view.expression);
+        if (e == library.end()) throw InputError("view", "expression", "no expression \"" + view.expression + "\" in the library");
+        shown = std::make_shared<const FaceSurface>(build_face_surface(posed_input(input_, *surface_, {{&e->second, view.weight}})));
+    }
+    const FaceInstance face = preview_instance(face_, rec_, input_);
+    const Vec3d dir = view_direction(view.yaw_deg, view.pitch_deg);
+    if (view.kind == ViewKind::Zebra) return render_zebra(face, *shown, dir, size);
+    Shot shot = view_shot(face, *surface_, points_centre(*surface_), dir, 1.6);  // framed on the neutral face
+    shot.format = Format{size, size, 1.0};
+    shot.settings.samples = 2;
+    return render_face_view(shot, face, *shown, SkinShading::Photo, photos);
+}
+
+}  // namespace kao

@@ -1,0 +1,267 @@
+// kao edit's page: draws the state the server sends (points, suggestions, outlines, problems),
+// lets the user drag and place points, and asks for the rendered view when the face changes.
+"use strict";
+
+let state = null;
+let selected = null;  // the point to place next: {name, photo}
+const view = { yaw: 0, pitch: 0, kind: "textured", expression: "", weight: 0 };
+let viewBusy = false, viewWanted = false;
+const $ = (id) => document.getElementById(id);
+const SVG = "http://www.w3.org/2000/svg";
+
+async function api(method, path, body) {
+  document.body.dataset.busy = "1";
+  try {
+    const res = await fetch(path, { method, headers: body ? { "Content-Type": "application/json" } : {},
+                                    body: body ? JSON.stringify(body) : undefined });
+    const json = await res.json();
+    if (!res.ok) { showProblem(json.error || res.statusText); return; }
+    setState(json);
+  } finally {
+    delete document.body.dataset.busy;
+  }
+}
+
+function showProblem(message) {
+  const div = document.createElement("div");
+  div.textContent = message;
+  $("problems").appendChild(div);
+}
+
+function landmark(name) { return state.landmarks.find((l) => l.name === name); }
+
+function setState(s) {
+  const rebuilt = !state || s.generation !== state.generation;
+  state = s;
+  $("face-name").textContent = s.name;
+  $("file").textContent = s.file;
+  $("undo").disabled = !s.can_undo;
+  $("redo").disabled = !s.can_redo;
+  $("status").textContent = (s.dirty ? "unsaved changes" : "saved") +
+      (s.built ? ` · built in ${s.build_seconds.toFixed(2)} s` : "") +
+      (s.built && !s.head_fitted ? " · head refit pending" : "");
+  $("status").className = s.dirty ? "dirty" : "";
+  $("side-shows").textContent = `(shows the subject's ${s.photos.side.shows})`;
+  $("side-view").dataset.yaw = s.photos.side.shows === "right" ? "-90" : "90";
+  const select = $("expression");
+  if (select.options.length === 1)
+    for (const name of s.expressions) select.add(new Option(name, name));
+  if (selected && !s.to_place.some((p) => p.name === selected.name && p.photo === selected.photo)) selected = null;
+  if (!selected && s.to_place.length) selected = s.to_place[0];
+  drawPhotos();
+  drawLists();
+  if (rebuilt) requestView();
+  scheduleRefit();
+}
+
+// A move rebuilds at once with the fitted head kept; the head is fitted to the points again
+// (a second or more) once they have rested for a moment.
+let refitTimer = null;
+function scheduleRefit() {
+  clearTimeout(refitTimer);
+  if (state.built && !state.head_fitted) refitTimer = setTimeout(() => api("POST", "/api/refit"), 1500);
+}
+
+// --- the photos ---------------------------------------------------------------------------------
+
+// Image pixels per screen pixel on a photo.
+function scaleOf(photo) {
+  const img = $("photo-" + photo);
+  return img.clientWidth ? state.photos[photo].width / img.clientWidth : 1;
+}
+
+function svgPoint(svg, event) {
+  const p = svg.createSVGPoint();
+  p.x = event.clientX;
+  p.y = event.clientY;
+  return p.matrixTransform(svg.getScreenCTM().inverse());
+}
+
+function el(name, attrs, parent) {
+  const e = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function drawPhotos() {
+  for (const photo of ["front", "side"]) {
+    const p = state.photos[photo], svg = $("svg-" + photo), k = scaleOf(photo);
+    svg.setAttribute("viewBox", `0 0 ${p.width} ${p.height}`);
+    svg.setAttribute("preserveAspectRatio", "none");
+    svg.replaceChildren();
+    if (p.outline.length) {
+      const d = p.outline.map((s) => `M${s[0].toFixed(1)},${s[1].toFixed(1)}L${s[2].toFixed(1)},${s[3].toFixed(1)}`).join("");
+      el("path", { d, class: "outline", "stroke-width": 1.5 * k }, svg);
+    }
+    for (const [name, xy] of Object.entries(p.predicted)) {
+      const next = selected && selected.name === name && selected.photo === photo;
+      el("circle", { cx: xy[0], cy: xy[1], r: (next ? 9 : 5) * k, "stroke-width": (next ? 2.5 : 1.2) * k,
+                     class: "suggestion" + (next ? " next" : ""), "data-name": name }, svg);
+    }
+    for (const [name, xy] of Object.entries(p.points)) drawMarker(svg, photo, name, xy, k);
+  }
+  drawProblems();
+}
+
+function drawMarker(svg, photo, name, xy, k) {
+  const l = landmark(name);
+  const bad = state.problems.some((q) => q.landmark === name && (q.photo === photo || q.photo === ""));
+  const g = el("g", { class: "marker" + (bad ? " problem" : ""), id: `${photo}-${name}`, "data-name": name,
+                      transform: `translate(${xy[0]},${xy[1]})` }, svg);
+  el("circle", { r: 4.5 * k, "stroke-width": 1 * k }, g);
+  const label = el("text", { x: 6 * k, y: -5 * k, "font-size": 10 * k, "stroke-width": 2 * k }, g);
+  label.textContent = name;
+  const title = el("title", {}, g);
+  title.textContent = `${name}: ${l ? l.description : ""}\n${l ? l.attributes.join(", ") : ""}`;
+  g.addEventListener("pointerdown", (e) => startDrag(e, svg, g, photo, name));
+}
+
+function startDrag(event, svg, g, photo, name) {
+  event.preventDefault();
+  g.setPointerCapture(event.pointerId);
+  g.classList.add("dragging");
+  let at = null;
+  const move = (e) => {
+    at = svgPoint(svg, e);
+    g.setAttribute("transform", `translate(${at.x},${at.y})`);
+  };
+  const up = (e) => {
+    g.removeEventListener("pointermove", move);
+    g.removeEventListener("pointerup", up);
+    g.classList.remove("dragging");
+    if (at) api("POST", "/api/move", { photo, name, x: at.x, y: at.y });
+  };
+  g.addEventListener("pointermove", move);
+  g.addEventListener("pointerup", up);
+}
+
+// A click on a photo places the selected point there (when it belongs on that photo).
+for (const photo of ["front", "side"]) {
+  $("svg-" + photo).addEventListener("click", (e) => {
+    if (!selected || selected.photo !== photo || e.target.closest(".marker")) return;
+    const at = svgPoint($("svg-" + photo), e);
+    api("POST", "/api/move", { photo, name: selected.name, x: at.x, y: at.y });
+  });
+}
+
+// Each problem beside the point it names, on its photo; the others in the side panel.
+function drawProblems() {
+  document.querySelectorAll(".point-error").forEach((e) => e.remove());
+  $("problems").replaceChildren();
+  for (const q of state.problems) {
+    const photo = q.photo || (q.landmark && state.photos.front.points[q.landmark] ? "front" : "side");
+    const xy = q.landmark && state.photos[photo].points[q.landmark];
+    if (!xy) { showProblem(q.message); continue; }
+    const k = scaleOf(photo), img = $("photo-" + photo);
+    const box = document.createElement("div");
+    box.className = "point-error";
+    box.dataset.landmark = q.landmark;
+    box.dataset.photo = photo;
+    box.textContent = q.message;
+    const x = Math.min(Math.max(xy[0] / k, -40), img.clientWidth + 40), y = Math.min(Math.max(xy[1] / k, -40), img.clientHeight + 40);
+    box.style.left = `${x + 10}px`;
+    box.style.top = `${y + 10}px`;
+    img.parentElement.appendChild(box);
+  }
+  $("warnings").replaceChildren(...state.warnings.map((w) => Object.assign(document.createElement("div"), { textContent: "warning: " + w })));
+}
+
+function drawLists() {
+  $("to-place-count").textContent = state.to_place.length ? `(${state.to_place.length})` : "(all placed)";
+  const list = $("to-place");
+  list.replaceChildren();
+  for (const p of state.to_place) {
+    const li = document.createElement("li");
+    const l = landmark(p.name);
+    li.textContent = `${p.name} (${p.photo}): ${l.description}`;
+    li.title = l.attributes.join(", ");
+    if (selected && selected.name === p.name && selected.photo === p.photo) li.className = "selected";
+    li.addEventListener("click", () => { selected = p; drawPhotos(); drawLists(); });
+    list.appendChild(li);
+  }
+  const guess = selected && state.photos[selected.photo].predicted[selected.name];
+  $("place-suggested").disabled = !guess;
+}
+
+$("place-suggested").addEventListener("click", () => {
+  const guess = selected && state.photos[selected.photo].predicted[selected.name];
+  if (guess) api("POST", "/api/move", { photo: selected.photo, name: selected.name, x: guess[0], y: guess[1] });
+});
+
+// --- the view -----------------------------------------------------------------------------------
+
+function viewUrl() {
+  const q = new URLSearchParams({ yaw: view.yaw.toFixed(1), pitch: view.pitch.toFixed(1), view: view.kind,
+                                  expression: view.expression, weight: view.weight, g: state.generation });
+  return "/api/view.png?" + q.toString();
+}
+
+// One view request at a time; a change while one is out asks again when it is back.
+function requestView() {
+  if (!state) return;
+  $("angles").textContent = `yaw ${view.yaw.toFixed(0)}°, pitch ${view.pitch.toFixed(0)}°`;
+  if (!state.built) {
+    $("view-note").textContent = state.to_place.length ? `${state.to_place.length} points still to place`
+                                                      : "the face cannot be built: see the problem on the photo";
+    return;
+  }
+  if (viewBusy) { viewWanted = true; return; }
+  viewBusy = true;
+  const img = $("view"), generation = state.generation;
+  img.onload = img.onerror = () => {
+    viewBusy = false;
+    img.dataset.generation = generation;
+    $("view-note").textContent = "";
+    if (viewWanted) { viewWanted = false; requestView(); }
+  };
+  img.src = viewUrl();
+}
+
+{
+  let drag = null;
+  const box = $("view-box");
+  box.addEventListener("pointerdown", (e) => { drag = { x: e.clientX, y: e.clientY }; box.setPointerCapture(e.pointerId); });
+  box.addEventListener("pointermove", (e) => {
+    if (!drag) return;
+    view.yaw = ((view.yaw - (e.clientX - drag.x) * 0.5 + 540) % 360) - 180;
+    view.pitch = Math.max(-85, Math.min(85, view.pitch + (e.clientY - drag.y) * 0.5));
+    drag = { x: e.clientX, y: e.clientY };
+    requestView();
+  });
+  box.addEventListener("pointerup", () => { drag = null; });
+}
+document.querySelectorAll("[data-yaw]").forEach((b) => b.addEventListener("click", () => {
+  view.yaw = Number(b.dataset.yaw);
+  view.pitch = Number(b.dataset.pitch);
+  requestView();
+}));
+$("view-kind").addEventListener("change", (e) => { view.kind = e.target.value; requestView(); });
+$("expression").addEventListener("change", (e) => { view.expression = e.target.value; requestView(); });
+$("weight").addEventListener("input", (e) => {
+  view.weight = Number(e.target.value);
+  $("weight-value").textContent = view.weight.toFixed(2);
+  requestView();
+});
+
+// --- undo, redo, save, leaving ------------------------------------------------------------------
+
+$("undo").addEventListener("click", () => api("POST", "/api/undo"));
+$("redo").addEventListener("click", () => api("POST", "/api/redo"));
+$("save").addEventListener("click", () => api("POST", "/api/save"));
+document.addEventListener("keydown", (e) => {
+  if (!(e.ctrlKey || e.metaKey)) return;
+  const key = e.key.toLowerCase();
+  if (key === "z" && !e.shiftKey) api("POST", "/api/undo");
+  else if ((key === "z" && e.shiftKey) || key === "y") api("POST", "/api/redo");
+  else if (key === "s") api("POST", "/api/save");
+  else return;
+  e.preventDefault();
+});
+window.addEventListener("beforeunload", (e) => {
+  if (state && state.dirty) { e.preventDefault(); e.returnValue = ""; }
+});
+window.addEventListener("resize", () => state && drawPhotos());
+for (const photo of ["front", "side"]) $("photo-" + photo).addEventListener("load", () => state && drawPhotos());
+
+api("GET", "/api/state");
