@@ -39,8 +39,11 @@ nlohmann::json pixels(const std::map<std::string, Vec2d>& points) {
 }
 
 // The landmark and photo an error names: its JSON pointer /photos/<photo>/points/<name>, else the
-// first landmark its message quotes.
-PointProblem problem_of(const std::string& message, const std::string& where) {
+// first landmark its message quotes (or starts with, as the fit's warnings do).
+PointProblem problem_of(std::string message, const std::string& where, const std::string& file) {
+    // Beside its point the message needs neither the file nor the pointer.
+    for (const std::string& prefix : {file, where})
+        if (!prefix.empty() && message.compare(0, prefix.size() + 2, prefix + ": ") == 0) message.erase(0, prefix.size() + 2);
     PointProblem p{message, "", ""};
     for (const char* photo : {"front", "side"}) {
         const std::string prefix = std::string("/photos/") + photo + "/points/";
@@ -157,7 +160,7 @@ void EditSession::refresh(bool refit) {
         face_ = read_face_file(edited_text(), path_, FacePoints::AsPlaced);
         read_problem_.reset();
     } catch (const InputError& e) {
-        read_problem_ = problem_of(e.what(), e.where());
+        read_problem_ = problem_of(e.what(), e.where(), e.file());
     }
     if (!read_problem_ || !preview_)
         preview_ = std::make_unique<FacePreview>(face_, photos_, options_.head_model, refit ? nullptr : preview_.get());
@@ -167,7 +170,7 @@ void EditSession::refresh(bool refit) {
 std::vector<PointProblem> EditSession::problems() const {
     std::vector<PointProblem> out;
     if (read_problem_) out.push_back(*read_problem_);
-    else if (preview_->error()) out.push_back(problem_of(preview_->error()->first, preview_->error()->second));
+    else if (preview_->error()) out.push_back(problem_of(preview_->error()->first, preview_->error()->second, path_));
     return out;
 }
 

@@ -41,9 +41,10 @@ function demoCopy() {
   return dir;
 }
 
-// Starts `kao edit FACE --port 0` and resolves with its address once printed.
+// Starts `kao edit FACE --port 0` with the expression library and resolves with its address once printed.
 function startEditor(face) {
-  const child = spawn(kao, ["edit", face, "--port", "0"], { stdio: ["ignore", "pipe", "pipe"] });
+  const child = spawn(kao, ["edit", face, "--port", "0", "--expressions", path.join(sourceDir, "scenes/expressions")],
+                      { stdio: ["ignore", "pipe", "pipe"] });
   let out = "", err = "";
   child.stderr.on("data", (d) => { err += d; });
   return new Promise((resolve, reject) => {
@@ -62,8 +63,7 @@ async function settled(page) {
   await page.waitForFunction(() => !document.body.dataset.busy, { timeout: 60000 });
   await page.waitForFunction(() => {
     const img = document.getElementById("view");
-    return !document.body.dataset.busy && img.complete && img.dataset.generation !== undefined &&
-           img.src.includes("g=" + img.dataset.generation);
+    return !document.body.dataset.busy && (img.dataset.state === "ready" || document.getElementById("view-note").textContent);
   }, { timeout: 60000 });
 }
 
@@ -129,6 +129,8 @@ async function main() {
 
     // 2. Save: the new pixel position in face.json and nothing else changed.
     await page.click("#save");
+    await page.waitForFunction(() => document.getElementById("status").textContent.startsWith("saved"), { timeout: 60000 })
+      .catch(() => {});
     await settled(page);
     await shot("3-saved.png");
     const saved = fs.readFileSync(face, "utf8");
@@ -158,17 +160,29 @@ async function main() {
 
     // 4. Undo brings it back and clears the error.
     await page.click("#undo");
+    await page.waitForFunction(() => !document.querySelector(".point-error"), { timeout: 60000 }).catch(() => {});
     await settled(page);
     await shot("5-undone.png");
     check(!(await page.$(".point-error")), "undo clears the error");
     check(await page.$eval("#status", (s) => s.textContent.startsWith("saved")), "after undo the page matches the file");
 
-    // 5. The zebra view at three-quarter.
+    // 5. The view turned to three-quarter, then as zebra stripes, then posed by an expression.
     await page.click('button[data-yaw="45"]');
+    await settled(page);
+    await shot("6-three-quarter.png");
+    const turned = await viewPixels(page);
+    check(turned !== viewBefore, "the three-quarter view differs from the front");
     await page.select("#view-kind", "zebra");
     await settled(page);
-    await shot("6-zebra.png");
-    check((await viewPixels(page)) !== viewBefore, "the zebra view differs from the textured front");
+    await shot("7-zebra.png");
+    const zebra = await viewPixels(page);
+    check(zebra !== turned, "the zebra view differs from the textured one");
+    await page.select("#view-kind", "textured");
+    await page.select("#expression", "jaw_open");
+    await page.$eval("#weight", (w) => { w.value = "1"; w.dispatchEvent(new Event("input")); });
+    await settled(page);
+    await shot("8-jaw-open.png");
+    check((await viewPixels(page)) !== turned, "jaw_open at weight 1 changes the view");
   } finally {
     await browser.close();
     editor.child.kill("SIGTERM");

@@ -9,8 +9,9 @@ let viewBusy = false, viewWanted = false;
 const $ = (id) => document.getElementById(id);
 const SVG = "http://www.w3.org/2000/svg";
 
+let requestsOut = 0;  // the page is busy (data-busy) while any request is out
 async function api(method, path, body) {
-  document.body.dataset.busy = "1";
+  document.body.dataset.busy = String(++requestsOut);
   try {
     const res = await fetch(path, { method, headers: body ? { "Content-Type": "application/json" } : {},
                                     body: body ? JSON.stringify(body) : undefined });
@@ -18,7 +19,8 @@ async function api(method, path, body) {
     if (!res.ok) { showProblem(json.error || res.statusText); return; }
     setState(json);
   } finally {
-    delete document.body.dataset.busy;
+    if (--requestsOut === 0) delete document.body.dataset.busy;
+    else document.body.dataset.busy = String(requestsOut);
   }
 }
 
@@ -206,14 +208,17 @@ function requestView() {
                                                       : "the face cannot be built: see the problem on the photo";
     return;
   }
+  const img = $("view");
+  img.dataset.state = "loading";  // "ready" once the view asked for last is shown
   if (viewBusy) { viewWanted = true; return; }
   viewBusy = true;
-  const img = $("view"), generation = state.generation;
+  const generation = state.generation;
   img.onload = img.onerror = () => {
     viewBusy = false;
     img.dataset.generation = generation;
-    $("view-note").textContent = "";
+    if (state.built) $("view-note").textContent = "";
     if (viewWanted) { viewWanted = false; requestView(); }
+    else img.dataset.state = "ready";
   };
   img.src = viewUrl();
 }
