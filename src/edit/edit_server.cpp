@@ -4,6 +4,7 @@
 #include "edit/page_files.h"
 #include <httplib.h>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <mutex>
 
@@ -102,22 +103,17 @@ void EditServer::Routes::add() {
                     move_point(session, req.body);
                     send_state(res);
                 }));
-    server.Post("/api/undo", locked([this](const httplib::Request&, httplib::Response& res) {
-                    session.undo();
-                    send_state(res);
-                }));
-    server.Post("/api/redo", locked([this](const httplib::Request&, httplib::Response& res) {
-                    session.redo();
-                    send_state(res);
-                }));
-    server.Post("/api/refit", locked([this](const httplib::Request&, httplib::Response& res) {
-                    session.refit_head();
-                    send_state(res);
-                }));
-    server.Post("/api/save", locked([this](const httplib::Request&, httplib::Response& res) {
-                    session.save();
-                    send_state(res);
-                }));
+    // The session's own actions: each answers with the state after it.
+    const std::pair<const char*, std::function<void(EditSession&)>> actions[] = {
+        {"/api/undo", [](EditSession& s) { s.undo(); }},
+        {"/api/redo", [](EditSession& s) { s.redo(); }},
+        {"/api/save", [](EditSession& s) { s.save(); }},
+        {"/api/refit", [](EditSession& s) { s.refit_head(); }}};
+    for (const auto& [path, action] : actions)
+        server.Post(path, locked([this, action = action](const httplib::Request&, httplib::Response& res) {
+                        action(session);
+                        send_state(res);
+                    }));
     server.Get("/api/view.png", locked([this](const httplib::Request& req, httplib::Response& res) {
                    const ViewRequest view = view_request(req);
                    if (!session.preview().built()) return send_error(res, 409, "the face is not built yet");

@@ -77,6 +77,15 @@ std::string relative_image(const std::string& face_path, const std::string& imag
     return rel.empty() || *rel.begin() == ".." ? photo.generic_string() : rel.generic_string();
 }
 
+// The face file written atomically (batch/atomic_output: a reader never sees half a file).
+void write_face_text(const std::string& path, const std::string& text) {
+    write_atomically(path, [&](const std::string& temp) {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out.flush()) throw InputError(path, "", "cannot write the face file");
+    });
+}
+
 }  // namespace
 
 EditSession::EditSession(const std::string& path, EditOptions options) : path_(path), options_(std::move(options)) {
@@ -93,11 +102,7 @@ void EditSession::create_face_file(const std::string& path, const std::string& f
                                                 relative_image(path, side_image));
     read_face_file(text, path, FacePoints::AsPlaced);  // both photos readable
     if (!fs::path(path).parent_path().empty()) fs::create_directories(fs::path(path).parent_path());
-    write_atomically(path, [&](const std::string& temp) {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out.flush()) throw InputError(path, "", "cannot write the face file");
-    });
+    write_face_text(path, text);
 }
 
 std::string EditSession::edited_text() const { return face_file_with_points(saved_text_, points_); }
@@ -123,31 +128,24 @@ void EditSession::apply(const PointMove& m, bool forward) {
     else points.erase(m.name);
 }
 
-bool EditSession::undo() {
-    if (undo_.empty()) return false;
-    apply(undo_.back(), false);
-    redo_.push_back(undo_.back());
-    undo_.pop_back();
+// One step through the history: the last move of `from` applied (forward) or taken back, and
+// kept on `to`.
+bool EditSession::step(std::vector<PointMove>& from, std::vector<PointMove>& to, bool forward) {
+    if (from.empty()) return false;
+    apply(from.back(), forward);
+    to.push_back(from.back());
+    from.pop_back();
     refresh(false);
     return true;
 }
 
-bool EditSession::redo() {
-    if (redo_.empty()) return false;
-    apply(redo_.back(), true);
-    undo_.push_back(redo_.back());
-    redo_.pop_back();
-    refresh(false);
-    return true;
-}
+bool EditSession::undo() { return step(undo_, redo_, false); }
+
+bool EditSession::redo() { return step(redo_, undo_, true); }
 
 void EditSession::save() {
     const std::string text = edited_text();
-    write_atomically(path_, [&](const std::string& temp) {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out.flush()) throw InputError(path_, "", "cannot write the face file");
-    });
+    write_face_text(path_, text);
     saved_text_ = text;
 }
 

@@ -76,6 +76,7 @@ public:
 private:
     std::string edited_text() const;
     void apply(const PointMove& m, bool forward);
+    bool step(std::vector<PointMove>& from, std::vector<PointMove>& to, bool forward);
     void refresh(bool refit);
 
     std::string path_;
