@@ -8,6 +8,7 @@
 #include "render/frame_renderer.h"
 #include "shaders/zebra.h"
 #include "surface/silhouette.h"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // puppeteer-core. On a copy of the demo face in a temp folder: open the page, drag a landmark on
 // the front photo (the marker moves, the rendered view changes), save (face.json gets the new
 // pixel position and nothing else changes), drag a point outside the photo (the error shows
-// beside it), undo. A screenshot of the page at each step goes into the output folder.
+// beside it), undo, turn the view, flip it to zebra, pose it, and leave with unsaved changes. A screenshot of the page at each step goes into the output folder.
 // Usage: node edit_browser_test.js KAO SOURCE_DIR NODE_DIR OUT_DIR. Exit 77 (skipped) when
 // chromium or puppeteer-core is missing (tools/setup installs both).
 "use strict";
@@ -63,7 +63,7 @@ async function settled(page) {
   await page.waitForFunction(() => !document.body.dataset.busy, { timeout: 60000 });
   await page.waitForFunction(() => {
     const img = document.getElementById("view");
-    return !document.body.dataset.busy && (img.dataset.state === "ready" || document.getElementById("view-note").textContent);
+    return !document.body.dataset.busy && img.dataset.state === "ready";
   }, { timeout: 60000 });
 }
 
@@ -96,6 +96,7 @@ async function drag(page, selector, dx, dy) {
 }
 
 async function main() {
+  fs.rmSync(outDir, { recursive: true, force: true });  // this run's screenshots only
   fs.mkdirSync(outDir, { recursive: true });
   const dir = demoCopy();
   const face = path.join(dir, "face.json");
@@ -183,6 +184,14 @@ async function main() {
     await settled(page);
     await shot("8-jaw-open.png");
     check((await viewPixels(page)) !== turned, "jaw_open at weight 1 changes the view");
+
+    // 6. Leaving with unsaved changes asks first.
+    await drag(page, "#front-gn circle", 0, 6);
+    await settled(page);
+    let asked = null;
+    page.on("dialog", (d) => { asked = d.type(); d.accept(); });
+    await page.goto("about:blank");
+    check(asked === "beforeunload", `leaving with unsaved changes asks first (${asked})`);
   } finally {
     await browser.close();
     editor.child.kill("SIGTERM");

@@ -98,7 +98,7 @@ function drawPhotos() {
     }
     for (const [name, xy] of Object.entries(p.predicted)) {
       const next = selected && selected.name === name && selected.photo === photo;
-      el("circle", { cx: xy[0], cy: xy[1], r: (next ? 9 : 5) * k, "stroke-width": (next ? 2.5 : 1.2) * k,
+      el("circle", { cx: xy[0], cy: xy[1], r: (next ? 9 : 5) * k, "stroke-width": (next ? 2.5 : 1.6) * k,
                      class: "suggestion" + (next ? " next" : ""), "data-name": name }, svg);
     }
     for (const [name, xy] of Object.entries(p.points)) drawMarker(svg, photo, name, xy, k);
@@ -117,6 +117,13 @@ function drawMarker(svg, photo, name, xy, k) {
   const title = el("title", {}, g);
   title.textContent = `${name}: ${l ? l.description : ""}\n${l ? l.attributes.join(", ") : ""}`;
   g.addEventListener("pointerdown", (e) => startDrag(e, svg, g, photo, name));
+  g.addEventListener("mouseenter", () => showInfo(name));
+}
+
+// A landmark's description and its attributes [S2.1-S2.5] in the side panel.
+function showInfo(name) {
+  const l = landmark(name);
+  if (l) $("point-info").textContent = `${name}: ${l.description} · ${l.attributes.join(", ")}`;
 }
 
 function startDrag(event, svg, g, photo, name) {
@@ -179,7 +186,7 @@ function drawLists() {
     li.textContent = `${p.name} (${p.photo}): ${l.description}`;
     li.title = l.attributes.join(", ");
     if (selected && selected.name === p.name && selected.photo === p.photo) li.className = "selected";
-    li.addEventListener("click", () => { selected = p; drawPhotos(); drawLists(); });
+    li.addEventListener("click", () => { selected = p; showInfo(p.name); drawPhotos(); drawLists(); });
     list.appendChild(li);
   }
   const guess = selected && state.photos[selected.photo].predicted[selected.name];
@@ -203,12 +210,14 @@ function viewUrl() {
 function requestView() {
   if (!state) return;
   $("angles").textContent = `yaw ${view.yaw.toFixed(0)}°, pitch ${view.pitch.toFixed(0)}°`;
-  if (!state.built) {
+  const img = $("view");
+  if (!state.built) {  // the last view stays, marked as not the current points'
     $("view-note").textContent = state.to_place.length ? `${state.to_place.length} points still to place`
                                                       : "the face cannot be built: see the problem on the photo";
+    if (!viewBusy) img.dataset.state = "ready";
     return;
   }
-  const img = $("view");
+  $("view-note").textContent = "";
   img.dataset.state = "loading";  // "ready" once the view asked for last is shown
   if (viewBusy) { viewWanted = true; return; }
   viewBusy = true;
@@ -216,7 +225,6 @@ function requestView() {
   img.onload = img.onerror = () => {
     viewBusy = false;
     img.dataset.generation = generation;
-    if (state.built) $("view-note").textContent = "";
     if (viewWanted) { viewWanted = false; requestView(); }
     else img.dataset.state = "ready";
   };
