@@ -34,9 +34,10 @@ FaceInstance preview_instance(const FaceDescription& face, const PhotoReconstruc
     return f;
 }
 
-// The face's skin (no mouth interior) with reflection lines, unlit, framed on the face.
+// The face's skin (no mouth interior) with reflection lines, unlit, framed on the face a little
+// wider than the inspection's zebra (which cuts the nose off in a three-quarter view).
 Image render_zebra(const FaceInstance& face, const FaceSurface& s, const Vec3d& dir, int size) {
-    Shot shot = view_shot(face, s, face_centre(s), dir, 1.0);
+    Shot shot = view_shot(face, s, face_centre(s), dir, 1.3);
     shot.format = Format{size, size, 1.0};
     shot.settings.samples = 4;
     std::vector<BiquarticPatch> skin = s.patches().patches;

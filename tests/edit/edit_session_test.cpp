@@ -130,6 +130,18 @@ TEST(EditSession, PointOutsideItsPhotoIsAProblemNamingIt) {
     EXPECT_TRUE(s.state()["built"].get<bool>());
 }
 
+TEST(EditSession, LeftAndRightSwappedIsAProblemNamingThePoint) {
+    const test::ScratchDir dir("edit_swapped");
+    EditSession s(demo_copy(dir).string());
+    s.move_point(true, "ex_l", Vec2d(400, 320));  // left of ex_r (432 px) on the front photo
+    const std::vector<PointProblem> p = s.problems();
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_EQ(p[0].landmark, "ex_l");
+    EXPECT_EQ(p[0].photo, "front");
+    EXPECT_NE(p[0].message.find("left and right swapped"), std::string::npos) << p[0].message;
+    EXPECT_EQ(p[0].message.find(dir.path.string()), std::string::npos) << "the page shows the message without the file";
+}
+
 TEST(EditSession, LandmarkNotOnThatPhotoIsAnInputError) {
     const test::ScratchDir dir("edit_wrong_photo");
     EditSession s(demo_copy(dir).string());
