@@ -185,7 +185,23 @@ async function main() {
     await shot("8-jaw-open.png");
     check((await viewPixels(page)) !== turned, "jaw_open at weight 1 changes the view");
 
-    // 6. Leaving with unsaved changes asks first.
+    // 6. The wheel zooms the front photo about the cursor: the mouth corners come apart on screen,
+    //    their markers keep their size, a double click fits the photo again.
+    const centre = async (sel) => { const b = await (await page.$(sel)).boundingBox(); return [b.x + b.width / 2, b.y + b.height / 2, b.width]; };
+    const [lx, ly, lw] = await centre("#front-ch_l circle"), [rx, ry] = await centre("#front-ch_r circle");
+    await page.mouse.move((lx + rx) / 2, (ly + ry) / 2);
+    for (let i = 0; i < 5; ++i) await page.mouse.wheel({ deltaY: -200 });
+    await page.waitForFunction(() => document.querySelector(".photo-frame.zoomed"), { timeout: 10000 }).catch(() => {});
+    await shot("9-zoomed.png");
+    const [zlx, zly, zlw] = await centre("#front-ch_l circle"), [zrx, zry] = await centre("#front-ch_r circle");
+    check(Math.hypot(zlx - zrx, zly - zry) > 3 * Math.hypot(lx - rx, ly - ry),
+          `zoomed, the mouth corners are more than 3 times further apart (${Math.hypot(lx - rx, ly - ry).toFixed(1)} -> ${Math.hypot(zlx - zrx, zly - zry).toFixed(1)} px)`);
+    check(Math.abs(zlw - lw) < 1.5, `a marker keeps its size on screen (${lw.toFixed(1)} -> ${zlw.toFixed(1)} px)`);
+    await page.mouse.click(20, 300, { count: 2 });
+    const [flx] = await centre("#front-ch_l circle");
+    check(Math.abs(flx - lx) < 1, "a double click fits the photo again");
+
+    // 7. Leaving with unsaved changes asks first.
     await drag(page, "#front-gn circle", 0, 6);
     await settled(page);
     let asked = null;

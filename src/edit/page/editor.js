@@ -66,10 +66,58 @@ function scheduleRefit() {
 
 // --- the photos ---------------------------------------------------------------------------------
 
-// Image pixels per screen pixel on a photo.
+// Each photo's zoom and pan (screen pixels of the fitted photo): the wheel zooms about the cursor,
+// dragging with the middle button or with Alt held pans, a double click fits the photo again.
+// Markers and labels keep their screen size, so crowded places (lips, nose) come apart.
+const zoom = { front: { z: 1, x: 0, y: 0 }, side: { z: 1, x: 0, y: 0 } };
+
+function applyZoom(photo) {
+  const v = zoom[photo];
+  const inner = $("photo-" + photo).parentElement;
+  inner.style.transform = `translate(${v.x}px, ${v.y}px) scale(${v.z})`;
+  inner.parentElement.classList.toggle("zoomed", v.z > 1);
+}
+
+// Image pixels per screen pixel on a photo, at its zoom.
 function scaleOf(photo) {
   const img = $("photo-" + photo);
-  return img.clientWidth ? state.photos[photo].width / img.clientWidth : 1;
+  return img.clientWidth ? state.photos[photo].width / img.clientWidth / zoom[photo].z : 1;
+}
+
+for (const photo of ["front", "side"]) {
+  const panel = $("panel-" + photo), v = zoom[photo];
+  panel.addEventListener("wheel", (e) => {
+    e.preventDefault();
+    const box = panel.querySelector(".photo-frame").getBoundingClientRect();
+    const cx = e.clientX - box.left, cy = e.clientY - box.top;
+    const z = Math.min(Math.max(v.z * Math.exp(-e.deltaY * 0.002), 1), 16);
+    v.x = cx - (cx - v.x) * (z / v.z);
+    v.y = cy - (cy - v.y) * (z / v.z);
+    v.z = z;
+    if (z === 1) v.x = v.y = 0;
+    applyZoom(photo);
+    if (state) drawPhotos();
+  }, { passive: false });
+  let pan = null;
+  panel.addEventListener("pointerdown", (e) => {
+    if (e.button !== 1 && !(e.button === 0 && e.altKey)) return;
+    e.preventDefault();
+    pan = { x: e.clientX - v.x, y: e.clientY - v.y };
+    panel.setPointerCapture(e.pointerId);
+  });
+  panel.addEventListener("pointermove", (e) => {
+    if (!pan) return;
+    v.x = e.clientX - pan.x;
+    v.y = e.clientY - pan.y;
+    applyZoom(photo);
+  });
+  panel.addEventListener("pointerup", () => { pan = null; });
+  panel.addEventListener("dblclick", (e) => {
+    if (e.target.closest(".marker")) return;
+    Object.assign(v, { z: 1, x: 0, y: 0 });
+    applyZoom(photo);
+    if (state) drawPhotos();
+  });
 }
 
 function svgPoint(svg, event) {
@@ -148,7 +196,7 @@ function startDrag(event, svg, g, photo, name) {
 // A click on a photo places the selected point there (when it belongs on that photo).
 for (const photo of ["front", "side"]) {
   $("svg-" + photo).addEventListener("click", (e) => {
-    if (!selected || selected.photo !== photo || e.target.closest(".marker")) return;
+    if (e.altKey || !selected || selected.photo !== photo || e.target.closest(".marker")) return;
     const at = svgPoint($("svg-" + photo), e);
     api("POST", "/api/move", { photo, name: selected.name, x: at.x, y: at.y });
   });
@@ -162,16 +210,18 @@ function drawProblems() {
     const photo = q.photo || (q.landmark && state.photos.front.points[q.landmark] ? "front" : "side");
     const xy = q.landmark && state.photos[photo].points[q.landmark];
     if (!xy) { showProblem(q.message); continue; }
-    const k = scaleOf(photo), img = $("photo-" + photo);
+    // On the photo's frame (not zoomed with it), at the point's place on screen.
+    const k = scaleOf(photo), img = $("photo-" + photo), v = zoom[photo];
     const box = document.createElement("div");
     box.className = "point-error";
     box.dataset.landmark = q.landmark;
     box.dataset.photo = photo;
     box.textContent = q.message;
-    const x = Math.min(Math.max(xy[0] / k, -40), img.clientWidth + 40), y = Math.min(Math.max(xy[1] / k, -40), img.clientHeight + 40);
+    const w = img.clientWidth * v.z, h = img.clientHeight * v.z;
+    const x = Math.min(Math.max(xy[0] / k, -40), w + 40) + v.x, y = Math.min(Math.max(xy[1] / k, -40), h + 40) + v.y;
     box.style.left = `${x + 10}px`;
     box.style.top = `${y + 10}px`;
-    img.parentElement.appendChild(box);
+    img.parentElement.parentElement.appendChild(box);
   }
   $("warnings").replaceChildren(...state.warnings.map((w) => Object.assign(document.createElement("div"), { textContent: "warning: " + w })));
 }
