@@ -5,8 +5,6 @@
 #include "inspection/inspection_views.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
-#include "render/frame_renderer.h"
-#include "shaders/zebra.h"
 #include "surface/silhouette.h"
 #include <algorithm>
 #include <chrono>
@@ -42,10 +40,7 @@ Image render_zebra(const FaceInstance& face, const FaceSurface& s, const Vec3d& 
     shot.settings.samples = 4;
     std::vector<BiquarticPatch> skin = s.patches().patches;
     skin.resize(s.skin_patch_count());
-    shot.surfaces = {Surface{"face", std::move(skin), face.transform, {}}};
-    const ZebraShader zebra;
-    const FrameRenderer renderer(shot, {&zebra}, {});
-    return film_image(renderer.render(1).film);
+    return film_image(render_zebra_view(std::move(shot), face, std::move(skin)));
 }
 
 }  // namespace

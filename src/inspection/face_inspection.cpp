@@ -6,9 +6,7 @@
 #include "inspection/inspection_views.h"
 #include "inspection/turntable.h"
 #include "io/png_output.h"
-#include "render/frame_renderer.h"
 #include "shaders/photo_projection.h"
-#include "shaders/zebra.h"
 #include "surface/bicubic_comparison.h"
 #include "surface/silhouette.h"
 #include <cmath>
@@ -124,10 +122,7 @@ void render_zebra(const std::string& path, const FaceInstance& face, const FaceS
                   std::vector<BiquarticPatch> patches, const Vec3d& dir) {
     Shot shot = view_shot(face, s, face_centre(s), dir, 1.0);
     shot.settings.samples = 16;
-    shot.surfaces = {Surface{"face", std::move(patches), face.transform, {}}};
-    const ZebraShader zebra;
-    const FrameRenderer renderer(shot, {&zebra}, {});
-    write_png(path, renderer.render(1).film, kInspectionBackground);
+    write_png(path, render_zebra_view(std::move(shot), face, std::move(patches)), kInspectionBackground);
 }
 
 }  // namespace

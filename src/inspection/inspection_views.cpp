@@ -3,7 +3,9 @@
 #include "inspection/inspection_views.h"
 #include "batch/shot_binding.h"
 #include "render/film_crop.h"
+#include "render/frame_renderer.h"
 #include "shaders/skin.h"
+#include "shaders/zebra.h"
 
 namespace kao {
 
@@ -53,6 +55,13 @@ Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s
         bound.shaders.owned[face_slot(view, 0, FacePart::Skin)] =
             std::make_unique<SkinShader>(projection, SkinShader::Mode::Photo);
     return film_image(bound.renderer()->render(1).film);
+}
+
+Film render_zebra_view(Shot view, const FaceInstance& face, std::vector<BiquarticPatch> patches) {
+    view.surfaces = {Surface{"face", std::move(patches), face.transform, {}}};
+    const ZebraShader zebra;
+    const FrameRenderer renderer(view, {&zebra}, {});
+    return renderer.render(1).film;
 }
 
 }  // namespace kao

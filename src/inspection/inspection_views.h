@@ -36,4 +36,8 @@ Image film_image(const Film& film, const Vec3f& background = kInspectionBackgrou
 Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s, SkinShading skin,
                        DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> projection = nullptr);
 
+// [S3.5, Fig. 12] `patches` in the face's place with reflection lines, unlit, rendered in `view`
+// (a view_shot, its samples and format the caller's): the inspection's zebra and kao edit's.
+Film render_zebra_view(Shot view, const FaceInstance& face, std::vector<BiquarticPatch> patches);
+
 }  // namespace kao

@@ -1,15 +1,15 @@
 // The render limits' checks (io/shot_limits.h).
 #include "io/shot_limits.h"
 #include "base/error.h"
+#include "render/integrator.h"
 #include <cmath>
 #include <sstream>
 
 namespace kao {
 
 long long frame_pixels(const Format& format, double overscan_percent) {
-    // As make_film rounds the overscan: per side, of each dimension.
-    const long long ox = std::lround(format.width * overscan_percent / 100.0);
-    const long long oy = std::lround(format.height * overscan_percent / 100.0);
+    const long long ox = overscan_pixels(format.width, overscan_percent);
+    const long long oy = overscan_pixels(format.height, overscan_percent);
     return (format.width + 2 * ox) * (format.height + 2 * oy);
 }
 

@@ -157,9 +157,11 @@ void centre_aovs(const RayScene& scene, const FilmCamera& camera, const Integrat
 
 }  // namespace
 
+int overscan_pixels(int side, double overscan_percent) { return int(std::lround(side * overscan_percent / 100.0)); }
+
 Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs) {
-    const int ox = int(std::lround(format.width * overscan_percent / 100.0));
-    const int oy = int(std::lround(format.height * overscan_percent / 100.0));
+    const int ox = overscan_pixels(format.width, overscan_percent);
+    const int oy = overscan_pixels(format.height, overscan_percent);
     Film film(format.width + 2 * ox, format.height + 2 * oy, -ox, -oy, format.width, format.height);
     const size_t n = film.pixels();
     if (aovs.normal) film.normal.assign(3 * n, 0.0f);

@@ -35,6 +35,8 @@ struct RenderStats {
 
 // A blank film for the format: the display window grown by `overscan_percent` of its width and
 // height on every side, with the buffers of the chosen AOVs.
+// The pixels the overscan adds on each end of a display dimension of `side` pixels.
+int overscan_pixels(int side, double overscan_percent);
 Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs);
 
 // Fills `film` (from make_film). Shaders: one per shading slot (index = slot); emitters: the
