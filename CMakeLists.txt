@@ -77,7 +77,7 @@ target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
 # io holds file formats only: the shot and face files, glTF and EXR, images and colour.
-kao_layer(io         USES kao_render kao_expression kao_face OpenEXR::OpenEXR PkgConfig::OIIO PkgConfig::OCIO
+kao_layer(io         USES kao_render kao_expression kao_face OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 # batch: a shot loaded and bound (its shaders and lights) and the frame loop around it.
 kao_layer(batch      USES kao_io kao_shaders)

@@ -5,7 +5,6 @@
 #include "base/error.h"
 #include "face/landmarks.h"
 #include "io/json_document.h"
-#include <OpenImageIO/imageio.h>
 #include <filesystem>
 
 namespace kao {
@@ -24,10 +23,10 @@ std::string photo_image(const JsonField& f, const std::string& face_path, FacePh
     const JsonField img = f.required("image", "the photo's image file");
     const std::string rel = img.string("an image path");
     const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(face_path).parent_path() / rel;
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) img.fail("cannot read the photo \"" + path.string() + "\": " + oiio_error_line(OIIO::geterror()));
-    photo.width = in->spec().width;
-    photo.height = in->spec().height;
+    const ImageHeaderSize size = image_header_size(path.string());
+    if (!size.error.empty()) img.fail("cannot read the photo \"" + path.string() + "\": " + size.error);
+    photo.width = size.width;
+    photo.height = size.height;
     return path.string();
 }
 

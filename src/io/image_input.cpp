@@ -2,6 +2,7 @@
 #include "io/image_input.h"
 #include "base/error.h"
 #include "io/color_config.h"
+#include "io/exr_core_file.h"
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
@@ -47,18 +48,62 @@ void check_color_space(const std::string& color_space, const ColorConfig& color,
     color.to_working(none, color_space, file);  // throws, naming the spaces the config has
 }
 
+// Why an image of this size is not decoded, or "".
+std::string size_problem(long long width, long long height, int channels) {
+    constexpr int kMaxChannels = 64;
+    if (width <= 0 || height <= 0 || channels <= 0 || channels > kMaxChannels)
+        return "the image's header claims " + std::to_string(width) + " x " + std::to_string(height) + " pixels of " +
+               std::to_string(channels) + " channels: expected a positive size and 1 to 64 channels";
+    if ((unsigned long long)width * (unsigned long long)height > max_image_pixels())
+        return "the image is " + std::to_string(width) + " x " + std::to_string(height) +
+               " pixels, more than kao's limit of " + std::to_string(max_image_pixels()) +
+               " pixels (set KAO_MAX_IMAGE_PIXELS to raise it)";
+    return "";
+}
+
 // The header's size against the limit, before any pixel is allocated.
 void check_image_size(const OIIO::ImageSpec& spec, const std::string& file, const std::string& where) {
-    constexpr int kMaxChannels = 64;
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > kMaxChannels)
-        throw InputError(file, where, "the image's header claims " + std::to_string(spec.width) + " x " +
-                                          std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
-                                          " channels: expected a positive size and 1 to 64 channels");
-    const unsigned long long pixels = (unsigned long long)spec.width * (unsigned long long)spec.height;
-    if (pixels > max_image_pixels())
-        throw InputError(file, where, "the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                                          " pixels, more than kao's limit of " + std::to_string(max_image_pixels()) +
-                                          " pixels (set KAO_MAX_IMAGE_PIXELS to raise it)");
+    const std::string why = size_problem(spec.width, spec.height, spec.nchannels);
+    if (!why.empty()) throw InputError(file, where, why);
+}
+
+// An image file opened by OpenImageIO, or why not: `unreadable` is the reader's reason (the file cannot
+// be opened or parsed), `too_large` a size_problem of its header.
+struct OpenedImage {
+    std::unique_ptr<OIIO::ImageInput> in;
+    std::string unreadable, too_large;
+};
+
+// An EXR's headers are read by OpenEXRCore before OpenImageIO opens it (io/exr_core_file: OpenEXR's
+// C++ reader, under OIIO, can spend seconds on a damaged header).
+void check_exr_header(const ExrCoreFile& exr, OpenedImage& image) {
+    if (!exr.opened()) {
+        image.unreadable = exr.error();
+        return;
+    }
+    for (int p = 0; p < exr.parts() && image.too_large.empty(); ++p) {
+        const ExrWindow dw = exr.data_window(p);
+        image.too_large = size_problem(dw.width(), dw.height(), int(exr.channels(p).size()));
+    }
+}
+
+OpenedImage open_image_file(const std::string& path) {
+    OpenedImage image;
+    if (file_has_exr_magic(path)) check_exr_header(ExrCoreFile::open(path), image);
+    if (!image.unreadable.empty() || !image.too_large.empty()) return image;
+    image.in = OIIO::ImageInput::open(path);
+    if (!image.in) {
+        image.unreadable = oiio_error_line(OIIO::geterror());
+        if (image.unreadable.empty()) image.unreadable = "not an image OpenImageIO reads";
+    }
+    return image;
+}
+
+// The opened image's reader; throws InputError(file, where) when there is none.
+std::unique_ptr<OIIO::ImageInput> reader_of(OpenedImage image, const std::string& file, const std::string& where) {
+    if (!image.too_large.empty()) throw InputError(file, where, image.too_large);
+    if (!image.in) throw InputError(file, where, "cannot read the image: " + image.unreadable);
+    return std::move(image.in);
 }
 
 // The opened image's first subimage as RGB (grey repeated, alpha dropped) in the working space.
@@ -129,9 +174,7 @@ bool damaged_images_accepted() {
 
 Image load_image(const std::string& path, const std::string& color_space, const ColorConfig& color) {
     check_color_space(color_space, color, path);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw InputError(path, "", "cannot read the image: " + oiio_error_line(OIIO::geterror()));
-    return read_rgb(std::move(in), color_space, color, path, "");
+    return read_rgb(reader_of(open_image_file(path), path, ""), color_space, color, path, "");
 }
 
 Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std::string& format_hint,
@@ -142,14 +185,15 @@ Image load_image_from_memory(const std::vector<unsigned char>& bytes, const std:
     if (ext.empty()) ext = std::filesystem::path(format_hint).extension().string();
     if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
     if (ext.empty()) ext = "png";  // glTF's images are PNG or JPEG; OIIO checks the bytes' signature
+    OpenedImage image;
+    if (has_exr_magic(bytes.data(), bytes.size())) check_exr_header(ExrCoreFile::open_memory(bytes.data(), bytes.size()), image);
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    std::unique_ptr<OIIO::ImageInput> in;
-    {
+    if (image.unreadable.empty() && image.too_large.empty()) {
         const QuietStderr quiet;
-        in = OIIO::ImageInput::open("memory." + ext, nullptr, &memory);
+        image.in = OIIO::ImageInput::open("memory." + ext, nullptr, &memory);
+        if (!image.in) image.unreadable = oiio_error_line(OIIO::geterror());
     }
-    if (!in) throw InputError(file, where, "cannot read the image: " + oiio_error_line(OIIO::geterror()));
-    return read_rgb(std::move(in), color_space, color, file, where);
+    return read_rgb(reader_of(std::move(image), file, where), color_space, color, file, where);
 }
 
 std::string oiio_error_line(const std::string& text) {
@@ -163,11 +207,17 @@ std::string oiio_error_line(const std::string& text) {
     return line;
 }
 
-std::string image_open_error(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (in) return "";
-    const std::string why = oiio_error_line(OIIO::geterror());
-    return why.empty() ? "not an image OpenImageIO reads" : why;
+ImageHeaderSize image_header_size(const std::string& path) {
+    const OpenedImage image = open_image_file(path);
+    ImageHeaderSize size;
+    size.error = image.too_large.empty() ? image.unreadable : image.too_large;
+    if (!image.in) return size;
+    size.width = image.in->spec().width;
+    size.height = image.in->spec().height;
+    size.error = size_problem(size.width, size.height, image.in->spec().nchannels);
+    return size;
 }
+
+std::string image_open_error(const std::string& path) { return image_header_size(path).error; }
 
 }  // namespace kao

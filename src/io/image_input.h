@@ -33,8 +33,16 @@ bool damaged_images_accepted();
 // hold a command to decoding each photo once (io/decoded_photos).
 size_t images_decoded();
 
-// Why the image at `path` cannot be opened (its header read), or "" when it can: for checking a
-// file named in a shot before anything renders.
+// The image's size from its header (no pixel decoded), or why it is refused: it cannot be opened,
+// or its header claims a size beyond max_image_pixels(). An EXR's headers are read by OpenEXRCore
+// first (io/exr_core_file), so a damaged one is refused at once.
+struct ImageHeaderSize {
+    int width = 0, height = 0;
+    std::string error;  // "" when the image can be read
+};
+ImageHeaderSize image_header_size(const std::string& path);
+
+// image_header_size(path).error: for checking a file named in a shot before anything renders.
 std::string image_open_error(const std::string& path);
 
 // OpenImageIO's error text (its messages joined by newlines) as one line, for kao's one-line

@@ -72,6 +72,7 @@ TEST(FuzzReaders, GarbageAndCutShortFilesAreRefusedWithAnInputErrorNamingTheFile
         std::vector<uint8_t> garbage(512);
         for (uint8_t& b : garbage) b = uint8_t(random());
         inputs.push_back(garbage);
+        inputs.emplace_back();  // an empty file
         const std::vector<uint8_t> seed = file_bytes(valid_seeds().at(reader.name).front());
         inputs.emplace_back(seed.begin(), seed.begin() + std::ptrdiff_t(seed.size() / 2));  // cut short
         for (const std::vector<uint8_t>& input : inputs) {

@@ -3,6 +3,7 @@
 // lands on a patch it calls hidden (those are diced four times coarser), and it does call the far
 // side of the head, the back of the mouth and the like hidden: a good part of the network.
 #include "io/shot_file.h"
+#include "support/demo_face_shot.h"
 #include "render/film_camera.h"
 #include "render/ray_scene.h"
 #include "tessellate/dice.h"
@@ -14,9 +15,7 @@ namespace {
 
 TEST(HiddenPatchesFace, TheCameraNeverSeesAPatchTheDepthBufferHides) {
     DecodedPhotos photos;
-    Shot shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json", photos);
-    shot.format.width = 960;
-    shot.format.height = 540;
+    Shot shot = test::demo_face_shot(960, 540, photos);
     const FrameState state = evaluate(shot, build_world_surfaces(shot, 50), 50);
     const FilmCamera camera(state.camera, shot.format);
     const std::vector<uint8_t> hidden = hidden_patches(*state.network, camera.dicing_camera());

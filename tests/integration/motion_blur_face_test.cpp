@@ -5,6 +5,7 @@
 // motion AOV still sees the lids move (from the frame to the next).
 #include "batch/shot_binding.h"
 #include "io/shot_file.h"
+#include "support/demo_face_shot.h"
 #include <gtest/gtest.h>
 #include <cmath>
 
@@ -13,9 +14,7 @@ namespace {
 
 TEST(MotionBlurFace, TheBlinkBlursTheLidsAndOnlyThem) {
     DecodedPhotos photos;
-    Shot shot = load_shot(std::string(KAO_SOURCE_DIR) + "/scenes/demo/face.json", photos);
-    shot.format.width = 160;
-    shot.format.height = 90;
+    Shot shot = test::demo_face_shot(160, 90, photos);
     shot.settings.samples = 4;
     shot.settings.aovs.motion = true;
     shot.camera = CameraPath({shot.camera.keys()[1]}, shot.camera.aim(), 36, 24);  // still

@@ -3,6 +3,7 @@
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
 #include "render/integrator.h"
+#include "support/exr_header_bytes.h"
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -79,6 +80,16 @@ TEST(ExrFrameCheck, AFrameOfAnotherSizeOrWithOtherChannelsIsNotComplete) {
     const FrameCheck size = check_exr_frame(path, expected_frame(bigger, AovSelection{}));
     EXPECT_FALSE(size.complete);
     EXPECT_NE(size.problem.find("40x30"), std::string::npos) << size.problem;
+}
+
+// A damaged header's data window is refused from the header (OpenEXRCore), before any chunk is
+// read: OpenEXR's C++ reader spent seconds on such frames (issue 16's fuzzing).
+TEST(ExrFrameCheck, AHeaderClaimingAHugeDataWindowIsNotComplete) {
+    const std::string path = written_frame(kao::test::fresh_folder("exr_frame_check_claim"), AovSelection{}, ExrCompression::Zip);
+    test::write_file(path, test::with_exr_data_window(test::slurp(path), 0, 0, 8716799, 255));
+    const FrameCheck check = check_exr_frame(path, expected_frame(small_format(), AovSelection{}));
+    EXPECT_FALSE(check.complete);
+    EXPECT_NE(check.problem.find("data window claims 8716800x256 pixels"), std::string::npos) << check.problem;
 }
 
 TEST(ExrFrameCheck, AFileThatIsNotAnExrIsNotComplete) {

@@ -4,6 +4,7 @@
 // with a warning when KAO_ACCEPT_DAMAGED_IMAGES=1; the limit is settable.
 #include "base/error.h"
 #include "io/image_input.h"
+#include "support/exr_header_bytes.h"
 #include "support/run_tool.h"
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -74,6 +75,42 @@ TEST(ImageInput, AHeaderClaimingTooManyPixelsIsRefusedBeforeDecoding) {
     const std::string m = error_of(path);
     EXPECT_NE(m.find(path + ": the image is 60000 x 60000 pixels, more than kao's limit of 67108864 pixels"), std::string::npos) << m;
     EXPECT_EQ(images_decoded(), before);  // refused before its pixels were read
+}
+
+// The fuzzer's find: OpenEXR's C++ reader, under OpenImageIO, spent 36 s opening such a header
+// before refusing it. OpenEXRCore reads the claim first, from the file and from memory (a glTF's
+// embedded image), and the shot check's header-only look says the same.
+TEST(ImageInput, AnExrHeaderClaimingTooManyPixelsIsRefusedBeforeItIsOpened) {
+    const test::ScratchDir dir("kao_image_exr_claim");
+    const std::string path = (dir / "claim.exr").string();
+    write_picture(path, 16, 9);
+    EXPECT_EQ(error_of(path), "");
+    const std::string lying = test::with_exr_data_window(test::slurp(path), 0, 0, 8716799, 255);
+    test::write_file(path, lying);
+    const std::string claim = "the image is 8716800 x 256 pixels, more than kao's limit of 67108864 pixels";
+    EXPECT_NE(error_of(path).find(path + ": " + claim), std::string::npos) << error_of(path);
+    EXPECT_EQ(image_header_size(path).error.find(claim), 0u) << image_header_size(path).error;
+    EXPECT_EQ(image_open_error(path), image_header_size(path).error);
+    const std::vector<unsigned char> bytes(lying.begin(), lying.end());
+    try {
+        load_image_from_memory(bytes, "image/x-exr", "linear", ColorConfig::default_config(), "prop.glb", "/images/0");
+        ADD_FAILURE() << "the lying EXR in memory was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("prop.glb: /images/0: " + claim), std::string::npos) << e.what();
+    }
+}
+
+TEST(ImageInput, AHeaderOnlyLookGivesTheSizeOrWhyNot) {
+    const test::ScratchDir dir("kao_image_header_size");
+    const std::string path = (dir / "p.png").string();
+    write_picture(path, 64, 32);
+    const ImageHeaderSize size = image_header_size(path);
+    EXPECT_EQ(size.width, 64);
+    EXPECT_EQ(size.height, 32);
+    EXPECT_EQ(size.error, "");
+    test::write_file(path, "not an image");
+    EXPECT_NE(image_header_size(path).error, "");
+    EXPECT_NE(image_header_size((dir / "none.png").string()).error, "");
 }
 
 TEST(ImageInput, TheLimitIsSettable) {

@@ -38,6 +38,11 @@ std::string slurp(const fs::path& p) {
     return s.str();
 }
 
+void write_file(const fs::path& p, const std::string& bytes) {
+    std::ofstream f(p, std::ios::binary | std::ios::trunc);
+    f.write(bytes.data(), std::streamsize(bytes.size()));
+}
+
 ToolRun run_tool(const std::string& binary, const std::string& args, const fs::path& dir) {
     const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
     const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string();

@@ -28,6 +28,8 @@ struct ToolRun {
 ToolRun run_tool(const std::string& binary, const std::string& args, const std::filesystem::path& dir);
 
 std::string slurp(const std::filesystem::path& p);
+// Writes `bytes` to `p` as they are (binary), replacing what was there.
+void write_file(const std::filesystem::path& p, const std::string& bytes);
 
 // A program started in the background (for signal tests): its pid is the program's own.
 struct BackgroundRun {
