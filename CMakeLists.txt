@@ -110,7 +110,8 @@ target_link_libraries(kao PRIVATE kao_cli)
 
 # --- Tools --------------------------------------------------------------------------------------
 add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/expression_truth.cpp
-               tools/src/motion_truth.cpp tools/src/photographer.cpp tools/src/arkit_shapes.cpp)
+               tools/src/motion_truth.cpp tools/src/photographer.cpp tools/src/arkit_shapes.cpp
+               tools/src/ray_ceiling.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_bench PRIVATE kao_batch)
 add_executable(kao_photograph tools/src/photograph.cpp tools/src/photographer.cpp)

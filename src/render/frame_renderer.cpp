@@ -98,6 +98,12 @@ MotionSpan span_of(const MotionStates& motion, const RayScene& scene, const Moti
 }  // namespace
 
 DicingRate frame_dicing_rate(const RenderSettings& settings) {
+    if (settings.preview_fast) {  // the length rule alone (render/preview_fast.h)
+        DicingRate r;
+        r.pixels = settings.dicing_rate_px;
+        r.offscreen_scale = settings.offscreen_dicing_scale;
+        return r;
+    }
     return DicingRate::for_frame(settings.dicing_rate_px, settings.offscreen_dicing_scale);
 }
 
@@ -144,7 +150,9 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     r.seconds.tessellate = since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    RayScene scene(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
+    const auto traced =
+        std::make_shared<RayScene>(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
+    RayScene& scene = *traced;
     scene.set_reference(state.reference);
     r.time_steps = scene.mesh_steps();
     r.seconds.bvh = since(t0);
@@ -160,10 +168,19 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     is.frame_key = frame;
     is.frame_time = blur ? shutter.ray_time(frame) : 0.0f;
     is.stop = stop;
+    is.centre_samples = shot_.settings.preview_fast;
+    is.max_light_samples = shot_.settings.preview_fast ? 1 : 0;
+    is.time_rays = measuring_.time_rays;
+    is.camera_packing = measuring_.camera_packing;
     for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));
     r.film = make_film(shot_.format, shot_.settings.overscan_percent, shot_.settings.aovs);
     render_image(scene, cameras, shaders_, emitters_, is, r.film, &r.stats, motion.any() ? &span : nullptr);
     r.seconds.trace = since(t0);
+    if (measuring_.keep_scene) {
+        r.scene = traced;
+        r.camera = camera;
+        r.frame_time = is.frame_time;
+    }
     return r;
 }
 

@@ -17,6 +17,8 @@
 #include "render/ray_scene.h"
 #include "scene/shot.h"
 #include "tessellate/dicing_camera.h"
+#include <memory>
+#include <optional>
 
 namespace kao {
 
@@ -25,9 +27,18 @@ struct FrameTimings {
     double dicing_plan = 0;  // of `tessellate`: the segment counts (plan_dicing) before the mesh is made
 };
 
-// The dicing rate of a frame rendered with `settings` (DicingRate::for_frame): the one rate of
-// FrameRenderer and of whatever must trace the very same triangles (tools/bench --vs-cycles).
+// The dicing rate of a frame rendered with `settings` (DicingRate::for_frame; the length rule
+// alone for the fast preview): the one rate of FrameRenderer and of whatever must trace the very
+// same triangles (tools/bench --vs-cycles).
 DicingRate frame_dicing_rate(const RenderSettings& settings);
+
+// What a measuring caller (tools/bench) asks of a frame beyond its film; nothing of it changes
+// the image.
+struct FrameMeasuring {
+    bool time_rays = false;   // RenderStats' seconds per ray kind
+    bool keep_scene = false;  // FrameResult::scene and ::camera: the traced scene, for the ray ceiling
+    RayPacking camera_packing = RayPacking::Packets8;
+};
 
 struct FrameResult {
     Film film;
@@ -37,6 +48,9 @@ struct FrameResult {
     size_t time_steps = 1;  // of the traced mesh (1: no deformation blur)
     size_t camera_steps = 1;  // of the rays' camera (1: no camera blur)
     RenderStats stats;
+    std::shared_ptr<const RayScene> scene;  // with FrameMeasuring::keep_scene: what was traced
+    std::optional<FilmCamera> camera;       // and the frame's camera
+    float frame_time = 0;                   // the pixel-centre rays' ray time
 };
 
 class FrameRenderer {
@@ -46,6 +60,7 @@ public:
     // `stop` (may be null): polled between stages and per tile; Stopped is thrown once it is set.
     FrameResult render(int frame, const StopRequest* stop = nullptr) const;
     const Shot& shot() const { return shot_; }
+    void set_measuring(const FrameMeasuring& m) { measuring_ = m; }
 
 private:
     // The shot at a (fractional) frame time.
@@ -58,6 +73,7 @@ private:
     WorldSurfaces world_;  // the static shot's world, built once
     std::shared_ptr<const PropMesh> props_;  // the glTF props (static), gathered once; null: none
     RayDevice device_;
+    FrameMeasuring measuring_;
 };
 
 }  // namespace kao

@@ -1,5 +1,7 @@
 // Integrator: emission + direct light from every emitter, per pixel, per sample (each at its
-// shutter time); shadow catchers; the pixel-centre data AOVs.
+// shutter time); shadow catchers; the pixel-centre data AOVs. A tile's camera rays are made in
+// (pixel, sample) order, traced in packets and shaded in that same order, so every pixel sums its
+// samples in the same order as when each was traced alone.
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
@@ -7,13 +9,54 @@
 #include <tbb/parallel_for.h>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <vector>
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#endif
 
 namespace kao {
 
 namespace {
 
 constexpr int kTile = 16;
+// Camera rays made and traced together before they are shaded: 32 packets of 8 (a 16 x 16 tile
+// at one sample, a row of it at 16), so the BVH's nodes near the tile stay in cache between them.
+constexpr size_t kRun = 256;
+
+// A clock cheap enough to time one shadow ray (a few hundred nanoseconds): the time-stamp
+// counter where there is one, turned into seconds against steady_clock over the whole frame.
+uint64_t ticks() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __rdtsc();
+#else
+    return uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+}
+
+enum RayKind { kCameraRays, kCentreRays, kShadowRays, kEnvironmentRays, kCameraMaking, kRayKinds };
+
+// One tile's rays by kind, and with `timed` the ticks spent tracing them.
+struct RayTally {
+    bool timed = false;
+    uint64_t rays[kRayKinds] = {};
+    uint64_t spent[kRayKinds] = {};
+
+    uint64_t start() const { return timed ? ticks() : 0; }
+    void stop(RayKind kind, uint64_t count, uint64_t t0) {
+        rays[kind] += count;
+        if (timed) spent[kind] += ticks() - t0;
+    }
+    // Whether a shadow ray of `kind` is blocked.
+    bool occluded(const RayScene& scene, const Ray& ray, RayKind kind) {
+        const uint64_t t0 = start();
+        const bool blocked = scene.occluded(ray);
+        stop(kind, 1, t0);
+        return blocked;
+    }
+};
 
 // A tent filter's inverse CDF on [-1, 1]: samples distributed as the filter (weights all 1).
 float sample_tent(float u) {
@@ -33,6 +76,7 @@ struct Lighting {
     const std::vector<const SurfaceShader*>& shaders;
     const std::vector<const Emitter*>& emitters;
     bool background_visible;
+    int max_light_samples;  // 0: each emitter's own count
 };
 
 float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
@@ -49,7 +93,7 @@ struct LightContribution {
 // One sample of emitter `e` by the emitter's own strategy, weighted against the shader's
 // (`mis`: the emitter is also found by shader sampling).
 void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const ShadingPoint& sp, const SurfaceShader& shader,
-                    const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, uint64_t& rays) {
+                    const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, RayTally& tally) {
     const LightSample ls = e.sample(sp.p, sp.n, u);
     if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) return;
     Vec3f f = shader.scatter(sp, ls.wi, wo);
@@ -57,14 +101,14 @@ void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const Shading
     if (mis && !ls.delta) f *= power_heuristic(ls.pdf, shader.direction_pdf(sp, wo, ls.wi));
     const Vec3f v = mul(f, ls.weight);
     c.all += v;
-    ++rays;
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    if (!L.scene.occluded(Ray{origin, ls.wi, tfar, sp.time})) c.lit += v;
+    const RayKind kind = mis ? kEnvironmentRays : kShadowRays;
+    if (!tally.occluded(L.scene, Ray{origin, ls.wi, tfar, sp.time}, kind)) c.lit += v;
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
 void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, const SurfaceShader& shader,
-                   const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, uint64_t& rays) {
+                   const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, RayTally& tally) {
     Vec3f wi;
     const float pdf = shader.sample_direction(sp, wo, u, wi);
     if (pdf <= 0.0f || wi.dot(sp.ng) <= 0.0f) return;
@@ -74,25 +118,25 @@ void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, 
     if (f == Vec3f(0.0f)) return;
     const Vec3f v = mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf);
     c.all += v;
-    ++rays;
-    if (!L.scene.occluded(Ray{origin, wi, INFINITY, sp.time})) c.lit += v;
+    if (!tally.occluded(L.scene, Ray{origin, wi, INFINITY, sp.time}, kEnvironmentRays)) c.lit += v;
 }
 
 // Direct light at a hit: each emitter's own number of samples, averaged; lights that escaping
 // rays see get as many shader samples beside them (multiple importance sampling). With
 // `unshadowed`, also the same sum without occlusion (what a shadow catcher compares against).
 Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
-                   const Vec3f& origin, const PixelSampler& ps, uint32_t s, uint64_t& rays, Vec3f* unshadowed) {
+                   const Vec3f& origin, const PixelSampler& ps, uint32_t s, RayTally& tally, Vec3f* unshadowed) {
     Vec3f total(0.0f);
     for (size_t k = 0; k < L.emitters.size(); ++k) {
         const Emitter& e = *L.emitters[k];
         const bool mis = e.seen_by_escaping_rays();
-        const uint32_t n = uint32_t(std::max(1, e.samples));
+        const int own = std::max(1, e.samples);
+        const uint32_t n = uint32_t(L.max_light_samples > 0 ? std::min(own, L.max_light_samples) : own);
         const uint32_t pair = PixelSampler::kFirstEmitterPair + 2 * uint32_t(k);
         LightContribution c;
         for (uint32_t j = 0; j < n; ++j) {
-            sample_emitter(L, e, mis, sp, shader, wo, origin, ps.get_2d(s * n + j, pair), c, rays);
-            if (mis) sample_shader(L, e, sp, shader, wo, origin, ps.get_2d(s * n + j, pair + 1), c, rays);
+            sample_emitter(L, e, mis, sp, shader, wo, origin, ps.get_2d(s * n + j, pair), c, tally);
+            if (mis) sample_shader(L, e, sp, shader, wo, origin, ps.get_2d(s * n + j, pair + 1), c, tally);
         }
         total += c.lit / float(n);
         if (unshadowed) *unshadowed += c.all / float(n);
@@ -100,10 +144,9 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
     return total;
 }
 
-SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, float time, const PixelSampler& ps,
-                         uint32_t s, uint64_t& rays) {
-    const RayHit hit = L.scene.intersect(Ray{o, d, INFINITY, time});
-    ++rays;
+// What camera sample `s` of a pixel brings, from its ray's first hit.
+SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSampler& ps, uint32_t s, RayTally& tally) {
+    const Vec3f& d = hit.ray.direction;
     SampleValue v;
     if (!hit.found()) {
         if (!L.background_visible) return v;
@@ -121,26 +164,22 @@ SampleValue shade_sample(const Lighting& L, const Vec3f& o, const Vec3f& d, floa
     if (shader.shadow_catcher()) {
         // Invisible in RGB; alpha and the matte are the fraction of its light that is blocked.
         Vec3f unshadowed(0.0f);
-        const float lit = luminance(direct_light(L, sp, shader, wo, origin, ps, s, rays, &unshadowed));
+        const float lit = luminance(direct_light(L, sp, shader, wo, origin, ps, s, tally, &unshadowed));
         const float all = luminance(unshadowed);
         v.shadow = all > 0.0f ? std::clamp(1.0f - lit / all, 0.0f, 1.0f) : 0.0f;
         v.alpha = v.shadow;
         return v;
     }
-    v.rgb = shader.emission(sp, wo) + direct_light(L, sp, shader, wo, origin, ps, s, rays, nullptr);
+    v.rgb = shader.emission(sp, wo) + direct_light(L, sp, shader, wo, origin, ps, s, tally, nullptr);
     v.albedo = shader.albedo(sp);
     v.alpha = 1.0f;
     return v;
 }
 
-// The data AOVs of one pixel from the ray through its centre, from the frame's own camera at the
-// frame's own time: Z, N, P, partId and motion.
+// The data AOVs of pixel (x, y) from the first hit of the ray through its centre (from the
+// frame's own camera at the frame's own time): Z, N, P, partId and motion.
 void centre_aovs(const RayScene& scene, const FilmCamera& camera, const IntegratorSettings& settings,
-                 const MotionSpan* motion, int x, int y, Film& film, uint64_t& rays) {
-    Vec3f o, d;
-    camera.generate_ray(x + film.x0 + 0.5, y + film.y0 + 0.5, o, d);
-    const RayHit hit = scene.intersect(Ray{o, d, INFINITY, settings.frame_time});
-    ++rays;
+                 const MotionSpan* motion, const RayHit& hit, int x, int y, Film& film) {
     if (!hit.found()) return;
     const size_t i = film.index(x, y);
     const ShadingPoint sp = scene.shading_point(hit);
@@ -152,6 +191,133 @@ void centre_aovs(const RayScene& scene, const FilmCamera& camera, const Integrat
         const Vec2f m = motion_of_hit(*motion, scene, hit, sp.p);
         film.motion[2 * i] = m.x;
         film.motion[2 * i + 1] = m.y;
+    }
+}
+
+// What a tile needs besides its pixels.
+struct TileJob {
+    const Lighting& L;
+    const ShutterCamera& camera;
+    const IntegratorSettings& settings;
+    const MotionSpan* motion;
+    int samples;
+    float radius;  // of the tent filter, in pixels
+    bool blur;     // camera samples get shutter times
+};
+
+// The first hits of `count` rays, in packets or one by one as the settings ask (the same hits).
+void trace_run(const RayScene& scene, RayPacking packing, const Ray* rays, size_t count, RayHit* hits) {
+    if (packing == RayPacking::Packets8) {
+        scene.intersect_run(rays, count, hits);
+    } else {
+        for (size_t k = 0; k < count; ++k) hits[k] = scene.intersect(rays[k]);
+    }
+}
+
+// A tile's pixels, row by row: sums[k] for the tile's k-th pixel in row order.
+struct TileSpan {
+    int x0, y0, width, height;
+    size_t pixels() const { return size_t(width) * size_t(height); }
+    int x(size_t k) const { return x0 + int(k % size_t(width)); }
+    int y(size_t k) const { return y0 + int(k / size_t(width)); }
+};
+
+// The camera rays of samples [first, first + count) of the tile's (pixel, sample) sequence. The
+// sampler is keyed by display raster position, so overscan never changes the pixels inside the
+// display window; each pixel's scrambles are drawn once for its run of samples.
+void camera_sample_rays(const TileJob& job, const TileSpan& tile, const Film& film, size_t first, size_t count,
+                        Ray* rays) {
+    const size_t n = size_t(job.samples);
+    for (size_t j = 0; j < count;) {
+        const size_t k = (first + j) / n;
+        const int rx = tile.x(k) + film.x0, ry = tile.y(k) + film.y0;
+        const size_t end = std::min(count, (k + 1) * n - first);  // this pixel's last sample in the run, + 1
+        if (job.settings.centre_samples) {
+            Vec3f o, d;
+            job.camera.at_frame().generate_ray(rx + 0.5, ry + 0.5, o, d);
+            for (; j < end; ++j) rays[j] = Ray{o, d, INFINITY, job.settings.frame_time};
+            continue;
+        }
+        const PixelSampler ps(job.settings.frame_key, rx, ry);
+        const PixelSampler::PairScramble position = ps.scramble(PixelSampler::kPixelPair);
+        const PixelSampler::PairScramble shutter = ps.scramble(PixelSampler::kTimePair);
+        for (uint32_t s = uint32_t(first + j - k * n); j < end; ++j, ++s) {
+            const Vec2f u = PixelSampler::get_2d(s, position);
+            // Stratified over the shutter: the time pair's first dimension.
+            const float time = job.blur ? PixelSampler::get_2d(s, shutter).x : 0.0f;
+            Vec3f o, d;
+            job.camera.generate_ray(rx + 0.5 + job.radius * sample_tent(u.x), ry + 0.5 + job.radius * sample_tent(u.y),
+                                    time, o, d);
+            rays[j] = Ray{o, d, INFINITY, time};
+        }
+    }
+}
+
+// One tile: its camera samples in (pixel, sample) order, pixels row by row, kRun at a time made,
+// traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs (or,
+// with centre_samples, each pixel's first sample's hit).
+void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally& tally) {
+    const size_t n = size_t(job.samples);
+    const RayScene& scene = job.L.scene;
+    std::vector<SampleValue> sums(tile.pixels());
+    const bool centred = job.settings.centre_samples;
+    std::vector<RayHit> centre_hits(centred ? sums.size() : 0);
+    std::vector<Ray> rays(kRun);
+    std::vector<RayHit> hits(kRun);
+    const size_t total = sums.size() * n;
+    for (size_t first = 0; first < total; first += kRun) {
+        const size_t count = std::min(kRun, total - first);
+        const uint64_t t0 = tally.start();
+        camera_sample_rays(job, tile, film, first, count, rays.data());
+        tally.stop(kCameraMaking, count, t0);
+        const uint64_t t1 = tally.start();
+        trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
+        tally.stop(kCameraRays, count, t1);
+        for (size_t j = 0; j < count; ++j) {
+            const size_t k = (first + j) / n;
+            const uint32_t s = uint32_t((first + j) % n);
+            if (centred && s == 0) centre_hits[k] = hits[j];
+            const PixelSampler ps(job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0);
+            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally);
+            SampleValue& sum = sums[k];
+            sum.rgb += v.rgb;
+            sum.alpha += v.alpha;
+            sum.albedo += v.albedo;
+            sum.shadow += v.shadow;
+        }
+    }
+    const float inv = 1.0f / float(n);
+    for (size_t k = 0; k < sums.size(); ++k) {
+        const SampleValue& sum = sums[k];
+        const size_t i = film.index(tile.x(k), tile.y(k));
+        float* px = &film.rgba[4 * i];
+        px[0] = sum.rgb.x * inv;
+        px[1] = sum.rgb.y * inv;
+        px[2] = sum.rgb.z * inv;
+        px[3] = sum.alpha * inv;
+        if (!film.albedo.empty())
+            for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
+        if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
+    }
+    const FilmCamera& centre_camera = job.camera.at_frame();
+    if (centred) {
+        for (size_t k = 0; k < sums.size(); ++k)
+            centre_aovs(scene, centre_camera, job.settings, job.motion, centre_hits[k], tile.x(k), tile.y(k), film);
+        return;
+    }
+    for (size_t first = 0; first < sums.size(); first += kRun) {
+        const size_t count = std::min(kRun, sums.size() - first);
+        const uint64_t t0 = tally.start();
+        for (size_t j = 0; j < count; ++j) {
+            Vec3f o, d;
+            const size_t k = first + j;
+            centre_camera.generate_ray(tile.x(k) + film.x0 + 0.5, tile.y(k) + film.y0 + 0.5, o, d);
+            rays[j] = Ray{o, d, INFINITY, job.settings.frame_time};
+        }
+        trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
+        tally.stop(kCentreRays, count, t0);
+        for (size_t j = 0; j < count; ++j)
+            centre_aovs(scene, centre_camera, job.settings, job.motion, hits[j], tile.x(first + j), tile.y(first + j), film);
     }
 }
 
@@ -178,53 +344,40 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
                   RenderStats* stats, const MotionSpan* motion) {
     bool background = false;
     for (const Emitter* e : emitters) background = background || e->visible_in_background();
-    const Lighting L{scene, shaders, emitters, background};
-    std::atomic<uint64_t> total_rays{0};
-    const float radius = float(0.5 * settings.filter_width_px);
-    const int n = std::max(1, settings.samples);
+    const Lighting L{scene, shaders, emitters, background, settings.max_light_samples};
     const bool blur = camera.steps() > 1 || scene.mesh_steps() > 1 || scene.sphere_steps() > 1;
+    const TileJob job{L, camera, settings, motion, std::max(1, settings.samples), float(0.5 * settings.filter_width_px), blur};
+    RayTally frame;
+    std::mutex frame_mutex;
+    const auto clock0 = std::chrono::steady_clock::now();
+    const uint64_t ticks0 = ticks();
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
         [&](const tbb::blocked_range2d<int>& tile) {
             if (settings.stop && settings.stop->requested()) return;
-            uint64_t rays = 0;
-            for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-                for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-                    // The sampler is keyed by display raster position, so overscan never changes
-                    // the pixels inside the display window.
-                    const int rx = x + film.x0, ry = y + film.y0;
-                    const PixelSampler ps(settings.frame_key, rx, ry);
-                    SampleValue sum;
-                    for (int s = 0; s < n; ++s) {
-                        const Vec2f u = ps.get_2d(uint32_t(s), PixelSampler::kPixelPair);
-                        // Stratified over the shutter: the time pair's first dimension.
-                        const float time = blur ? ps.get_2d(uint32_t(s), PixelSampler::kTimePair).x : 0.0f;
-                        Vec3f o, d;
-                        camera.generate_ray(rx + 0.5 + radius * sample_tent(u.x), ry + 0.5 + radius * sample_tent(u.y), time,
-                                            o, d);
-                        const SampleValue v = shade_sample(L, o, d, time, ps, uint32_t(s), rays);
-                        sum.rgb += v.rgb;
-                        sum.alpha += v.alpha;
-                        sum.albedo += v.albedo;
-                        sum.shadow += v.shadow;
-                    }
-                    const size_t i = film.index(x, y);
-                    const float inv = 1.0f / float(n);
-                    float* px = &film.rgba[4 * i];
-                    px[0] = sum.rgb.x * inv;
-                    px[1] = sum.rgb.y * inv;
-                    px[2] = sum.rgb.z * inv;
-                    px[3] = sum.alpha * inv;
-                    if (!film.albedo.empty())
-                        for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
-                    if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
-                    centre_aovs(scene, camera.at_frame(), settings, motion, x, y, film, rays);
-                }
+            RayTally tally;
+            tally.timed = settings.time_rays;
+            const TileSpan span{tile.cols().begin(), tile.rows().begin(), int(tile.cols().size()), int(tile.rows().size())};
+            render_tile(job, span, film, tally);
+            const std::lock_guard<std::mutex> lock(frame_mutex);
+            for (int k = 0; k < kRayKinds; ++k) {
+                frame.rays[k] += tally.rays[k];
+                frame.spent[k] += tally.spent[k];
             }
-            total_rays += rays;
         });
     throw_if_stopped(settings.stop);
-    if (stats) stats->rays = total_rays;
+    if (!stats) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    const uint64_t wall_ticks = ticks() - ticks0;
+    const double seconds_per_tick = wall_ticks > 0 ? wall / double(wall_ticks) : 0.0;
+    RayKindStats* kinds[kRayKinds] = {&stats->camera, &stats->pixel_centre, &stats->shadow, &stats->environment,
+                                      &stats->camera_making};
+    stats->rays = 0;
+    for (int k = 0; k < kRayKinds; ++k) {
+        kinds[k]->rays = frame.rays[k];
+        kinds[k]->seconds = double(frame.spent[k]) * seconds_per_tick;
+        if (k != kCameraMaking) stats->rays += frame.rays[k];
+    }
 }
 
 }  // namespace kao

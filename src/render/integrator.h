@@ -27,10 +27,32 @@ struct IntegratorSettings {
     std::vector<FramePart> slot_part;     // per shading slot, for the partId AOV
     float frame_time = 0;                 // the frame's own ray time in the shutter: the pixel-centre rays'
     const StopRequest* stop = nullptr;    // polled per tile: render_image throws Stopped once it is set
+    // The fast preview's shortcuts (RenderSettings::preview_fast): every camera sample through its
+    // pixel's centre at the frame's time, its hit giving the data AOVs too (no second ray); and
+    // at most this many samples per emitter (0: each emitter's own).
+    bool centre_samples = false;
+    int max_light_samples = 0;
+    bool time_rays = false;               // measure RenderStats' seconds per ray kind (tools/bench)
+    RayPacking camera_packing = RayPacking::Packets8;  // camera and pixel-centre rays (same hits either way)
+};
+
+// The rays of one kind a frame traced, and (with IntegratorSettings::time_rays) the seconds spent
+// tracing them, summed over threads: inside RayScene's calls (for camera and pixel-centre rays,
+// the packets' filling and unpacking too).
+struct RayKindStats {
+    uint64_t rays = 0;
+    double seconds = 0;
+    double rays_per_second() const { return seconds > 0 ? double(rays) / seconds : 0.0; }
 };
 
 struct RenderStats {
     uint64_t rays = 0;  // camera, shadow and pixel-centre rays traced
+    // By kind: the camera samples' rays (traced in packets), the pixel-centre rays of the data AOVs,
+    // shadow rays toward lights at a distance or in a direction (distant, sphere, rect), and
+    // environment rays (toward the lights that escaping rays see: sky and lat-long environment,
+    // from the light's own samples and the shader's alike).
+    RayKindStats camera, pixel_centre, shadow, environment;
+    RayKindStats camera_making;  // the camera samples' rays made (sampler, filter, camera) before tracing
 };
 
 // A blank film for the format: the display window grown by `overscan_percent` of its width and

@@ -34,6 +34,21 @@ RTCRayHit embree_ray(const Ray& r) {
     return rh;
 }
 
+// Up to 8 rays as an Embree packet; the lanes past `n` are masked off (valid 0) and hold a
+// harmless copy of the first ray.
+void fill_packet(const Ray* rays, size_t n, RTCRay8& p, int* valid) {
+    for (size_t k = 0; k < RayScene::kPacketSize; ++k) {
+        const bool live = k < n;
+        const Ray& r = rays[live ? k : 0];
+        valid[k] = live ? -1 : 0;
+        p.org_x[k] = r.origin.x; p.org_y[k] = r.origin.y; p.org_z[k] = r.origin.z;
+        p.dir_x[k] = r.direction.x; p.dir_y[k] = r.direction.y; p.dir_z[k] = r.direction.z;
+        p.tnear[k] = 0.0f; p.tfar[k] = r.tfar;
+        p.mask[k] = 0xffffffffu; p.flags[k] = 0; p.time[k] = r.time;
+        p.id[k] = unsigned(k);
+    }
+}
+
 bool occluded_in(RTCScene scene, const Ray& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -200,25 +215,96 @@ RayScene::~RayScene() {
     if (scene_) rtcReleaseScene(scene_);
 }
 
+RayHit RayScene::hit_of(const Ray& ray, unsigned geom, uint32_t prim, float u, float v, float tfar,
+                        const Vec3f& ng) const {
+    RayHit hit;
+    hit.ray = ray;
+    hit.t = tfar;
+    if (geom == RTC_INVALID_GEOMETRY_ID) return hit;
+    hit.geometry = geom;
+    hit.ng = ng;
+    if (hit.geometry == kMeshGeometry) {
+        hit.element = triangle_of_hit(prim, u, v, hit.b1, hit.b2);
+    } else {  // a sphere (no u, v) or a prop triangle (u, v its barycentrics)
+        hit.element = prim;
+        hit.b1 = u;
+        hit.b2 = v;
+    }
+    return hit;
+}
+
 RayHit RayScene::intersect(const Ray& ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh = embree_ray(ray);
     rtcIntersect1(scene_, &ctx, &rh);
-    RayHit hit;
-    hit.ray = ray;
-    hit.t = rh.ray.tfar;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-    hit.geometry = rh.hit.geomID;
-    hit.ng = Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-    if (hit.geometry == kMeshGeometry) {
-        hit.element = triangle_of_hit(rh.hit.primID, rh.hit.u, rh.hit.v, hit.b1, hit.b2);
-    } else {  // a sphere (no u, v) or a prop triangle (u, v its barycentrics)
-        hit.element = rh.hit.primID;
-        hit.b1 = rh.hit.u;
-        hit.b2 = rh.hit.v;
+    return hit_of(ray, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar,
+                  Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+}
+
+void RayScene::intersect_run(const Ray* rays, size_t count, RayHit* hits) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (size_t first = 0; first < count; first += kPacketSize) {
+        const size_t n = std::min(kPacketSize, count - first);
+        alignas(32) RTCRayHit8 rh;
+        alignas(32) int valid[kPacketSize];
+        fill_packet(rays + first, n, rh.ray, valid);
+        for (size_t k = 0; k < kPacketSize; ++k) {
+            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, scene_, &ctx, &rh);
+        for (size_t k = 0; k < n; ++k)
+            hits[first + k] = hit_of(rays[first + k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k],
+                                     rh.ray.tfar[k], Vec3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
     }
-    return hit;
+}
+
+size_t RayScene::count_hits(const Ray* rays, size_t count, RayPacking packing) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    size_t found = 0;
+    if (packing == RayPacking::Single) {
+        for (size_t k = 0; k < count; ++k) {
+            RTCRayHit rh = embree_ray(rays[k]);
+            rtcIntersect1(scene_, &ctx, &rh);
+            found += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
+        return found;
+    }
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (size_t first = 0; first < count; first += kPacketSize) {
+        const size_t n = std::min(kPacketSize, count - first);
+        alignas(32) RTCRayHit8 rh;
+        alignas(32) int valid[kPacketSize];
+        fill_packet(rays + first, n, rh.ray, valid);
+        for (size_t k = 0; k < kPacketSize; ++k) rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect8(valid, scene_, &ctx, &rh);
+        for (size_t k = 0; k < n; ++k) found += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    }
+    return found;
+}
+
+size_t RayScene::count_occluded(const Ray* rays, size_t count, RayPacking packing) const {
+    size_t blocked = 0;
+    if (packing == RayPacking::Single) {
+        for (size_t k = 0; k < count; ++k) blocked += occluded_in(scene_, rays[k]);
+        return blocked;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (size_t first = 0; first < count; first += kPacketSize) {
+        const size_t n = std::min(kPacketSize, count - first);
+        alignas(32) RTCRay8 ray;
+        alignas(32) int valid[kPacketSize];
+        fill_packet(rays + first, n, ray, valid);
+        rtcOccluded8(valid, scene_, &ctx, &ray);
+        for (size_t k = 0; k < n; ++k) blocked += ray.tfar[k] < 0.0f;
+    }
+    return blocked;
 }
 
 bool RayScene::occluded(const Ray& ray) const { return occluded_in(scene_, ray); }

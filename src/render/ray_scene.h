@@ -5,9 +5,11 @@
 // shutter (SceneMotion): Embree moves them by each ray's time, and the shading normals and
 // sphere axes here follow the same interpolation. Props (glTF meshes) are a third geometry of
 // plain triangles with no time steps: they stand still at every ray time.
-// RayScene owns every Embree call of the renderer: a ray's first hit (intersect) or whether
-// anything blocks it (occluded), each at the ray's shutter time, and the shading point of a hit
-// on each of the three geometries. Nothing outside this file fills an Embree ray.
+// RayScene owns every Embree call of the renderer: a ray's first hit (intersect, or a run of
+// coherent rays in packets of 8: intersect_run) or whether anything blocks it (occluded), each at
+// the ray's shutter time, and the shading point of a hit on each of the three geometries. Nothing
+// outside this file fills an Embree ray. For measuring, the same scene traces rays with nothing
+// made of the hits (count_hits, count_occluded): Embree alone, the ceiling of what kao can trace.
 #pragma once
 #include "render/shader.h"
 #include "scene/prop_mesh.h"
@@ -82,9 +84,14 @@ struct SceneMotion {
     std::vector<std::vector<RaySphere>> spheres;  // per step, as many as the scene's; empty: still
 };
 
+// How a run of rays goes to Embree: one ray per call (rtcIntersect1, rtcOccluded1) or in packets
+// of 8 in the order given (rtcIntersect8, rtcOccluded8; a short last packet masks the rest).
+enum class RayPacking { Single, Packets8 };
+
 class RayScene {
 public:
     static constexpr unsigned kMeshGeometry = 0, kSphereGeometry = 1, kPropGeometry = 2;
+    static constexpr size_t kPacketSize = 8;
     // Takes the mesh; `patch_surface` maps patch index to shading slot. With `motion`, the
     // mesh's own positions and normals are not traced: its steps' are. `props`: the shot's
     // props (combined_prop_mesh: triangle_material is the shading slot); null or empty: none,
@@ -98,6 +105,10 @@ public:
 
     // The ray's first hit at its time; found() false when it meets nothing before tfar.
     RayHit intersect(const Ray& ray) const;
+    // The first hits of `count` rays, traced in packets of 8 in the order given: for rays that
+    // start close together and point alike (camera rays), which Embree then traverses together.
+    // Each hit is the one intersect() gives for its ray, to the bit (tests/render/ray_scene_test).
+    void intersect_run(const Ray* rays, size_t count, RayHit* hits) const;
     // Whether anything lies on the ray before tfar, at its time (a shadow ray).
     bool occluded(const Ray& ray) const;
     // The shading context of a hit, normals turned toward the viewer: on the mesh its patch
@@ -105,6 +116,11 @@ public:
     // surface and Pref from the reference patch; on a sphere the angle from its gaze axis and the
     // azimuth around it; on a prop its TEXCOORD_0 and material slot.
     ShadingPoint shading_point(const RayHit& hit) const;
+
+    // Embree alone, for measuring the ceiling (tools/bench): how many of `count` rays meet
+    // anything (first hits), or are blocked (occlusion), with nothing made of the hits.
+    size_t count_hits(const Ray* rays, size_t count, RayPacking packing) const;
+    size_t count_occluded(const Ray* rays, size_t count, RayPacking packing) const;
 
     const TriangleMesh& mesh() const { return mesh_; }
     // Embree primitives of the mesh (a quad per triangle pair, one per lone triangle).
@@ -140,6 +156,8 @@ public:
 private:
     // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
     uint32_t triangle_of_hit(uint32_t prim, float u, float v, float& b1, float& b2) const;
+    // A RayHit from what Embree returned for `ray` (geometry, primitive, u, v, tfar, Ng).
+    RayHit hit_of(const Ray& ray, unsigned geom, uint32_t prim, float u, float v, float tfar, const Vec3f& ng) const;
     ShadingPoint mesh_point(const RayHit& hit) const;
     ShadingPoint sphere_point(const RayHit& hit) const;
     ShadingPoint prop_point(const RayHit& hit) const;

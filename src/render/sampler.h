@@ -77,14 +77,24 @@ public:
     PixelSampler(int64_t frame_key, int x, int y)
         : seed_(hash_counter(uint64_t(frame_key), uint64_t(x), uint64_t(y))) {}
 
+    // The scrambles of one dimension pair (its index shuffle and each axis's), for drawing many
+    // of its points: get_2d(index, scramble(pair)) is get_2d(index, pair).
+    struct PairScramble {
+        uint32_t shuffle, x, y;
+    };
+    PairScramble scramble(uint32_t pair) const {
+        const uint64_t h = hash_counter(seed_, pair);
+        return {uint32_t(h), uint32_t(h >> 32), uint32_t(h >> 32) ^ 0x5bd1e995u};
+    }
+    static Vec2f get_2d(uint32_t index, const PairScramble& p) {
+        const uint32_t shuffled = owen_scramble(index, p.shuffle);
+        return Vec2f(to_unit_float(owen_scramble(sobol_dim0(shuffled), p.x)),
+                     to_unit_float(owen_scramble(sobol_dim1(shuffled), p.y)));
+    }
+
     // The 2D point for sample `index` of the dimension pair `pair`: each pair is its own
     // scrambled (0,2)-sequence, so any number of pairs stays stratified.
-    Vec2f get_2d(uint32_t index, uint32_t pair) const {
-        const uint64_t h = hash_counter(seed_, pair);
-        const uint32_t shuffled = owen_scramble(index, uint32_t(h));
-        return Vec2f(to_unit_float(owen_scramble(sobol_dim0(shuffled), uint32_t(h >> 32))),
-                     to_unit_float(owen_scramble(sobol_dim1(shuffled), uint32_t(h >> 32) ^ 0x5bd1e995u)));
-    }
+    Vec2f get_2d(uint32_t index, uint32_t pair) const { return get_2d(index, scramble(pair)); }
 
 private:
     uint64_t seed_;

@@ -5,6 +5,8 @@
 #include "support/patches.h"
 #include "tessellate/dice.h"
 #include <gtest/gtest.h>
+#include <cfloat>
+#include <cmath>
 #include <random>
 
 namespace kao {
@@ -92,6 +94,69 @@ TEST(RayScene, SpheresAreHitWithTheirOwnCoordinates) {
     EXPECT_FALSE(scene.intersect(Ray{Vec3f(0, 0, 0), Vec3f(0, 0, -1), 3.5f}).found());
     EXPECT_TRUE(scene.occluded(Ray{Vec3f(0, 0, 0), Vec3f(0, 0, -1), 4.5f}));
     EXPECT_FALSE(scene.occluded(Ray{Vec3f(0, 0, 0), Vec3f(0, 0, -1), 3.5f}));
+}
+
+// A grid of camera rays over a diced torus with an eyeball in front of it, row by row: coherent
+// rays, as the integrator traces them.
+struct CameraGrid {
+    TriangleMesh mesh;
+    std::vector<RaySphere> spheres{RaySphere{Vec3f(0.0f, 0.6f, 0.0f), 0.25f, Vec3f(0, 0, 1), 3}};
+    std::vector<Ray> rays;
+    size_t patches = 0;
+    CameraGrid(int width, int height) {
+        DicingCamera cam;
+        const Vec3d eye(0.3, 1.5, 3.0);
+        cam.world_to_camera = look_at_matrix(eye, Vec3d(0, 0, 0), 0).inverse();
+        cam.focal_px = 0.8 * width;
+        cam.width = width;
+        cam.height = height;
+        const PatchNetwork net(test::ring_patches(8, 6));
+        patches = net.size();
+        DicingRate rate;
+        rate.pixels = 2;
+        mesh = dice(net, cam, rate);
+        const Mat4d to_world = cam.world_to_camera.inverse();
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const Vec3d d_cam((x + 0.5 - 0.5 * width) / cam.focal_px, -(y + 0.5 - 0.5 * height) / cam.focal_px, -1.0);
+                Vec3d d;
+                to_world.multDirMatrix(d_cam, d);
+                rays.push_back(Ray{to_float(eye), to_float(d.normalized()), INFINITY, 0.0f});
+            }
+    }
+};
+
+// Packets find the same first hit as single rays: the same geometry, element and barycentrics to
+// the bit; the distance t and the unnormalised normal may differ in their last bits (Embree's
+// 8-wide kernel computes them otherwise than its single-ray one: on this grid about 1.5% of the
+// hits' t differ, by up to 8 ulps).
+TEST(RayScene, PacketsFindTheSameHitsAsSingleRays) {
+    CameraGrid grid(160, 120);
+    RayDevice device;
+    const RayScene scene(device, grid.mesh, std::vector<uint32_t>(grid.patches, 0), grid.spheres);
+    // A run that does not fill its last packet, as a tile row's may not.
+    const size_t n = grid.rays.size() - 5;
+    std::vector<RayHit> packed(n);
+    scene.intersect_run(grid.rays.data(), n, packed.data());
+    size_t found = 0, spheres = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const RayHit one = scene.intersect(grid.rays[k]);
+        ASSERT_EQ(packed[k].geometry, one.geometry) << "ray " << k;
+        if (!one.found()) continue;
+        ++found;
+        spheres += one.geometry == RayScene::kSphereGeometry;
+        EXPECT_EQ(packed[k].element, one.element) << "ray " << k;
+        EXPECT_EQ(packed[k].b1, one.b1) << "ray " << k;
+        EXPECT_EQ(packed[k].b2, one.b2) << "ray " << k;
+        EXPECT_GT(packed[k].ng.normalized().dot(one.ng.normalized()), 0.99999f) << "ray " << k;  // its last bits too
+        EXPECT_LE(std::abs(packed[k].t - one.t), 1e-6f * one.t) << "ray " << k;
+        EXPECT_EQ(packed[k].ray.direction, grid.rays[k].direction);
+    }
+    EXPECT_GT(found, n / 4);
+    EXPECT_GT(spheres, 100u);
+    // Counting alone (the ceiling's measure) agrees with the hits, packed or not.
+    EXPECT_EQ(scene.count_hits(grid.rays.data(), n, RayPacking::Packets8), found);
+    EXPECT_EQ(scene.count_hits(grid.rays.data(), n, RayPacking::Single), found);
 }
 
 TEST(OcclusionMesh, BlocksOnlyTheRaysThatCrossItsTriangles) {

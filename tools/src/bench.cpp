@@ -1,11 +1,13 @@
 // kao_bench: renders one frame of a shot at 1920x1080 and prints one JSON line with the seconds
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
-// and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
+// (all, and per kind: camera, pixel-centre, shadow, environment) and peak RSS, and the Embree-alone
+// ceiling measured after it on the very scene it traced (ray_ceiling.h).
 // Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
 // --expression-truth (the expression library against the head model's truth: expression_truth.h).
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
 #include "expression_truth.h"
+#include "ray_ceiling.h"
 #include "base/exit_codes.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
@@ -16,14 +18,18 @@
 #include "io/face_file.h"
 #include "batch/shot_binding.h"
 #include "io/shot_file.h"
+#include "render/film_difference.h"
 #include "render/frame_renderer.h"
+#include "render/preview_fast.h"
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
+#include <tbb/task_arena.h>
 #include <chrono>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -145,6 +151,74 @@ int bench_animated(const std::string& shot_path) {
     return 0;
 }
 
+// --preview: `frames` frames of the shot from `first` (default: the middle frame less half of them)
+// at width x height in the fast preview, after one warm-up frame (the one before the run); frames
+// per wall second and the median seconds per stage; then the run's first frame rendered normally
+// at 16 samples and the preview's relative RMSE against it (render/film_difference.h).
+int bench_preview(const std::string& shot_path, int first, int frames, int width, int height) {
+    kao::DecodedPhotos photos;
+    kao::Shot shot = kao::load_shot(shot_path, photos);
+    shot.format.width = width;
+    shot.format.height = height;
+    const kao::Shot full_shot = [&] {
+        kao::Shot s = shot;
+        s.settings.samples = 16;
+        return s;
+    }();
+    kao::make_preview_fast(shot.settings);
+    if (first == 0) first = std::max(shot.frame_start + 1, (shot.frame_start + shot.frame_end) / 2 - frames / 2);
+    const kao::ShotBinding bound = kao::bind_shot(shot, photos);
+    const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
+    renderer->render(first - 1);  // warm-up: caches, TBB's threads, first allocations
+    std::vector<double> evaluate, tessellate, bvh, trace, frame_seconds;
+    std::optional<kao::Film> preview;
+    size_t triangles = 0;
+    const auto t0 = Clock::now();
+    for (int f = first; f < first + frames; ++f) {
+        const auto t = Clock::now();
+        kao::FrameResult r = renderer->render(f);
+        frame_seconds.push_back(seconds_since(t));
+        evaluate.push_back(r.seconds.evaluate);
+        tessellate.push_back(r.seconds.tessellate);
+        bvh.push_back(r.seconds.bvh);
+        trace.push_back(r.seconds.trace);
+        if (!preview) preview = std::move(r.film), triangles = r.triangles;
+    }
+    const double wall = seconds_since(t0);
+    const kao::ShotBinding full_bound = kao::bind_shot(full_shot, photos);
+    const kao::FrameResult full = full_bound.renderer()->render(first);
+    const nlohmann::json j = {
+        {"shot", shot_path}, {"width", width}, {"height", height}, {"first_frame", first}, {"frames", frames},
+        {"threads", tbb::this_task_arena::max_concurrency()}, {"samples", shot.settings.samples},
+        {"dicing_rate_px", shot.settings.dicing_rate_px}, {"triangles", triangles},
+        {"preview_fps", frames / wall}, {"wall_seconds", wall}, {"frame_seconds", spread(frame_seconds)},
+        {"stage_seconds_median", {{"evaluate", spread(evaluate)["median"]}, {"tessellate", spread(tessellate)["median"]},
+                                  {"bvh_build", spread(bvh)["median"]}, {"trace_shade", spread(trace)["median"]}}},
+        {"reference", {{"samples", 16}, {"triangles", full.triangles}, {"seconds", full.seconds.evaluate +
+                       full.seconds.tessellate + full.seconds.bvh + full.seconds.trace}}},
+        {"preview_rmse_vs_16spp", kao::relative_rmse(*preview, full.film)}};
+    std::cout << j.dump() << std::endl;
+    return 0;
+}
+
+// One kind of ray: how many, the thread-seconds spent tracing them, and rays per second over
+// every thread (the rate the ceiling is measured at).
+nlohmann::json ray_kind(const kao::RayKindStats& k, int threads) {
+    return {{"rays", k.rays}, {"seconds", k.seconds},
+            {"rays_per_second", k.seconds > 0 ? double(k.rays) * threads / k.seconds : 0.0}};
+}
+
+nlohmann::json ceiling_json(const kao::RayCeiling& c, size_t triangles, size_t primitives) {
+    return {{"triangles", triangles}, {"embree_primitives", primitives}, {"threads", c.threads}, {"passes", c.passes},
+            {"coherent_rays", c.coherent_rays}, {"incoherent_rays", c.incoherent_rays},
+            {"coherent_rays_per_second", c.coherent_rays_per_second},
+            {"coherent_single_rays_per_second", c.coherent_single_rays_per_second},
+            {"incoherent_rays_per_second", c.incoherent_rays_per_second},
+            {"incoherent_packet_rays_per_second", c.incoherent_packet_rays_per_second},
+            {"coherent_hit_fraction", c.coherent_hit_fraction},
+            {"incoherent_blocked_fraction", c.incoherent_blocked_fraction}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -172,6 +246,15 @@ int main(int argc, char** argv) {
     app.add_option("--expressions", t.only, "--expression-truth: only these of the library (names)")->delimiter(',');
     app.add_option("--library", t.library, "--expression-truth: the expression library folder (default scenes/expressions/arkit)");
     app.add_option("--keep", t.keep, "--expression-truth: keep the identities' photographs in this folder");
+    std::string camera_rays = "packets";
+    app.add_option("--camera-rays", camera_rays, "How kao traces camera rays: packets (8) or single (the same image)")
+        ->check(CLI::IsMember({"packets", "single"}));
+    bool preview = false;
+    int preview_frames = 24;
+    app.add_flag("--preview", preview, "Instead: a run of frames in the fast preview (preview_fps, preview_rmse_vs_16spp)");
+    app.add_option("--preview-frames", preview_frames, "--preview: frames in the run")->check(CLI::Range(1, 10000));
+    bool no_ceiling = false;
+    app.add_flag("--no-ceiling", no_ceiling, "Skip the Embree-alone ceiling after the frame");
     std::string cycles_dir;
     app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
     try {
@@ -182,6 +265,11 @@ int main(int argc, char** argv) {
     }
     if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
+    if (preview) {
+        if (app.count("--width") == 0) width = 960;
+        if (app.count("--height") == 0) height = 540;
+        return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path, frame, preview_frames, width, height); });
+    }
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {
         auto t0 = std::chrono::steady_clock::now();
@@ -193,6 +281,11 @@ int main(int argc, char** argv) {
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
         const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
         const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
+        kao::FrameMeasuring measuring;
+        measuring.time_rays = true;
+        measuring.keep_scene = !no_ceiling;
+        measuring.camera_packing = camera_rays == "single" ? kao::RayPacking::Single : kao::RayPacking::Packets8;
+        renderer->set_measuring(measuring);
         const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
         const kao::FrameResult r = renderer->render(frame);
@@ -220,6 +313,33 @@ int main(int argc, char** argv) {
             {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
             {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
             {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
+        const int threads = tbb::this_task_arena::max_concurrency();
+        // A camera ray's whole cost: made (sampler, filter, camera) and traced (packets in and out).
+        kao::RayKindStats camera_made_and_traced = r.stats.camera;
+        camera_made_and_traced.seconds += r.stats.camera_making.seconds;
+        const nlohmann::json camera = ray_kind(camera_made_and_traced, threads);
+        j["threads"] = threads;
+        j["camera_rays"] = camera_rays;
+        j["rays_by_kind"] = {{"camera", camera},
+                             {"camera_tracing", ray_kind(r.stats.camera, threads)},
+                             {"camera_making", ray_kind(r.stats.camera_making, threads)},
+                             {"pixel_centre", ray_kind(r.stats.pixel_centre, threads)},
+                             {"shadow", ray_kind(r.stats.shadow, threads)},
+                             {"environment", ray_kind(r.stats.environment, threads)}};
+        if (r.scene) {  // after the frame and its peak RSS: the ceiling's rays are its own
+            const kao::RayCeiling c = kao::measure_ray_ceiling(*r.scene, *r.camera, r.film, r.frame_time);
+            j["ceiling"] = ceiling_json(c, r.triangles, r.scene->primitive_count());
+            const double coherent = c.coherent_rays_per_second, incoherent = c.incoherent_rays_per_second;
+            j["camera_rays_per_second_over_ceiling"] = camera["rays_per_second"].get<double>() / coherent;
+            j["camera_tracing_rays_per_second_over_ceiling"] =
+                j["rays_by_kind"]["camera_tracing"]["rays_per_second"].get<double>() / coherent;
+            j["shadow_rays_per_second_over_incoherent_ceiling"] =
+                j["rays_by_kind"]["shadow"]["rays_per_second"].get<double>() / incoherent;
+            j["environment_rays_per_second_over_incoherent_ceiling"] =
+                j["rays_by_kind"]["environment"]["rays_per_second"].get<double>() / incoherent;
+            // The whole trace and shade stage's rays against the coherent ceiling (the first figure).
+            j["rays_per_second_over_ceiling"] = double(r.stats.rays) / r.seconds.trace / coherent;
+        }
         if (!cycles_dir.empty()) {
             const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
             j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
