@@ -7,6 +7,7 @@
 #include "cli/expression_sheet_command.h"
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
+#include "render/preview_fast.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "batch/atomic_output.h"
@@ -40,6 +41,7 @@ struct RenderRequest {
     double dicing_rate = 0;
     int threads = 0;
     PreviewSettings preview;
+    bool preview_fast = false;
     bool resume = false;
     std::string log_json;
 };
@@ -58,6 +60,8 @@ void add_request_options(CLI::App& cmd, RenderRequest& r) {
     cmd.add_option("--preview", r.preview.format, "Also write png or jpg previews beside the EXRs (dailies)");
     cmd.add_option("--display", r.preview.display, "The previews' OCIO display (default sRGB)");
     cmd.add_option("--view", r.preview.view, "The previews' OCIO view (default Standard)");
+    cmd.add_flag("--preview-fast", r.preview_fast,
+                 "Fast preview: 1 sample through each pixel centre, 1 per light, coarser dicing, no motion blur");
     cmd.add_flag("--resume", r.resume, "Skip frames whose EXR is already complete; render missing or broken ones");
     cmd.add_option("--log-json", r.log_json, "Also write the batch log as JSON lines to this file");
 }
@@ -71,7 +75,11 @@ struct Prepared {
 
 // The shot with the command line's overrides applied.
 Shot overridden_shot(const RenderRequest& r, DecodedPhotos& photos) {
+    if (r.preview_fast && r.samples > 1)  // before the shot's faces are built
+        throw InputError("--preview-fast", "", "renders 1 sample per pixel; --samples " + std::to_string(r.samples) +
+                                                   " asks for more (leave --samples out)");
     Shot shot = load_shot(r.shot_path, photos);
+    if (r.preview_fast) make_preview_fast(shot.settings);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
     if (!r.resolution.empty()) apply_resolution(r.resolution, shot.settings.overscan_percent, shot.format);

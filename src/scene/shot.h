@@ -129,6 +129,9 @@ struct RenderSettings {
     AovSelection aovs;
     double overscan_percent = 0.0;  // data window larger than the display window, per side
     MotionBlur motion_blur;
+    // The fast preview (`kao render --preview-fast`, render/preview_fast.h): one sample through
+    // each pixel's centre, one sample per light, the length rule's dicing alone.
+    bool preview_fast = false;
 };
 
 // The shot's colour management: an OCIO config and working space (empty: kao's default config

@@ -154,8 +154,9 @@ int bench_animated(const std::string& shot_path) {
 // --preview: `frames` frames of the shot from `first` (default: the middle frame less half of them)
 // at width x height in the fast preview, after one warm-up frame (the one before the run); frames
 // per wall second and the median seconds per stage; then the run's first frame rendered normally
-// at 16 samples and the preview's relative RMSE against it (render/film_difference.h).
-int bench_preview(const std::string& shot_path, int first, int frames, int width, int height) {
+// at 16 samples and the preview's relative RMSE against it (render/film_difference.h); with --out
+// PATH both frames are written to look at (PATH.preview.exr, PATH.16spp.exr).
+int bench_preview(const std::string& shot_path, int first, int frames, int width, int height, const std::string& out) {
     kao::DecodedPhotos photos;
     kao::Shot shot = kao::load_shot(shot_path, photos);
     shot.format.width = width;
@@ -187,6 +188,12 @@ int bench_preview(const std::string& shot_path, int first, int frames, int width
     const double wall = seconds_since(t0);
     const kao::ShotBinding full_bound = kao::bind_shot(full_shot, photos);
     const kao::FrameResult full = full_bound.renderer()->render(first);
+    if (!out.empty()) {  // the two frames compared, to look at
+        kao::ExrMetadata meta;
+        meta.rate = shot.rate;
+        kao::write_exr(out + ".preview.exr", *preview, meta, kao::ExrCompression::Zip);
+        kao::write_exr(out + ".16spp.exr", full.film, meta, kao::ExrCompression::Zip);
+    }
     const nlohmann::json j = {
         {"shot", shot_path}, {"width", width}, {"height", height}, {"first_frame", first}, {"frames", frames},
         {"threads", tbb::this_task_arena::max_concurrency()}, {"samples", shot.settings.samples},
@@ -253,6 +260,8 @@ int main(int argc, char** argv) {
     int preview_frames = 24;
     app.add_flag("--preview", preview, "Instead: a run of frames in the fast preview (preview_fps, preview_rmse_vs_16spp)");
     app.add_option("--preview-frames", preview_frames, "--preview: frames in the run")->check(CLI::Range(1, 10000));
+    bool preview_fast = false;
+    app.add_flag("--preview-fast", preview_fast, "Render the one frame in the fast preview (render/preview_fast.h)");
     bool no_ceiling = false;
     app.add_flag("--no-ceiling", no_ceiling, "Skip the Embree-alone ceiling after the frame");
     std::string cycles_dir;
@@ -268,7 +277,7 @@ int main(int argc, char** argv) {
     if (preview) {
         if (app.count("--width") == 0) width = 960;
         if (app.count("--height") == 0) height = 540;
-        return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path, frame, preview_frames, width, height); });
+        return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path, frame, preview_frames, width, height, app.count("--out") ? out : std::string()); });
     }
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {
@@ -278,6 +287,7 @@ int main(int argc, char** argv) {
         shot.format.width = width;
         shot.format.height = height;
         shot.settings.samples = samples;
+        if (preview_fast) kao::make_preview_fast(shot.settings);
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
         const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
         const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();

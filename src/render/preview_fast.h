@@ -1,0 +1,19 @@
+// The fast preview (`kao render --preview-fast`, `tools/bench --preview`): what it changes in a
+// shot's render settings, in one place. One sample per pixel, traced through the pixel's centre
+// at the frame's time, whose hit also gives the data AOVs (no second ray); one sample per light
+// (with its shader sample where the light is also found by escaping rays); tessellation at a
+// coarser rate by the length rule alone (no flatness or hidden-patch pass: that pass costs more
+// than it saves at this size); no motion blur and no motion AOV (each would evaluate the shot,
+// and so rebuild an animated face, once more per frame).
+#pragma once
+#include "scene/shot.h"
+
+namespace kao {
+
+// The preview's tessellation edge length in pixels when the shot's is finer.
+constexpr double kPreviewDicingRatePx = 3.0;
+
+// `settings` for the fast preview: samples 1, the rate at least kPreviewDicingRatePx.
+void make_preview_fast(RenderSettings& settings);
+
+}  // namespace kao
