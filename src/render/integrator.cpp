@@ -254,8 +254,8 @@ void camera_sample_rays(const TileJob& job, const TileSpan& tile, const Film& fi
 }
 
 // One tile: its camera samples in (pixel, sample) order, pixels row by row, kRun at a time made,
-// traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs (or,
-// with centre_samples, each pixel's first sample's hit).
+// traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs, one
+// by one (or, with centre_samples, each pixel's first sample's hit).
 void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally& tally) {
     const size_t n = size_t(job.samples);
     const RayScene& scene = job.L.scene;
@@ -314,7 +314,9 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
             centre_camera.generate_ray(tile.x(k) + film.x0 + 0.5, tile.y(k) + film.y0 + 0.5, o, d);
             rays[j] = Ray{o, d, INFINITY, job.settings.frame_time};
         }
-        trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
+        // One by one: packets would round t in the last bits for some hits, and these rays make
+        // Z, P and the motion AOV (a tenth of the packets' gain at 16 samples).
+        trace_run(scene, RayPacking::Single, rays.data(), count, hits.data());
         tally.stop(kCentreRays, count, t0);
         for (size_t j = 0; j < count; ++j)
             centre_aovs(scene, centre_camera, job.settings, job.motion, hits[j], tile.x(first + j), tile.y(first + j), film);

@@ -33,7 +33,7 @@ struct IntegratorSettings {
     bool centre_samples = false;
     int max_light_samples = 0;
     bool time_rays = false;               // measure RenderStats' seconds per ray kind (tools/bench)
-    RayPacking camera_packing = RayPacking::Packets8;  // camera and pixel-centre rays (same hits either way)
+    RayPacking camera_packing = RayPacking::Packets8;  // the camera samples' rays (same hits either way)
 };
 
 // The rays of one kind a frame traced, and (with IntegratorSettings::time_rays) the seconds spent

@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
     if (preview) {
         if (app.count("--width") == 0) width = 960;
         if (app.count("--height") == 0) height = 540;
-        return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path, frame, preview_frames, width, height, app.count("--out") ? out : std::string()); });
+        return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(app.count("shot") ? shot_path : "scenes/demo/face.json", frame, preview_frames, width, height, app.count("--out") ? out : std::string()); });
     }
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
     try {
