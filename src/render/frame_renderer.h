@@ -27,9 +27,9 @@ struct FrameTimings {
     double dicing_plan = 0;  // of `tessellate`: the segment counts (plan_dicing) before the mesh is made
 };
 
-// The dicing rate of a frame rendered with `settings` (DicingRate::for_frame; the length rule
-// alone for the fast preview): the one rate of FrameRenderer and of whatever must trace the very
-// same triangles (tools/bench --vs-cycles).
+// The dicing rate of a frame rendered with `settings` (DicingRate::for_frame; without its
+// hidden-patch pass for the fast preview): the one rate of FrameRenderer and of whatever must
+// trace the very same triangles (tools/bench --vs-cycles).
 DicingRate frame_dicing_rate(const RenderSettings& settings);
 
 // What a measuring caller (tools/bench) asks of a frame beyond its film; nothing of it changes

@@ -2,9 +2,10 @@
 // shot's render settings, in one place. One sample per pixel, traced through the pixel's centre
 // at the frame's time, whose hit also gives the data AOVs (no second ray); one sample per light
 // (with its shader sample where the light is also found by escaping rays); tessellation at a
-// coarser rate by the length rule alone (no flatness or hidden-patch pass: that pass costs more
-// than it saves at this size); no motion blur and no motion AOV (each would evaluate the shot,
-// and so rebuild an animated face, once more per frame).
+// coarser rate with the frame's flatness rule but no hidden-patch pass (its depth buffer cost the
+// demo face's preview 70 ms a frame to save 17 ms of BVH build; the length rule alone gave the
+// demo shot's floor twice the triangles); no motion blur and no motion AOV (each would evaluate
+// the shot, and so rebuild an animated face, once more per frame).
 #pragma once
 #include "scene/shot.h"
 

@@ -130,7 +130,7 @@ struct RenderSettings {
     double overscan_percent = 0.0;  // data window larger than the display window, per side
     MotionBlur motion_blur;
     // The fast preview (`kao render --preview-fast`, render/preview_fast.h): one sample through
-    // each pixel's centre, one sample per light, the length rule's dicing alone.
+    // each pixel's centre, one sample per light, coarser dicing without the hidden-patch pass.
     bool preview_fast = false;
 };
 
