@@ -3,7 +3,8 @@
 // (all, and per kind: camera, pixel-centre, shadow, environment) and peak RSS, and the Embree-alone
 // ceiling measured after it on the very scene it traced (ray_ceiling.h).
 // Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
-// --expression-truth (the expression library against the head model's truth: expression_truth.h).
+// --preview (a run of fast-preview frames: preview_fps, preview_rmse_vs_16spp), --expression-truth
+// (the expression library against the head model's truth: expression_truth.h).
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
 #include "expression_truth.h"
