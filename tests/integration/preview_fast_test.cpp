@@ -40,8 +40,8 @@ TEST(PreviewFast, FramesAreDeterministicAndCloseToTheFullRender) {
     EXPECT_LT(one.triangles, full.triangles);  // coarser dicing
     EXPECT_EQ(one.stats.pixel_centre.rays, 0u);  // the sample's own hit gives the data AOVs
     EXPECT_EQ(one.stats.camera.rays, one.film.pixels());
-    // One sample's noise (the environment's light and shader samples): measured 0.37 at this size
-    // and 0.36 at 960x540 (tools/bench --preview); a black frame is 1.
+    // One sample's noise (the environment's light and shader samples): measured 0.37 here and at
+    // 960x540 (tools/bench --preview); a black frame is 1.
     const double rmse = relative_rmse(one.film, full.film);
     EXPECT_LT(rmse, 0.45) << "relative RMSE " << rmse;
     EXPECT_GT(rmse, 0.0);
