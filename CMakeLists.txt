@@ -109,10 +109,11 @@ target_compile_options(kao PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao PRIVATE kao_cli)
 
 # --- Tools --------------------------------------------------------------------------------------
-add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/expression_truth.cpp
-               tools/src/motion_truth.cpp tools/src/photographer.cpp tools/src/arkit_shapes.cpp)
+add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/cycles_meshes.cpp
+               tools/src/image_error.cpp tools/src/expression_truth.cpp tools/src/motion_truth.cpp
+               tools/src/photographer.cpp tools/src/arkit_shapes.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
-target_link_libraries(kao_bench PRIVATE kao_batch)
+target_link_libraries(kao_bench PRIVATE kao_export)  # the Cycles scene's patch atlas (export/patch_atlas)
 add_executable(kao_photograph tools/src/photograph.cpp tools/src/photographer.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_photograph PRIVATE kao_io)
@@ -145,7 +146,8 @@ if(KAO_BUILD_TESTS)
   file(GLOB_RECURSE kao_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   file(GLOB kao_test_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
   # The tools' measures that tests hold (tests/integration), compiled in beside the layers.
-  add_executable(kao_tests ${kao_test_srcs} ${kao_test_support} tools/src/motion_truth.cpp)
+  add_executable(kao_tests ${kao_test_srcs} ${kao_test_support} tools/src/motion_truth.cpp
+                 tools/src/cycles_scene.cpp tools/src/cycles_meshes.cpp tools/src/image_error.cpp)
   target_include_directories(kao_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tools/src)
   target_compile_options(kao_tests PRIVATE ${KAO_WARNINGS})
   target_link_libraries(kao_tests PRIVATE kao_edit kao_export kao_inspection kao_batch GTest::gtest_main ZLIB::ZLIB)
@@ -169,4 +171,14 @@ if(KAO_BUILD_TESTS)
            COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/tests/edit/edit_browser_test.js $<TARGET_FILE:kao>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/node ${CMAKE_CURRENT_BINARY_DIR}/edit-browser-test)
   set_tests_properties(Edit.BrowserDragSaveAndError PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # tools/bench --vs-cycles' equal-error arithmetic on made-up curves (tools/equal_error.py).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Tools.EqualErrorArithmetic
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/equal_error_test.py)
+  # The exported Cycles scene renders like kao's frame (lights' units, camera, textures); needs
+  # Blender, skipped (exit 77) with a message without it.
+  add_test(NAME Tools.CyclesFrameMatchesKao
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/cycles_frame_test.py
+                   ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:kao_bench> ${CMAKE_CURRENT_BINARY_DIR}/cycles-frame-test)
+  set_tests_properties(Tools.CyclesFrameMatchesKao PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

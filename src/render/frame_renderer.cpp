@@ -157,7 +157,8 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     IntegratorSettings is;
     is.samples = shot_.settings.samples;
     is.filter_width_px = shot_.settings.filter_width_px;
-    is.frame_key = frame;
+    // A seed other than 0 (tools/bench's independent references) moves every pixel's samples.
+    is.frame_key = int64_t(frame) + int64_t(shot_.settings.sample_seed) * (int64_t(1) << 40);
     is.frame_time = blur ? shutter.ray_time(frame) : 0.0f;
     is.stop = stop;
     for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));

@@ -129,6 +129,9 @@ struct RenderSettings {
     AovSelection aovs;
     double overscan_percent = 0.0;  // data window larger than the display window, per side
     MotionBlur motion_blur;
+    // Shifts the sampler's sequence (0, every shot file's: the frame number alone seeds it). tools/bench
+    // renders its equal-error references with another seed, so they share no samples with the counts.
+    uint32_t sample_seed = 0;
 };
 
 // The shot's colour management: an OCIO config and working space (empty: kao's default config

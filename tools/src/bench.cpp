@@ -1,11 +1,14 @@
 // kao_bench: renders one frame of a shot at 1920x1080 and prints one JSON line with the seconds
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
 // and peak RSS. tools/bench runs it beside the Embree-alone ceiling (../shared/bench/embree-limit).
+// --sample-counts renders the frame at several counts (a line each; tools/bench --vs-cycles);
+// --image-error IMAGE --against REF gives one frame's error against another (image_error.h).
 // Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
 // --expression-truth (the expression library against the head model's truth: expression_truth.h).
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
 #include "expression_truth.h"
+#include "image_error.h"
 #include "base/exit_codes.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
@@ -145,6 +148,38 @@ int bench_animated(const std::string& shot_path) {
     return 0;
 }
 
+// One frame of `shot` rendered at its samples and written to `out`: the JSON line of tools/bench.
+nlohmann::json bench_frame(const kao::Shot& shot, kao::DecodedPhotos& photos, const std::string& shot_path, int frame,
+                           const std::string& out, double load) {
+    const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
+    const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
+    const kao::FrameResult r = renderer->render(frame);
+    const auto t0 = std::chrono::steady_clock::now();
+    kao::ExrMetadata meta;
+    meta.rate = shot.rate;
+    meta.world_to_camera = r.world_to_camera;
+    meta.world_to_ndc = r.world_to_ndc;
+    kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
+    const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const size_t covered = covered_pixels(r.film);
+    const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
+    return {{"shot", shot_path}, {"frame", frame}, {"width", shot.format.width}, {"height", shot.format.height},
+            {"samples", shot.settings.samples}, {"seed", shot.settings.sample_seed}, {"out", out},
+            {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
+                         {"dicing_plan", r.seconds.dicing_plan},
+                         {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
+                         {"total", total}}},
+            {"triangles", r.triangles}, {"covered_pixels", covered},
+            {"triangles_per_covered_pixel", covered ? double(r.triangles) / double(covered) : 0.0},
+            {"rays", r.stats.rays},
+            {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
+            {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
+            {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,6 +209,17 @@ int main(int argc, char** argv) {
     app.add_option("--keep", t.keep, "--expression-truth: keep the identities' photographs in this folder");
     std::string cycles_dir;
     app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
+    std::vector<int> sample_counts;
+    std::string out_dir;
+    app.add_option("--sample-counts", sample_counts, "Render the frame at each of these samples per pixel (a JSON line each)")
+        ->delimiter(',')
+        ->check(CLI::Range(1, 1 << 16));
+    app.add_option("--out-dir", out_dir, "Write each count's frame as DIR/kao_<N>spp.exr (instead of --out)");
+    uint32_t seed = 0;
+    app.add_option("--sample-seed", seed, "Shift the sampler's sequence (an independent reference: tools/bench --vs-cycles)");
+    std::string error_image, error_reference;
+    app.add_option("--image-error", error_image, "Instead: this image's error against --against (a JSON line)");
+    app.add_option("--against", error_reference, "--image-error: the reference image");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {  // bad options: exit 2 (--help: 0)
@@ -183,48 +229,38 @@ int main(int argc, char** argv) {
     if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
+    if (!error_image.empty())
+        return kao::run_with_exit_codes("kao_bench", [&] {
+            const kao::ImageError e = kao::image_error(error_image, error_reference);
+            std::cout << nlohmann::json{{"image", error_image}, {"reference", error_reference},
+                                        {"squared_error", e.squared_error}, {"reference_square", e.reference_square},
+                                        {"values", e.values}, {"relative_mse", e.relative_mse()}}
+                             .dump()
+                      << std::endl;
+            return 0;
+        });
     try {
         auto t0 = std::chrono::steady_clock::now();
         kao::DecodedPhotos photos;
         kao::Shot shot = kao::load_shot(shot_path, photos);
         shot.format.width = width;
         shot.format.height = height;
-        shot.settings.samples = samples;
+        shot.settings.sample_seed = seed;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
-        const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
-        const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
         const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-        const kao::FrameResult r = renderer->render(frame);
-        t0 = std::chrono::steady_clock::now();
-        kao::ExrMetadata meta;
-        meta.rate = shot.rate;
-        meta.world_to_camera = r.world_to_camera;
-        meta.world_to_ndc = r.world_to_ndc;
-        kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
-        const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-        rusage ru{};
-        getrusage(RUSAGE_SELF, &ru);
-        const size_t covered = covered_pixels(r.film);
-        const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
-        nlohmann::json j = {
-            {"shot", shot_path}, {"frame", frame}, {"width", width}, {"height", height}, {"samples", samples},
-            {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
-                         {"dicing_plan", r.seconds.dicing_plan},
-                         {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
-                         {"total", total}}},
-            {"triangles", r.triangles}, {"covered_pixels", covered},
-            {"triangles_per_covered_pixel", covered ? double(r.triangles) / double(covered) : 0.0},
-            {"rays", r.stats.rays},
-            {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
-            {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
-            {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
-        if (!cycles_dir.empty()) {
-            const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
-            j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
+        if (sample_counts.empty()) sample_counts = {samples};
+        for (size_t k = 0; k < sample_counts.size(); ++k) {
+            // One JSON line per count; each its own binding, as kao render's start-up makes it.
+            shot.settings.samples = sample_counts[k];
+            const std::string path = out_dir.empty() ? out : out_dir + "/kao_" + std::to_string(sample_counts[k]) + "spp.exr";
+            nlohmann::json j = bench_frame(shot, photos, shot_path, frame, path, load);
+            if (k == 0 && !cycles_dir.empty()) {
+                const kao::ShotBinding bound = kao::bind_shot(shot, photos);
+                const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
+                j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
+            }
+            std::cout << j.dump() << std::endl;
         }
-        std::cout << j.dump() << std::endl;
     } catch (const std::exception& e) {
         std::cerr << "kao_bench: " << e.what() << std::endl;
         return 2;
