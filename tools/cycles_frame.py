@@ -6,8 +6,9 @@
 #   blender -b --factory-startup -P tools/cycles_frame.py -- DIR OUT_DIR THREADS N1,N2,... [SEED]
 # It renders the frame once per sample count N into OUT_DIR/cycles_<N>spp.exr (float RGBA,
 # scene-linear) and prints a line "KAO_CYCLES {json}" for each: the seconds of
-# bpy.ops.render.render (scene sync, BVH build and sampling; Blender's start-up, the imports and
-# the EXR's writing are not counted), the count and the mesh's size. SEED is Cycles' sampling
+# bpy.ops.render.render (scene sync, BVH build and sampling; Blender's start-up, the imports, the
+# one-time setup of images and the background's importance map (setup_seconds, below) and the
+# EXR's writing are not counted), the count and the mesh's size. SEED is Cycles' sampling
 # seed (0 by default; the equal-error reference renders with another, so that it shares no
 # samples with the counts).
 # Settings follow kao's integrator: direct light only (no bounces), camera samples per pixel as
@@ -242,15 +243,29 @@ scene.render.image_settings.file_format = "OPEN_EXR"
 scene.render.image_settings.color_depth = "32"
 scene.render.image_settings.exr_codec = "ZIP"
 
+# A frame as kao's frame is timed: the shot's one-time setup outside (kao binds its shaders, decodes
+# its photos and builds its environment's importance table before the frame; Cycles, with
+# persistent data, loads its images, compiles its shaders and builds the background's importance
+# map in an untimed first render of 1 sample), the geometry inside: every mesh is tagged as
+# changed before each timed render, so Cycles syncs it and builds its BVH again, as kao dices and
+# builds its BVH for every frame of a deforming face.
+scene.render.use_persistent_data = True
+scene.cycles.samples = 1
+t0 = time.perf_counter()
+bpy.ops.render.render()
+setup_seconds = time.perf_counter() - t0
 os.makedirs(out_dir, exist_ok=True)
 for n in counts:
     scene.cycles.samples = n
     scene.render.filepath = os.path.join(out_dir, "cycles_%dspp.exr" % n)
+    for ob in meshes:
+        ob.data.update()
     t0 = time.perf_counter()
     bpy.ops.render.render()
     seconds = time.perf_counter() - t0
     bpy.data.images["Render Result"].save_render(scene.render.filepath)  # not timed, as kao's write is not
-    print("KAO_CYCLES " + json.dumps({"samples": n, "seed": seed, "seconds": seconds, "out": scene.render.filepath,
+    print("KAO_CYCLES " + json.dumps({"samples": n, "seed": seed, "seconds": seconds, "setup_seconds": setup_seconds,
+                                      "out": scene.render.filepath,
                                       "triangles": sum(len(m.data.polygons) for m in meshes),
                                       "vertices": sum(len(m.data.vertices) for m in meshes), "threads": threads,
                                       "source": "glTF" if use_glb else "PLY"}), flush=True)

@@ -66,8 +66,8 @@ def json_lines(text, prefix=""):
     return [json.loads(l[len(prefix):]) for l in text.splitlines() if l.startswith(prefix) and l[len(prefix):].startswith("{")]
 
 
-def run(cmd):
-    p = subprocess.run(cmd, capture_output=True, text=True)
+def run(cmd, env=None):
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
         sys.stderr.write(p.stderr[-4000:] + p.stdout[-2000:])
         sys.exit("tools/bench --vs-cycles: failed: " + " ".join(cmd))
@@ -83,10 +83,20 @@ def kao_frames(opts, counts, out_dir, seed, export=None):
     return json_lines(run(cmd))
 
 
+def blender_env():
+    """The environment for Blender: its embedded Python takes its prefix from the first python3
+    on PATH, so a pyenv or virtualenv one before Debian's hides Debian's NumPy (which Blender's
+    glTF importer and tools/cycles_frame.py need); PATH without them."""
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join(p for p in env.get("PATH", "").split(os.pathsep)
+                                  if "/.pyenv/" not in p and not (env.get("VIRTUAL_ENV") and p.startswith(env["VIRTUAL_ENV"])))
+    return env
+
+
 def cycles_frames(scene, counts, out_dir, seed):
     cmd = ["blender", "-b", "--factory-startup", "-P", "tools/cycles_frame.py", "--", scene, out_dir,
            str(len(os.sched_getaffinity(0))), ",".join(map(str, counts)), str(seed)]
-    lines = json_lines(run(cmd), "KAO_CYCLES ")
+    lines = json_lines(run(cmd, blender_env()), "KAO_CYCLES ")
     if len(lines) != len(counts):
         sys.exit("tools/bench --vs-cycles: Blender did not render every count")
     return lines

@@ -13,6 +13,8 @@ import subprocess
 import sys
 
 source, bench, work = sys.argv[1], sys.argv[2], sys.argv[3]
+sys.path.insert(0, os.path.join(source, "tools"))
+from vs_cycles import blender_env  # noqa: E402
 if not shutil.which("blender"):
     print("Blender is not installed (apt-get install blender): the Cycles comparison is not checked")
     sys.exit(77)
@@ -23,7 +25,8 @@ kao = json.loads(subprocess.run([bench, shot, "--width", "64", "--height", "48",
                                  os.path.join(work, "kao.exr"), "--export-cycles", os.path.join(work, "scene")],
                                 check=True, capture_output=True, text=True).stdout.splitlines()[-1])
 subprocess.run(["blender", "-b", "--factory-startup", "-P", os.path.join(source, "tools/cycles_frame.py"), "--",
-                os.path.join(work, "scene"), work, "2", "256"], check=True, capture_output=True, text=True)
+                os.path.join(work, "scene"), work, "2", "256"], check=True, capture_output=True, text=True,
+               env=blender_env())
 error = json.loads(subprocess.run([bench, "--image-error", os.path.join(work, "cycles_256spp.exr"), "--against",
                                    os.path.join(work, "kao.exr")], check=True, capture_output=True,
                                   text=True).stdout)
