@@ -34,19 +34,26 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import equal_error  # noqa: E402
 
 
+def usage_error(message):
+    """A bad option: one message naming it, exit 2 (the house's exit code for bad input)."""
+    sys.stderr.write("tools/bench --vs-cycles: %s\n" % message)
+    sys.exit(2)
+
+
 def parse(argv):
     opts = {"reference_spp": 1024, "counts": [4, 8, 16, 32, 64], "repeats": 2, "keep": None, "gltf": False,
             "shot": "scenes/demo/face.json", "kao": []}
     args, shot_given = list(argv), False
     while args:
         a = args.pop(0)
-        value = lambda: args.pop(0) if args else sys.exit("tools/bench --vs-cycles: %s needs a value" % a)
+        value = lambda: args.pop(0) if args else usage_error("%s needs a value" % a)
+        number = lambda text: int(text) if text.isdigit() else usage_error("%s: %r is not a whole number" % (a, text))
         if a == "--reference-spp":
-            opts["reference_spp"] = int(value())
+            opts["reference_spp"] = number(value())
         elif a == "--counts":
-            opts["counts"] = [int(n) for n in value().split(",")]
+            opts["counts"] = [number(n) for n in value().split(",")]
         elif a == "--repeats":
-            opts["repeats"] = max(1, int(value()))
+            opts["repeats"] = max(1, number(value()))
         elif a == "--keep":
             opts["keep"] = value()
         elif a == "--gltf":
@@ -58,7 +65,7 @@ def parse(argv):
             if a.startswith("--") and "=" not in a and args and not args[0].startswith("-"):
                 opts["kao"].append(args.pop(0))
     if len(opts["counts"]) < 2 or min(opts["counts"]) < 1 or max(opts["counts"]) >= opts["reference_spp"]:
-        sys.exit("tools/bench --vs-cycles: --counts needs two or more counts, each below --reference-spp")
+        usage_error("--counts: two or more counts, each from 1 to below --reference-spp (%d)" % opts["reference_spp"])
     return opts
 
 
@@ -68,6 +75,9 @@ def json_lines(text, prefix=""):
 
 def run(cmd, env=None):
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if p.returncode == 2:  # kao_bench's bad input (a shot, an option): its one message, exit 2
+        sys.stderr.write(p.stderr)
+        sys.exit(2)
     if p.returncode != 0:
         sys.stderr.write(p.stderr[-4000:] + p.stdout[-2000:])
         sys.exit("tools/bench --vs-cycles: failed: " + " ".join(cmd))
