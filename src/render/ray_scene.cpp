@@ -76,11 +76,18 @@ void copy_sphere_buffer(RTCGeometry g, unsigned slot, const std::vector<RaySpher
     }
 }
 
+// The first n elements of `from` into an Embree buffer; nothing for none (memcpy's source must not
+// be null, and an empty vector's data() is: UBSan's find, a scene of spheres alone).
+template <class T>
+void copy_elements(void* to, const std::vector<T>& from, size_t n) {
+    if (n > 0) std::memcpy(to, from.data(), n * sizeof(T));
+}
+
 void copy_vertex_buffer(RTCGeometry g, unsigned slot, const std::vector<Vec3f>& positions) {
     // Embree reads vertices as 16-byte loads: its own buffers carry the padding it needs.
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, slot, RTC_FORMAT_FLOAT3,
                                                           3 * sizeof(float), positions.size()));
-    std::memcpy(v, positions.data(), positions.size() * sizeof(Vec3f));
+    copy_elements(v, positions, positions.size());
 }
 
 // The props as one triangle geometry with a single time step: Embree traces it the same at
@@ -96,7 +103,7 @@ void attach_props(RTCDevice device, RTCScene scene, const PropMesh& props) {
     copy_vertex_buffer(g, 0, props.positions);
     auto* t = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                              3 * sizeof(uint32_t), props.triangle_count()));
-    std::memcpy(t, props.indices.data(), props.indices.size() * sizeof(uint32_t));
+    copy_elements(t, props.indices, props.indices.size());
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(scene, g, RayScene::kPropGeometry);
     rtcReleaseGeometry(g);
@@ -418,7 +425,7 @@ OcclusionMesh::OcclusionMesh(const RayDevice& device, const std::vector<Vec3f>& 
     copy_vertex_buffer(g, 0, positions);
     auto* t = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                              3 * sizeof(uint32_t), indices.size() / 3));
-    std::memcpy(t, indices.data(), (indices.size() / 3) * 3 * sizeof(uint32_t));
+    copy_elements(t, indices, (indices.size() / 3) * 3);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);

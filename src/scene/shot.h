@@ -132,6 +132,9 @@ struct RenderSettings {
     // The fast preview (`kao render --preview-fast`, render/preview_fast.h): one sample through
     // each pixel's centre, one sample per light, coarser dicing without the hidden-patch pass.
     bool preview_fast = false;
+    // Shifts the sampler's sequence (0, every shot file's: the frame number alone seeds it). tools/bench
+    // renders its equal-error references with another seed, so they share no samples with the counts.
+    uint32_t sample_seed = 0;
 };
 
 // The shot's colour management: an OCIO config and working space (empty: kao's default config

@@ -2,6 +2,8 @@
 // per stage (load, tessellate, BVH build, trace+shade, write), triangles, rays, rays per second
 // (all, and per kind: camera, pixel-centre, shadow, environment) and peak RSS, and the Embree-alone
 // ceiling measured after it on the very scene it traced (ray_ceiling.h).
+// --sample-counts renders the frame at several counts (a line each; tools/bench --vs-cycles);
+// --image-error IMAGE --against REF gives one frame's error against another (image_error.h).
 // Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
 // --preview (a run of fast-preview frames: preview_fps, preview_rmse_vs_16spp), --expression-truth
 // (the expression library against the head model's truth: expression_truth.h).
@@ -9,6 +11,7 @@
 #include "cycles_scene.h"
 #include "expression_truth.h"
 #include "ray_ceiling.h"
+#include "image_error.h"
 #include "base/exit_codes.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
@@ -227,6 +230,82 @@ nlohmann::json ceiling_json(const kao::RayCeiling& c, size_t triangles, size_t p
             {"incoherent_blocked_fraction", c.incoherent_blocked_fraction}};
 }
 
+// How the one-frame bench measures: camera rays in packets or singly, and the Embree-alone ceiling
+// after the frame (skipped with --no-ceiling).
+struct FrameBenchRays {
+    std::string camera_rays = "packets";
+    bool ceiling = true;
+};
+
+// The frame's rays by kind and, when the scene was kept, the ceiling and kao's rays over it.
+void add_ray_figures(nlohmann::json& j, const kao::FrameResult& r, const std::string& camera_rays) {
+    const int threads = tbb::this_task_arena::max_concurrency();
+    // A camera ray's whole cost: made (sampler, filter, camera) and traced (packets in and out).
+    kao::RayKindStats camera_made_and_traced = r.stats.camera;
+    camera_made_and_traced.seconds += r.stats.camera_making.seconds;
+    const nlohmann::json camera = ray_kind(camera_made_and_traced, threads);
+    j["threads"] = threads;
+    j["camera_rays"] = camera_rays;
+    j["rays_by_kind"] = {{"camera", camera},
+                         {"camera_tracing", ray_kind(r.stats.camera, threads)},
+                         {"camera_making", ray_kind(r.stats.camera_making, threads)},
+                         {"pixel_centre", ray_kind(r.stats.pixel_centre, threads)},
+                         {"shadow", ray_kind(r.stats.shadow, threads)},
+                         {"environment", ray_kind(r.stats.environment, threads)}};
+    if (!r.scene) return;
+    // After the frame and its peak RSS: the ceiling's rays are its own.
+    const kao::RayCeiling c = kao::measure_ray_ceiling(*r.scene, *r.camera, r.film, r.frame_time);
+    j["ceiling"] = ceiling_json(c, r.triangles, r.scene->primitive_count());
+    const double coherent = c.coherent_rays_per_second, incoherent = c.incoherent_rays_per_second;
+    j["camera_rays_per_second_over_ceiling"] = camera["rays_per_second"].get<double>() / coherent;
+    j["camera_tracing_rays_per_second_over_ceiling"] =
+        j["rays_by_kind"]["camera_tracing"]["rays_per_second"].get<double>() / coherent;
+    j["shadow_rays_per_second_over_incoherent_ceiling"] =
+        j["rays_by_kind"]["shadow"]["rays_per_second"].get<double>() / incoherent;
+    j["environment_rays_per_second_over_incoherent_ceiling"] =
+        j["rays_by_kind"]["environment"]["rays_per_second"].get<double>() / incoherent;
+    // The whole trace and shade stage's rays against the coherent ceiling (the first figure).
+    j["rays_per_second_over_ceiling"] = double(r.stats.rays) / r.seconds.trace / coherent;
+}
+// One frame of `shot` rendered at its samples and written to `out`: the JSON line of tools/bench.
+nlohmann::json bench_frame(const kao::Shot& shot, kao::DecodedPhotos& photos, const std::string& shot_path, int frame,
+                           const std::string& out, double load, const FrameBenchRays& rays) {
+    const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
+    const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
+    kao::FrameMeasuring measuring;
+    measuring.time_rays = true;
+    measuring.keep_scene = rays.ceiling;
+    measuring.camera_packing = rays.camera_rays == "single" ? kao::RayPacking::Single : kao::RayPacking::Packets8;
+    renderer->set_measuring(measuring);
+    const kao::FrameResult r = renderer->render(frame);
+    const auto t0 = std::chrono::steady_clock::now();
+    kao::ExrMetadata meta;
+    meta.rate = shot.rate;
+    meta.world_to_camera = r.world_to_camera;
+    meta.world_to_ndc = r.world_to_ndc;
+    kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
+    const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const size_t covered = covered_pixels(r.film);
+    const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
+    nlohmann::json j = {{"shot", shot_path}, {"frame", frame}, {"width", shot.format.width}, {"height", shot.format.height},
+            {"samples", shot.settings.samples}, {"seed", shot.settings.sample_seed}, {"out", out},
+            {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
+                         {"dicing_plan", r.seconds.dicing_plan},
+                         {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
+                         {"total", total}}},
+            {"triangles", r.triangles}, {"covered_pixels", covered},
+            {"triangles_per_covered_pixel", covered ? double(r.triangles) / double(covered) : 0.0},
+            {"rays", r.stats.rays},
+            {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
+            {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
+            {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
+    add_ray_figures(j, r, rays.camera_rays);
+    return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -267,6 +346,17 @@ int main(int argc, char** argv) {
     app.add_flag("--no-ceiling", no_ceiling, "Skip the Embree-alone ceiling after the frame");
     std::string cycles_dir;
     app.add_option("--export-cycles", cycles_dir, "Also write the frame's mesh and scene for tools/cycles_frame.py here");
+    std::vector<int> sample_counts;
+    std::string out_dir;
+    app.add_option("--sample-counts", sample_counts, "Render the frame at each of these samples per pixel (a JSON line each)")
+        ->delimiter(',')
+        ->check(CLI::Range(1, 1 << 16));
+    app.add_option("--out-dir", out_dir, "Write each count's frame as DIR/kao_<N>spp.exr (instead of --out)");
+    uint32_t seed = 0;
+    app.add_option("--sample-seed", seed, "Shift the sampler's sequence (an independent reference: tools/bench --vs-cycles)");
+    std::string error_image, error_reference;
+    app.add_option("--image-error", error_image, "Instead: this image's error against --against (a JSON line)");
+    app.add_option("--against", error_reference, "--image-error: the reference image");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {  // bad options: exit 2 (--help: 0)
@@ -281,81 +371,39 @@ int main(int argc, char** argv) {
         return kao::run_with_exit_codes("kao_bench", [&] { return bench_preview(app.count("shot") ? shot_path : "scenes/demo/face.json", frame, preview_frames, width, height, app.count("--out") ? out : std::string()); });
     }
     if (animated) return bench_animated(shot_path == "scenes/demo/shot.json" ? "scenes/demo/face.json" : shot_path);
+    if (!error_image.empty())
+        return kao::run_with_exit_codes("kao_bench", [&] {
+            const kao::ImageError e = kao::image_error(error_image, error_reference);
+            std::cout << nlohmann::json{{"image", error_image}, {"reference", error_reference},
+                                        {"squared_error", e.squared_error}, {"reference_square", e.reference_square},
+                                        {"values", e.values}, {"relative_mse", e.relative_mse()}}
+                             .dump()
+                      << std::endl;
+            return 0;
+        });
     try {
         auto t0 = std::chrono::steady_clock::now();
         kao::DecodedPhotos photos;
         kao::Shot shot = kao::load_shot(shot_path, photos);
         shot.format.width = width;
         shot.format.height = height;
-        shot.settings.samples = samples;
         if (preview_fast) kao::make_preview_fast(shot.settings);
+        shot.settings.sample_seed = seed;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
-        const kao::ShotBinding bound = kao::bind_shot(shot, photos);  // kao render's start-up
-        const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
-        kao::FrameMeasuring measuring;
-        measuring.time_rays = true;
-        measuring.keep_scene = !no_ceiling;
-        measuring.camera_packing = camera_rays == "single" ? kao::RayPacking::Single : kao::RayPacking::Packets8;
-        renderer->set_measuring(measuring);
         const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-        const kao::FrameResult r = renderer->render(frame);
-        t0 = std::chrono::steady_clock::now();
-        kao::ExrMetadata meta;
-        meta.rate = shot.rate;
-        meta.world_to_camera = r.world_to_camera;
-        meta.world_to_ndc = r.world_to_ndc;
-        kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
-        const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-        rusage ru{};
-        getrusage(RUSAGE_SELF, &ru);
-        const size_t covered = covered_pixels(r.film);
-        const double total = load + r.seconds.evaluate + r.seconds.tessellate + r.seconds.bvh + r.seconds.trace + write;
-        nlohmann::json j = {
-            {"shot", shot_path}, {"frame", frame}, {"width", width}, {"height", height}, {"samples", samples},
-            {"seconds", {{"load", load}, {"evaluate", r.seconds.evaluate}, {"tessellate", r.seconds.tessellate},
-                         {"dicing_plan", r.seconds.dicing_plan},
-                         {"bvh_build", r.seconds.bvh}, {"trace_shade", r.seconds.trace}, {"write", write},
-                         {"total", total}}},
-            {"triangles", r.triangles}, {"covered_pixels", covered},
-            {"triangles_per_covered_pixel", covered ? double(r.triangles) / double(covered) : 0.0},
-            {"rays", r.stats.rays},
-            {"rays_per_second", double(r.stats.rays) / r.seconds.trace},
-            {"tessellate_bvh_fraction", (r.seconds.tessellate + r.seconds.bvh) / total},
-            {"peak_rss_mib", double(ru.ru_maxrss) / 1024.0}};
-        const int threads = tbb::this_task_arena::max_concurrency();
-        // A camera ray's whole cost: made (sampler, filter, camera) and traced (packets in and out).
-        kao::RayKindStats camera_made_and_traced = r.stats.camera;
-        camera_made_and_traced.seconds += r.stats.camera_making.seconds;
-        const nlohmann::json camera = ray_kind(camera_made_and_traced, threads);
-        j["threads"] = threads;
-        j["camera_rays"] = camera_rays;
-        j["rays_by_kind"] = {{"camera", camera},
-                             {"camera_tracing", ray_kind(r.stats.camera, threads)},
-                             {"camera_making", ray_kind(r.stats.camera_making, threads)},
-                             {"pixel_centre", ray_kind(r.stats.pixel_centre, threads)},
-                             {"shadow", ray_kind(r.stats.shadow, threads)},
-                             {"environment", ray_kind(r.stats.environment, threads)}};
-        if (r.scene) {  // after the frame and its peak RSS: the ceiling's rays are its own
-            const kao::RayCeiling c = kao::measure_ray_ceiling(*r.scene, *r.camera, r.film, r.frame_time);
-            j["ceiling"] = ceiling_json(c, r.triangles, r.scene->primitive_count());
-            const double coherent = c.coherent_rays_per_second, incoherent = c.incoherent_rays_per_second;
-            j["camera_rays_per_second_over_ceiling"] = camera["rays_per_second"].get<double>() / coherent;
-            j["camera_tracing_rays_per_second_over_ceiling"] =
-                j["rays_by_kind"]["camera_tracing"]["rays_per_second"].get<double>() / coherent;
-            j["shadow_rays_per_second_over_incoherent_ceiling"] =
-                j["rays_by_kind"]["shadow"]["rays_per_second"].get<double>() / incoherent;
-            j["environment_rays_per_second_over_incoherent_ceiling"] =
-                j["rays_by_kind"]["environment"]["rays_per_second"].get<double>() / incoherent;
-            // The whole trace and shade stage's rays against the coherent ceiling (the first figure).
-            j["rays_per_second_over_ceiling"] = double(r.stats.rays) / r.seconds.trace / coherent;
+        if (sample_counts.empty()) sample_counts = {preview_fast ? shot.settings.samples : samples};  // the preview: 1
+        for (size_t k = 0; k < sample_counts.size(); ++k) {
+            // One JSON line per count; each its own binding, as kao render's start-up makes it.
+            shot.settings.samples = sample_counts[k];
+            const std::string path = out_dir.empty() ? out : out_dir + "/kao_" + std::to_string(sample_counts[k]) + "spp.exr";
+            nlohmann::json j = bench_frame(shot, photos, shot_path, frame, path, load, FrameBenchRays{camera_rays, !no_ceiling});
+            if (k == 0 && !cycles_dir.empty()) {
+                const kao::ShotBinding bound = kao::bind_shot(shot, photos);
+                const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
+                j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
+            }
+            std::cout << j.dump() << std::endl;
         }
-        if (!cycles_dir.empty()) {
-            const kao::CyclesExport e = kao::export_cycles_scene(shot, frame, bound.shaders.per_surface(), cycles_dir);
-            j["cycles_export"] = {{"dir", cycles_dir}, {"triangles", e.triangles}, {"vertices", e.vertices}};
-        }
-        std::cout << j.dump() << std::endl;
     } catch (const std::exception& e) {
         std::cerr << "kao_bench: " << e.what() << std::endl;
         return 2;
