@@ -249,6 +249,22 @@ RayHit RayScene::intersect(const Ray& ray) const {
                   Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
 }
 
+namespace {
+
+// Up to kPacketSize rays (the rest of the packet masked off) intersected as one 8-wide packet.
+void intersect_packet(RTCScene scene, RTCIntersectContext& ctx, const Ray* rays, size_t n, RTCRayHit8& rh) {
+    alignas(32) int valid[RayScene::kPacketSize];
+    fill_packet(rays, n, rh.ray, valid);
+    for (size_t k = 0; k < RayScene::kPacketSize; ++k) {
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, scene, &ctx, &rh);
+}
+
+}  // namespace
+
 void RayScene::intersect_run(const Ray* rays, size_t count, RayHit* hits) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -256,14 +272,7 @@ void RayScene::intersect_run(const Ray* rays, size_t count, RayHit* hits) const 
     for (size_t first = 0; first < count; first += kPacketSize) {
         const size_t n = std::min(kPacketSize, count - first);
         alignas(32) RTCRayHit8 rh;
-        alignas(32) int valid[kPacketSize];
-        fill_packet(rays + first, n, rh.ray, valid);
-        for (size_t k = 0; k < kPacketSize; ++k) {
-            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect8(valid, scene_, &ctx, &rh);
+        intersect_packet(scene_, ctx, rays + first, n, rh);
         for (size_t k = 0; k < n; ++k)
             hits[first + k] = hit_of(rays[first + k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k],
                                      rh.ray.tfar[k], Vec3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
@@ -286,10 +295,7 @@ size_t RayScene::count_hits(const Ray* rays, size_t count, RayPacking packing) c
     for (size_t first = 0; first < count; first += kPacketSize) {
         const size_t n = std::min(kPacketSize, count - first);
         alignas(32) RTCRayHit8 rh;
-        alignas(32) int valid[kPacketSize];
-        fill_packet(rays + first, n, rh.ray, valid);
-        for (size_t k = 0; k < kPacketSize; ++k) rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect8(valid, scene_, &ctx, &rh);
+        intersect_packet(scene_, ctx, rays + first, n, rh);
         for (size_t k = 0; k < n; ++k) found += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     }
     return found;
