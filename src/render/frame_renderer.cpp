@@ -98,12 +98,9 @@ MotionSpan span_of(const MotionStates& motion, const RayScene& scene, const Moti
 }  // namespace
 
 DicingRate frame_dicing_rate(const RenderSettings& settings) {
-    if (settings.preview_fast) {  // without the hidden-patch pass (render/preview_fast.h)
-        DicingRate r = DicingRate::for_frame(settings.dicing_rate_px, settings.offscreen_dicing_scale);
-        r.coarser_hidden = false;
-        return r;
-    }
-    return DicingRate::for_frame(settings.dicing_rate_px, settings.offscreen_dicing_scale);
+    DicingRate r = DicingRate::for_frame(settings.dicing_rate_px, settings.offscreen_dicing_scale);
+    if (settings.preview_fast) r.coarser_hidden = false;  // no hidden-patch pass (render/preview_fast.h)
+    return r;
 }
 
 FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders,
