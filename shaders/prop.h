@@ -20,10 +20,14 @@ public:
           base_color_(std::move(base_color)) {}
     Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
     Vec3f albedo(const ShadingPoint& sp) const override { return base_color_at(sp); }
+    void look_up(ShadingPoint& sp) const override {
+        if (base_color_) sp.texture = base_color_at(sp);
+    }
 
 private:
     Vec3f base_color_at(const ShadingPoint& sp) const {
         if (!base_color_) return albedo_;
+        if (sp.texture) return *sp.texture;
         const Vec3f t = texture_color(*base_color_, sp.uw);
         return Vec3f(albedo_.x * t.x, albedo_.y * t.y, albedo_.z * t.z);
     }

@@ -16,13 +16,13 @@ Vec3f SkinShader::scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& 
     // What the sheen does not reflect toward the viewer enters the skin (at the view's angle: the
     // light's may be past the terminator, where the wrap still brings some).
     const float transmitted = 1.0f - look_.specular.fresnel(sp.n.dot(wo));
-    const Vec3f a = photo_->color(sp);
+    const Vec3f a = photo_at(sp);
     const Vec3f diffuse(a.x * diffuse_cos.x, a.y * diffuse_cos.y, a.z * diffuse_cos.z);
     return diffuse * (transmitted / float(kPi)) + Vec3f(look_.specular.scatter(sp.n, wi, wo));
 }
 
 Vec3f SkinShader::emission(const ShadingPoint& sp, const Vec3f&) const {
-    return mode_ == Mode::Photo ? photo_->color(sp) : Vec3f(0.0f);
+    return mode_ == Mode::Photo ? photo_at(sp) : Vec3f(0.0f);
 }
 
 }  // namespace kao

@@ -25,10 +25,13 @@ public:
     enum class Mode { Lit, Photo };
     SkinShader(std::shared_ptr<const PhotoProjection> photo, Mode mode, const SkinLook& look = {});
     Vec3f scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& wo) const override;
-    Vec3f albedo(const ShadingPoint& sp) const override { return photo_->color(sp); }
+    Vec3f albedo(const ShadingPoint& sp) const override { return photo_at(sp); }
     Vec3f emission(const ShadingPoint& sp, const Vec3f& wo) const override;
+    void look_up(ShadingPoint& sp) const override { sp.texture = photo_->color(sp); }
 
 private:
+    Vec3f photo_at(const ShadingPoint& sp) const { return sp.texture ? *sp.texture : photo_->color(sp); }
+
     std::shared_ptr<const PhotoProjection> photo_;
     Mode mode_;
     SkinLook look_;

@@ -27,6 +27,18 @@ bool FilmCamera::project(const Vec3d& world, Vec2d& raster) const {
     return true;
 }
 
+bool FilmCamera::project_box(const Box3d& box, Imath::Box2d& raster) const {
+    raster.makeEmpty();
+    if (box.isEmpty()) return true;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3d corner(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z);
+        Vec2d r;
+        if (!project(corner, r)) return false;
+        raster.extendBy(r);
+    }
+    return true;
+}
+
 // OpenEXR's worldToNDC: a world point times this matrix, divided by w, gives NDC x right and y
 // down, (0, 0) at the display window's upper left corner and (1, 1) at its lower right; z is
 // discarded (here it holds 1/depth). Row-vector convention, like worldToCamera.

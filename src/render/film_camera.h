@@ -15,6 +15,9 @@ public:
     void generate_ray(double x, double y, Vec3f& origin, Vec3f& direction) const;
     // Raster position (x right, y down, pixels) of a world point; false behind the camera.
     bool project(const Vec3d& world, Vec2d& raster) const;
+    // The raster rectangle the box's points project into (the hull of its corners' projections:
+    // the box is convex); false, and nothing said, when any corner lies behind the camera.
+    bool project_box(const Box3d& box, Imath::Box2d& raster) const;
     // Distance along the view axis of a world point (the EXR Z channel's measure).
     double view_depth(const Vec3d& world) const { return -transform_point(world_to_camera_, world).z; }
 

@@ -3,6 +3,7 @@
 #include "render/frame_renderer.h"
 #include "base/error.h"
 #include "render/motion_span.h"
+#include "render/preview_fast.h"
 #include "render/shutter.h"
 #include "render/shutter_camera.h"
 #include "tessellate/dice.h"
@@ -107,7 +108,8 @@ FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*>
                              std::vector<const Emitter*> emitters)
     : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
       world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)),
-      props_(shot.props.empty() ? nullptr : std::make_shared<const PropMesh>(combined_prop_mesh(shot))) {}
+      props_(shot.props.empty() ? nullptr : std::make_shared<const PropMesh>(combined_prop_mesh(shot))),
+      preview_irradiance_(shot.settings.preview_fast ? preview_irradiance(emitters_) : decltype(preview_irradiance_){}) {}
 
 FrameState FrameRenderer::state_at(double frame) const {
     // An animated face is rebuilt for every time [S5.3]: part of evaluating the frame.
@@ -167,6 +169,7 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     is.stop = stop;
     is.centre_samples = shot_.settings.preview_fast;
     is.max_light_samples = shot_.settings.preview_fast ? 1 : 0;
+    for (const std::optional<IrradianceSH>& e : preview_irradiance_) is.emitter_irradiance.push_back(e ? &*e : nullptr);
     is.time_rays = measuring_.time_rays;
     is.camera_packing = measuring_.camera_packing;
     for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));

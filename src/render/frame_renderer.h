@@ -73,6 +73,8 @@ private:
     WorldSurfaces world_;  // the static shot's world, built once
     std::shared_ptr<const PropMesh> props_;  // the glTF props (static), gathered once; null: none
     RayDevice device_;
+    // The fast preview's environment and sky, per emitter (render/preview_fast.h); empty otherwise.
+    std::vector<std::optional<IrradianceSH>> preview_irradiance_;
     FrameMeasuring measuring_;
 };
 

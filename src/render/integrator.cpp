@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <vector>
 #if defined(__x86_64__) || defined(__i386__)
 #include <x86intrin.h>
@@ -36,7 +37,7 @@ uint64_t ticks() {
 #endif
 }
 
-enum RayKind { kCameraRays, kCentreRays, kShadowRays, kEnvironmentRays, kCameraMaking, kRayKinds };
+enum RayKind { kCameraRays, kCentreRays, kShadowRays, kEnvironmentRays, kCameraMaking, kCulledRays, kRayKinds };
 
 // One tile's rays by kind, and with `timed` the ticks spent tracing them.
 struct RayTally {
@@ -45,6 +46,7 @@ struct RayTally {
     uint64_t spent[kRayKinds] = {};
 
     uint64_t start() const { return timed ? ticks() : 0; }
+    void count(RayKind kind, uint64_t n) { rays[kind] += n; }  // rays not traced: no time
     void stop(RayKind kind, uint64_t count, uint64_t t0) {
         rays[kind] += count;
         if (timed) spent[kind] += ticks() - t0;
@@ -77,6 +79,11 @@ struct Lighting {
     const std::vector<const Emitter*>& emitters;
     bool background_visible;
     int max_light_samples;  // 0: each emitter's own count
+    const std::vector<const IrradianceSH*>& irradiance;  // IntegratorSettings::emitter_irradiance
+
+    const IrradianceSH* irradiance_of(size_t emitter) const {
+        return emitter < irradiance.size() ? irradiance[emitter] : nullptr;
+    }
 };
 
 float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
@@ -128,6 +135,12 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
                    const Vec3f& origin, const PixelSampler& ps, uint32_t s, RayTally& tally, Vec3f* unshadowed) {
     Vec3f total(0.0f);
     for (size_t k = 0; k < L.emitters.size(); ++k) {
+        if (const IrradianceSH* e = L.irradiance_of(k)) {
+            const Vec3f v = mul(shader.albedo(sp), e->at(sp.n)) * float(1.0 / kPi);
+            total += v;
+            if (unshadowed) *unshadowed += v;
+            continue;
+        }
         const Emitter& e = *L.emitters[k];
         const bool mis = e.seen_by_escaping_rays();
         const int own = std::max(1, e.samples);
@@ -144,8 +157,10 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
     return total;
 }
 
-// What camera sample `s` of a pixel brings, from its ray's first hit.
-SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSampler& ps, uint32_t s, RayTally& tally) {
+// What camera sample `s` of a pixel brings, from its ray's first hit; `shaded` (may be null)
+// gets the hit's shading point.
+SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSampler& ps, uint32_t s, RayTally& tally,
+                         ShadingPoint* shaded) {
     const Vec3f& d = hit.ray.direction;
     SampleValue v;
     if (!hit.found()) {
@@ -155,8 +170,10 @@ SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSample
         v.alpha = 1.0f;
         return v;
     }
-    const ShadingPoint sp = L.scene.shading_point(hit);
+    ShadingPoint sp = L.scene.shading_point(hit);
     const SurfaceShader& shader = *L.shaders[sp.surface];
+    shader.look_up(sp);
+    if (shaded) *shaded = sp;
     const Vec3f wo = -d;
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
     const float eps = 1e-4f * std::max(1.0f, std::max({std::abs(sp.p.x), std::abs(sp.p.y), std::abs(sp.p.z)}));
@@ -177,12 +194,11 @@ SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSample
 }
 
 // The data AOVs of pixel (x, y) from the first hit of the ray through its centre (from the
-// frame's own camera at the frame's own time): Z, N, P, partId and motion.
+// frame's own camera at the frame's own time) and its shading point: Z, N, P, partId and motion.
 void centre_aovs(const RayScene& scene, const FilmCamera& camera, const IntegratorSettings& settings,
-                 const MotionSpan* motion, const RayHit& hit, int x, int y, Film& film) {
+                 const MotionSpan* motion, const RayHit& hit, const ShadingPoint& sp, int x, int y, Film& film) {
     if (!hit.found()) return;
     const size_t i = film.index(x, y);
-    const ShadingPoint sp = scene.shading_point(hit);
     film.depth[i] = float(camera.view_depth(Vec3d(sp.p)));
     if (!film.normal.empty()) std::copy(&sp.n.x, &sp.n.x + 3, &film.normal[3 * i]);
     if (!film.position.empty()) std::copy(&sp.p.x, &sp.p.x + 3, &film.position[3 * i]);
@@ -194,6 +210,14 @@ void centre_aovs(const RayScene& scene, const FilmCamera& camera, const Integrat
     }
 }
 
+// A tile's pixels, row by row: sums[k] for the tile's k-th pixel in row order.
+struct TileSpan {
+    int x0, y0, width, height;
+    size_t pixels() const { return size_t(width) * size_t(height); }
+    int x(size_t k) const { return x0 + int(k % size_t(width)); }
+    int y(size_t k) const { return y0 + int(k / size_t(width)); }
+};
+
 // What a tile needs besides its pixels.
 struct TileJob {
     const Lighting& L;
@@ -203,7 +227,28 @@ struct TileJob {
     int samples;
     float radius;  // of the tent filter, in pixels
     bool blur;     // camera samples get shutter times
+    std::optional<Imath::Box2d> reach;  // camera_reach (nullopt: rays may meet the scene anywhere)
+
+    // Whether no camera ray of the tile's pixels can meet the scene.
+    bool misses_scene(const TileSpan& tile, const Film& film) const {
+        if (!reach) return false;
+        const Vec2d lo(tile.x0 + film.x0, tile.y0 + film.y0);
+        return !reach->intersects(Imath::Box2d(lo, lo + Vec2d(tile.width, tile.height)));
+    }
 };
+
+// The raster rectangle outside which no camera ray meets the scene: the scene's box projected,
+// grown by how far a sample strays from its pixel's centre (the filter's radius) and a pixel for
+// rounding. Nullopt (anywhere) when the camera moves over the shutter or the box reaches behind it.
+std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const ShutterCamera& camera, float radius,
+                                         bool cull) {
+    if (!cull || camera.steps() > 1) return std::nullopt;
+    Imath::Box2d r;
+    if (!camera.at_frame().project_box(scene.bounds(), r)) return std::nullopt;
+    if (r.isEmpty()) return r;
+    const double grow = double(radius) + 1.0;
+    return Imath::Box2d(r.min - Vec2d(grow), r.max + Vec2d(grow));
+}
 
 // The first hits of `count` rays, in packets or one by one as the settings ask (the same hits).
 void trace_run(const RayScene& scene, RayPacking packing, const Ray* rays, size_t count, RayHit* hits) {
@@ -214,13 +259,6 @@ void trace_run(const RayScene& scene, RayPacking packing, const Ray* rays, size_
     }
 }
 
-// A tile's pixels, row by row: sums[k] for the tile's k-th pixel in row order.
-struct TileSpan {
-    int x0, y0, width, height;
-    size_t pixels() const { return size_t(width) * size_t(height); }
-    int x(size_t k) const { return x0 + int(k % size_t(width)); }
-    int y(size_t k) const { return y0 + int(k / size_t(width)); }
-};
 
 // The camera rays of samples [first, first + count) of the tile's (pixel, sample) sequence. The
 // sampler is keyed by display raster position, so overscan never changes the pixels inside the
@@ -262,23 +300,31 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
     std::vector<SampleValue> sums(tile.pixels());
     const bool centred = job.settings.centre_samples;
     std::vector<RayHit> centre_hits(centred ? sums.size() : 0);
+    std::vector<ShadingPoint> centre_points(centre_hits.size());
     std::vector<Ray> rays(kRun);
     std::vector<RayHit> hits(kRun);
     const size_t total = sums.size() * n;
+    const bool outside = job.misses_scene(tile, film);
     for (size_t first = 0; first < total; first += kRun) {
         const size_t count = std::min(kRun, total - first);
         const uint64_t t0 = tally.start();
         camera_sample_rays(job, tile, film, first, count, rays.data());
         tally.stop(kCameraMaking, count, t0);
-        const uint64_t t1 = tally.start();
-        trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
-        tally.stop(kCameraRays, count, t1);
+        if (outside) {
+            for (size_t j = 0; j < count; ++j) hits[j] = RayHit{RayHit::kNothing, 0, 0, 0, rays[j].tfar, Vec3f(0.0f), rays[j]};
+            tally.count(kCulledRays, count);
+        } else {
+            const uint64_t t1 = tally.start();
+            trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
+            tally.stop(kCameraRays, count, t1);
+        }
         for (size_t j = 0; j < count; ++j) {
             const size_t k = (first + j) / n;
             const uint32_t s = uint32_t((first + j) % n);
-            if (centred && s == 0) centre_hits[k] = hits[j];
+            const bool centre = centred && s == 0;
+            if (centre) centre_hits[k] = hits[j];
             const PixelSampler ps(job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0);
-            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally);
+            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally, centre ? &centre_points[k] : nullptr);
             SampleValue& sum = sums[k];
             sum.rgb += v.rgb;
             sum.alpha += v.alpha;
@@ -302,8 +348,13 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
     const FilmCamera& centre_camera = job.camera.at_frame();
     if (centred) {
         for (size_t k = 0; k < sums.size(); ++k)
-            centre_aovs(scene, centre_camera, job.settings, job.motion, centre_hits[k], tile.x(k), tile.y(k), film);
+            centre_aovs(scene, centre_camera, job.settings, job.motion, centre_hits[k], centre_points[k], tile.x(k),
+                        tile.y(k), film);
         return;
+    }
+    if (outside) {
+        tally.count(kCulledRays, sums.size());
+        return;  // no data AOVs where nothing is met
     }
     for (size_t first = 0; first < sums.size(); first += kRun) {
         const size_t count = std::min(kRun, sums.size() - first);
@@ -318,8 +369,11 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
         // Z, P and the motion AOV (a tenth of the packets' gain at 16 samples).
         trace_run(scene, RayPacking::Single, rays.data(), count, hits.data());
         tally.stop(kCentreRays, count, t0);
-        for (size_t j = 0; j < count; ++j)
-            centre_aovs(scene, centre_camera, job.settings, job.motion, hits[j], tile.x(first + j), tile.y(first + j), film);
+        for (size_t j = 0; j < count; ++j) {
+            if (!hits[j].found()) continue;
+            centre_aovs(scene, centre_camera, job.settings, job.motion, hits[j], scene.shading_point(hits[j]),
+                        tile.x(first + j), tile.y(first + j), film);
+        }
     }
 }
 
@@ -346,9 +400,11 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
                   RenderStats* stats, const MotionSpan* motion) {
     bool background = false;
     for (const Emitter* e : emitters) background = background || e->visible_in_background();
-    const Lighting L{scene, shaders, emitters, background, settings.max_light_samples};
+    const Lighting L{scene, shaders, emitters, background, settings.max_light_samples, settings.emitter_irradiance};
     const bool blur = camera.steps() > 1 || scene.mesh_steps() > 1 || scene.sphere_steps() > 1;
-    const TileJob job{L, camera, settings, motion, std::max(1, settings.samples), float(0.5 * settings.filter_width_px), blur};
+    const float radius = float(0.5 * settings.filter_width_px);
+    const TileJob job{L,    camera, settings, motion, std::max(1, settings.samples), radius,
+                      blur, camera_reach(scene, camera, radius, settings.cull_outside_scene)};
     RayTally frame;
     std::mutex frame_mutex;
     const auto clock0 = std::chrono::steady_clock::now();
@@ -373,12 +429,12 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
     const uint64_t wall_ticks = ticks() - ticks0;
     const double seconds_per_tick = wall_ticks > 0 ? wall / double(wall_ticks) : 0.0;
     RayKindStats* kinds[kRayKinds] = {&stats->camera, &stats->pixel_centre, &stats->shadow, &stats->environment,
-                                      &stats->camera_making};
+                                      &stats->camera_making, &stats->culled};
     stats->rays = 0;
     for (int k = 0; k < kRayKinds; ++k) {
         kinds[k]->rays = frame.rays[k];
         kinds[k]->seconds = double(frame.spent[k]) * seconds_per_tick;
-        if (k != kCameraMaking) stats->rays += frame.rays[k];
+        if (k != kCameraMaking && k != kCulledRays) stats->rays += frame.rays[k];
     }
 }
 

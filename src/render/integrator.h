@@ -10,6 +10,7 @@
 #include "render/emitter.h"
 #include "render/film.h"
 #include "render/film_camera.h"
+#include "render/irradiance_sh.h"
 #include "render/motion_span.h"
 #include "render/ray_scene.h"
 #include "base/stop_request.h"
@@ -32,6 +33,13 @@ struct IntegratorSettings {
     // at most this many samples per emitter (0: each emitter's own).
     bool centre_samples = false;
     int max_light_samples = 0;
+    // Per emitter (as indexed in render_image's `emitters`; past the end or null: sampled): the
+    // unshadowed irradiance it gives instead, on the shader's albedo as on a diffuse surface, with
+    // no rays (the fast preview's environment, render/preview_fast.h).
+    std::vector<const IrradianceSH*> emitter_irradiance;
+    // Tiles outside the raster rectangle the scene's box projects to trace no rays: they would meet
+    // nothing (RenderStats::culled; the same film either way, tests/render/integrator_test).
+    bool cull_outside_scene = true;
     bool time_rays = false;               // measure RenderStats' seconds per ray kind (tools/bench)
     RayPacking camera_packing = RayPacking::Packets8;  // the camera samples' rays (same hits either way)
 };
@@ -53,6 +61,9 @@ struct RenderStats {
     // from the light's own samples and the shader's alike).
     RayKindStats camera, pixel_centre, shadow, environment;
     RayKindStats camera_making;  // the camera samples' rays made (sampler, filter, camera) before tracing
+    // Camera and pixel-centre rays not traced: their tile lies outside the raster rectangle the
+    // scene's box projects to, so they meet nothing (a still camera; render_image's camera_reach).
+    RayKindStats culled;
 };
 
 // A blank film for the format: the display window grown by `overscan_percent` of its width and

@@ -12,4 +12,11 @@ void make_preview_fast(RenderSettings& settings) {
     settings.aovs.motion = false;
 }
 
+std::vector<std::optional<IrradianceSH>> preview_irradiance(const std::vector<const Emitter*>& emitters) {
+    std::vector<std::optional<IrradianceSH>> out;
+    for (const Emitter* e : emitters)
+        out.push_back(e->seen_by_escaping_rays() ? std::optional<IrradianceSH>(IrradianceSH::of(*e)) : std::nullopt);
+    return out;
+}
+
 }  // namespace kao

@@ -322,6 +322,18 @@ size_t RayScene::count_occluded(const Ray* rays, size_t count, RayPacking packin
 
 bool RayScene::occluded(const Ray& ray) const { return occluded_in(scene_, ray); }
 
+Box3d RayScene::bounds() const {
+    RTCLinearBounds b;
+    rtcGetSceneLinearBounds(scene_, &b);
+    Box3d box;
+    for (const RTCBounds& e : {b.bounds0, b.bounds1}) {
+        if (!(e.lower_x <= e.upper_x && e.lower_y <= e.upper_y && e.lower_z <= e.upper_z)) continue;
+        box.extendBy(Vec3d(e.lower_x, e.lower_y, e.lower_z));
+        box.extendBy(Vec3d(e.upper_x, e.upper_y, e.upper_z));
+    }
+    return box;
+}
+
 ShadingPoint RayScene::shading_point(const RayHit& hit) const {
     switch (hit.geometry) {
     case kSphereGeometry: return sphere_point(hit);

@@ -111,6 +111,9 @@ public:
     void intersect_run(const Ray* rays, size_t count, RayHit* hits) const;
     // Whether anything lies on the ray before tfar, at its time (a shadow ray).
     bool occluded(const Ray& ray) const;
+    // A box around everything the scene holds at every ray time (Embree's bounds at shutter
+    // open and close, joined: the scene at any time lies between them); empty for an empty scene.
+    Box3d bounds() const;
     // The shading context of a hit, normals turned toward the viewer: on the mesh its patch
     // (u, w), the interpolated normal at the ray's time, the shadow origin lifted onto the smooth
     // surface and Pref from the reference patch; on a sphere the angle from its gaze axis and the

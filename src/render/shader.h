@@ -4,6 +4,7 @@
 #include "base/math.h"
 #include "render/sampling.h"
 #include <cstdint>
+#include <optional>
 
 namespace kao {
 
@@ -18,11 +19,18 @@ struct ShadingPoint {
     uint32_t patch = 0;
     uint32_t surface = 0;
     float time = 0;  // the ray's time over the shutter (0 open, 1 close): shadow rays trace at it
+    // The shader's texture colour at this hit, looked up once (SurfaceShader::look_up) for all the
+    // light samples that follow; empty: each call looks it up itself.
+    std::optional<Vec3f> texture;
 };
 
 class SurfaceShader {
 public:
     virtual ~SurfaceShader() = default;
+    // Looks the shader's textures up at sp once per hit (ShadingPoint::texture), before scatter,
+    // albedo and emission are asked there: a hit's light samples then share one lookup (the
+    // photo projection's was read once per light sample). Shaders without a texture do nothing.
+    virtual void look_up(ShadingPoint&) const {}
     // Radiance reflected toward wo per unit radiance arriving from wi: f(wi, wo) times the cosine
     // on the shading normal (wi toward the light, wo toward the viewer, both unit). Wrap-lit
     // shaders may reach a little past the terminator; the integrator has already culled wi below

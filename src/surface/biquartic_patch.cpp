@@ -78,18 +78,31 @@ PatchSample BiquarticPatch::sample(double u, double w) const {
     return s;
 }
 
+std::pair<Vec3d, Vec3d> BiquarticPatch::tangents(double u, double w) const {
+    const QuarticBasis bu = QuarticBasis::at(u), bw = QuarticBasis::at(w);
+    Vec3d pu(0.0), pw(0.0);
+    for (int j = 0; j < 5; ++j) {
+        for (int i = 0; i < 5; ++i) {
+            const Vec3d& c = cp(i, j);
+            pu += c * (bu.d1[i] * bw.b[j]);
+            pw += c * (bu.b[i] * bw.d1[j]);
+        }
+    }
+    return {pu, pw};
+}
+
 Vec3d BiquarticPatch::normal(double u, double w) const {
-    const PatchSample s = sample(u, w);
-    Vec3d n = s.pu.cross(s.pw);
-    const double scale = s.pu.length2() * s.pw.length2();
+    const auto [pu, pw] = tangents(u, w);
+    Vec3d n = pu.cross(pw);
+    const double scale = pu.length2() * pw.length2();
     if (n.length2() > 1e-24 * scale && n.length2() > std::numeric_limits<double>::min())
         return n.normalized();
     // A collapsed edge or corner: step toward the patch centre, where the net is regular. The
     // normal's limit along that path is the surface normal at the degenerate point.
     for (double step = 1e-6; step < 0.1; step *= 10.0) {
         const double uu = u + (u < 0.5 ? step : -step), ww = w + (w < 0.5 ? step : -step);
-        const PatchSample t = sample(uu, ww);
-        n = t.pu.cross(t.pw);
+        const auto [tu, tw] = tangents(uu, ww);
+        n = tu.cross(tw);
         if (n.length2() > std::numeric_limits<double>::min()) return n.normalized();
     }
     return Vec3d(0.0, 0.0, 1.0);

@@ -34,6 +34,8 @@ public:
 
     Vec3d evaluate(double u, double w) const;
     PatchSample sample(double u, double w) const;
+    // The first derivatives alone (Pu, Pw): what a normal needs, without sample's second ones.
+    std::pair<Vec3d, Vec3d> tangents(double u, double w) const;
     // Unit normal Pu x Pw; at a degenerate point (a collapsed edge) the limit from the interior.
     Vec3d normal(double u, double w) const;
 

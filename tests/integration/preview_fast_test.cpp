@@ -39,11 +39,15 @@ TEST(PreviewFast, FramesAreDeterministicAndCloseToTheFullRender) {
     EXPECT_EQ(std::memcmp(one.film.depth.data(), two.film.depth.data(), one.film.depth.size() * sizeof(float)), 0);
     EXPECT_LT(one.triangles, full.triangles);  // coarser dicing
     EXPECT_EQ(one.stats.pixel_centre.rays, 0u);  // the sample's own hit gives the data AOVs
-    EXPECT_EQ(one.stats.camera.rays, one.film.pixels());
-    // One sample's noise (the environment's light and shader samples): measured 0.37 here and at
-    // 960x540 (tools/bench --preview); a black frame is 1.
+    EXPECT_EQ(one.stats.camera.rays + one.stats.culled.rays, one.film.pixels());  // one ray a pixel, or none
+    EXPECT_GT(one.stats.culled.rays, 0u);  // beside the head's box
+    EXPECT_EQ(one.stats.environment.rays, 0u);  // the environment is its irradiance
+    EXPECT_GT(one.stats.shadow.rays, 0u);       // the key light still casts its shadows
+    // The key light's one shadow sample and the environment's missing shadows: measured 0.12 at
+    // 960x540 (tools/bench --preview; 0.37 when the environment had one sampled ray); a black
+    // frame is 1.
     const double rmse = relative_rmse(one.film, full.film);
-    EXPECT_LT(rmse, 0.45) << "relative RMSE " << rmse;
+    EXPECT_LT(rmse, 0.2) << "relative RMSE " << rmse;
     EXPECT_GT(rmse, 0.0);
     // The noise averages out: the frame's light is the full render's, within 3% (a light lost or
     // weighted twice would be far outside).

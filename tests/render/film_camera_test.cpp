@@ -26,6 +26,28 @@ TEST(FilmCamera, HorizontalFitFieldOfView) {
     EXPECT_NEAR(std::atan2(d.y, -d.z) * 180 / kPi, std::atan(0.5) * 180 / kPi, 1e-4);
 }
 
+TEST(FilmCamera, ABoxProjectsInsideItsCornersRectangle) {
+    const Format f{640, 360, 1.0};
+    const FilmCamera cam(state(Vec3d(1, 2, 5), Vec3d(0, 0.3, 0), 42), f);
+    const Box3d box(Vec3d(-0.5, 0.1, -0.3), Vec3d(0.4, 0.9, 0.6));
+    Imath::Box2d rect;
+    ASSERT_TRUE(cam.project_box(box, rect));
+    // Points all through the box, its corners included, land inside; the rectangle is tight.
+    Imath::Box2d seen;
+    for (double a : {0.0, 0.3, 1.0})
+        for (double b : {0.0, 0.6, 1.0})
+            for (double c : {0.0, 0.5, 1.0}) {
+                Vec2d r;
+                ASSERT_TRUE(cam.project(box.min + (box.max - box.min) * Vec3d(a, b, c), r));
+                EXPECT_TRUE(rect.intersects(r)) << r;
+                seen.extendBy(r);
+            }
+    EXPECT_NEAR(seen.min.x, rect.min.x, 1e-9);
+    EXPECT_NEAR(seen.max.y, rect.max.y, 1e-9);
+    // A box reaching behind the camera has no rectangle.
+    EXPECT_FALSE(cam.project_box(Box3d(Vec3d(-1, -1, -1), Vec3d(2, 3, 8)), rect));
+}
+
 TEST(FilmCamera, WorldToNdcAgreesWithTheRays) {
     const Format f{640, 360, 1.0};
     const FilmCamera cam(state(Vec3d(1, 2, 5), Vec3d(0, 0.3, 0), 42), f);

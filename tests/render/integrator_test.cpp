@@ -29,7 +29,8 @@ struct TestFrame {
 
 // Renders the patches (slot i = patch i) through a camera at `eye` looking at the origin.
 TestFrame render(const std::vector<BiquarticPatch>& patches, const std::vector<const SurfaceShader*>& shaders,
-                 const std::vector<const Emitter*>& emitters, const Vec3d& eye, int samples, AovSelection aovs = {}) {
+                 const std::vector<const Emitter*>& emitters, const Vec3d& eye, int samples, AovSelection aovs = {},
+                 bool cull = true, RenderStats* stats = nullptr) {
     CameraState cs;
     cs.camera_to_world = look_at_matrix(eye, Vec3d(0, 0, 0), 0);
     cs.focal_mm = 30;
@@ -45,9 +46,37 @@ TestFrame render(const std::vector<BiquarticPatch>& patches, const std::vector<c
     IntegratorSettings settings;
     settings.samples = samples;
     settings.slot_part = std::vector<FramePart>(patches.size(), FramePart::Prop);
+    settings.cull_outside_scene = cull;
     Film film = make_film(format, 0.0, aovs);
-    render_image(scene, ShutterCamera(camera), shaders, emitters, settings, film);
+    render_image(scene, ShutterCamera(camera), shaders, emitters, settings, film, stats);
     return {camera, std::move(film)};
+}
+
+TEST(Integrator, TilesOutsideTheScenesBoxTraceNothingAndChangeNothing) {
+    // A small square seen from the side of the frame, under a visible sky and a sun: the tiles its
+    // projected box misses are culled, and the film (beauty and data AOVs) is the one the traced
+    // rays give, to the bit.
+    const std::vector<BiquarticPatch> patches = {flat_patch(Vec3d(0.2, -0.1, 0), Vec3d(0.5, 0, 0), Vec3d(0, 0.5, 0.1))};
+    const PropShader prop(Vec3f(0.5f), SpecularLobe{0.04f, 0.4f});
+    const DistantEmitter sun(Vec3f(0.3f, 1, 0.5f).normalized(), Vec3f(2.0f), 0.05f, 1);
+    const SkyEmitter sky(Vec3f(0.2f, 0.3f, 0.5f), true, 1);
+    AovSelection aovs;
+    aovs.position = aovs.normal = aovs.albedo = true;
+    RenderStats culled, traced;
+    const TestFrame a = render(patches, {&prop}, {&sun, &sky}, Vec3d(0.4, 0.3, 3), 4, aovs, true, &culled);
+    const TestFrame b = render(patches, {&prop}, {&sun, &sky}, Vec3d(0.4, 0.3, 3), 4, aovs, false, &traced);
+    EXPECT_GT(culled.culled.rays, culled.camera.rays) << "most of the frame is sky";
+    EXPECT_EQ(traced.culled.rays, 0u);
+    EXPECT_EQ(culled.camera.rays + culled.culled.rays / 5 * 4, traced.camera.rays)
+        << "4 camera rays and 1 pixel-centre ray per culled pixel";
+    EXPECT_EQ(a.film.rgba, b.film.rgba);
+    EXPECT_EQ(a.film.depth, b.film.depth);
+    EXPECT_EQ(a.film.position, b.film.position);
+    EXPECT_EQ(a.film.normal, b.film.normal);
+    EXPECT_EQ(a.film.albedo, b.film.albedo);
+    size_t hit = 0;
+    for (float z : a.film.depth) hit += std::isfinite(z);
+    EXPECT_GT(hit, 100u) << "the square is in the frame";
 }
 
 TEST(Integrator, ShadowCatcherGivesOnlyTheShadowItReceives) {

@@ -130,6 +130,22 @@ struct CameraGrid {
 // the bit; the distance t and the unnormalised normal may differ in their last bits (Embree's
 // 8-wide kernel computes them otherwise than its single-ray one: on this grid about 1.5% of the
 // hits' t differ, by up to 8 ulps).
+TEST(RayScene, BoundsHoldTheSceneAtEveryTime) {
+    RayDevice device;
+    EXPECT_TRUE(RayScene(device, TriangleMesh{}, {}).bounds().isEmpty());
+    // An eyeball moving 3 units along x over the shutter: the box reaches both ends of its path.
+    SceneMotion motion;
+    motion.spheres = {{RaySphere{Vec3f(0, 0, -5), 1.0f, Vec3f(0, 0, 1), 0}},
+                      {RaySphere{Vec3f(3, 0, -5), 1.0f, Vec3f(0, 0, 1), 0}}};
+    const RayScene moving(device, TriangleMesh{}, {}, {RaySphere{Vec3f(0, 0, -5), 1.0f, Vec3f(0, 0, 1), 0}}, motion);
+    const Box3d b = moving.bounds();
+    EXPECT_LE(b.min.x, -1.0);
+    EXPECT_GE(b.max.x, 4.0);
+    EXPECT_LE(b.min.z, -6.0);
+    EXPECT_GE(b.max.z, -4.0);
+    EXPECT_LT(b.max.x, 4.5) << "and no further than needed";
+}
+
 TEST(RayScene, PacketsFindTheSameHitsAsSingleRays) {
     CameraGrid grid(160, 120);
     RayDevice device;

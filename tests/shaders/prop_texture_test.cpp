@@ -56,6 +56,17 @@ TEST(PropTexture, TheTextureMultipliesTheAlbedo) {
     EXPECT_NEAR(f.y, 0.25f / float(kPi), 1e-7f);
     EXPECT_EQ(f.x, 0.0f);
     EXPECT_EQ(PropShader(Vec3f(0.5f), SpecularLobe{0.0f, 0.5f}).albedo(sp), Vec3f(0.5f)) << "no texture: the albedo";
+    // Looked up once per hit (SurfaceShader::look_up), the same colour serves scatter and albedo.
+    ShadingPoint looked = sp;
+    shader.look_up(looked);
+    ASSERT_TRUE(looked.texture.has_value());
+    EXPECT_EQ(*looked.texture, Vec3f(0, 0.25f, 0));
+    EXPECT_EQ(shader.scatter(looked, Vec3f(0, 0, 1), Vec3f(0, 0, 1)), f);
+    looked.texture = Vec3f(1.0f);
+    EXPECT_EQ(shader.albedo(looked), Vec3f(1.0f)) << "the looked-up colour, not the texture again";
+    ShadingPoint untextured = sp;
+    PropShader(Vec3f(0.5f), SpecularLobe{0.0f, 0.5f}).look_up(untextured);
+    EXPECT_FALSE(untextured.texture.has_value());
 }
 
 }  // namespace

@@ -46,5 +46,26 @@ TEST(Skin, LitModeWrapsRedFurtherThanBlue) {
     EXPECT_GT(past.x, 2.0f * past.z);
 }
 
+TEST(Skin, ALookedUpPhotoServesEveryCallOnTheHit) {
+    // The integrator looks the photo up once per hit; scatter, albedo and emission must read that
+    // one value, and give what they gave before it was looked up.
+    const Vec3f colour(0.6f, 0.4f, 0.3f);
+    const Vec3f wi = Vec3f(0.3f, 0.2f, 1.0f).normalized(), wo(0, 0, 1);
+    for (const SkinShader::Mode mode : {SkinShader::Mode::Lit, SkinShader::Mode::Photo}) {
+        const SkinShader skin(flat_photo(colour), mode);
+        const ShadingPoint plain = facing_point();
+        ShadingPoint looked = plain;
+        skin.look_up(looked);
+        ASSERT_TRUE(looked.texture.has_value());
+        EXPECT_EQ(*looked.texture, colour);
+        EXPECT_EQ(skin.scatter(looked, wi, wo), skin.scatter(plain, wi, wo));
+        EXPECT_EQ(skin.albedo(looked), skin.albedo(plain));
+        EXPECT_EQ(skin.emission(looked, wo), skin.emission(plain, wo));
+        // And it is the looked-up value they read, not the photo again.
+        looked.texture = Vec3f(0.1f, 0.2f, 0.9f);
+        EXPECT_EQ(skin.albedo(looked), Vec3f(0.1f, 0.2f, 0.9f));
+    }
+}
+
 }  // namespace
 }  // namespace kao

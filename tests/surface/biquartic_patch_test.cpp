@@ -104,6 +104,18 @@ TEST(BiquarticPatch, DerivativesMatchFiniteDifferences) {
         }
 }
 
+TEST(BiquarticPatch, TangentsAreTheSamplesFirstDerivativesBitForBit) {
+    // normal() uses tangents(); the render's shading normals must not move by a bit.
+    const BiquarticPatch p = test::random_patch(5);
+    for (double u : {0.0, 0.31, 1.0})
+        for (double w : {0.0, 0.77, 1.0}) {
+            const PatchSample s = p.sample(u, w);
+            const auto [pu, pw] = p.tangents(u, w);
+            EXPECT_EQ(pu, s.pu);
+            EXPECT_EQ(pw, s.pw);
+        }
+}
+
 TEST(BiquarticPatch, CollapsedEdgeStillHasANormal) {
     // A net whose w = 0 edge collapses to one point (a pole): the normal there is the limit.
     BiquarticPatch p;

@@ -251,7 +251,8 @@ void add_ray_figures(nlohmann::json& j, const kao::FrameResult& r, const std::st
                          {"camera_making", ray_kind(r.stats.camera_making, threads)},
                          {"pixel_centre", ray_kind(r.stats.pixel_centre, threads)},
                          {"shadow", ray_kind(r.stats.shadow, threads)},
-                         {"environment", ray_kind(r.stats.environment, threads)}};
+                         {"environment", ray_kind(r.stats.environment, threads)},
+                         {"culled", ray_kind(r.stats.culled, threads)}};
     if (!r.scene) return;
     // After the frame and its peak RSS: the ceiling's rays are its own.
     const kao::RayCeiling c = kao::measure_ray_ceiling(*r.scene, *r.camera, r.film, r.frame_time);
