@@ -71,19 +71,48 @@ SplineSurface tooth_row(const ArchCurve& curve, double top, double height, doubl
     return s;
 }
 
+// The skin samples binned by (x, y) in square cells twice `reach` wide, so that every sample
+// within `reach` of a point seen from the front lies in its cell's 3 x 3 block whatever the
+// rounding (the face is rebuilt every frame of an animated shot, and each placement step asks
+// this of every tooth sample: the same answers as testing every skin sample).
+class SkinFront {
+public:
+    SkinFront(const std::vector<Vec3d>& skin, double reach) : reach_(reach), cell_(2.0 * reach) {
+        for (const Vec3d& p : skin) bounds_.extendBy(Vec2d(p.x, p.y));
+        if (skin.empty()) return;
+        nx_ = index(bounds_.max.x, bounds_.min.x) + 1;
+        ny_ = index(bounds_.max.y, bounds_.min.y) + 1;
+        cells_.resize(size_t(nx_) * size_t(ny_));
+        for (const Vec3d& p : skin)
+            cells_[size_t(index(p.x, bounds_.min.x)) + size_t(nx_) * size_t(index(p.y, bounds_.min.y))].push_back(p);
+    }
+    // Whether a skin sample lies within `reach` of q in x and in y, and behind it (smaller z).
+    bool behind(const Vec3d& q) const {
+        if (cells_.empty()) return false;
+        const int64_t cx = index(q.x, bounds_.min.x), cy = index(q.y, bounds_.min.y);
+        for (int64_t y = std::max<int64_t>(0, cy - 1); y <= std::min<int64_t>(ny_ - 1, cy + 1); ++y)
+            for (int64_t x = std::max<int64_t>(0, cx - 1); x <= std::min<int64_t>(nx_ - 1, cx + 1); ++x)
+                for (const Vec3d& p : cells_[size_t(x) + size_t(nx_) * size_t(y)])
+                    if (std::abs(p.x - q.x) < reach_ && std::abs(p.y - q.y) < reach_ && p.z < q.z) return true;
+        return false;
+    }
+
+private:
+    int64_t index(double v, double lo) const {
+        return int64_t(std::floor(std::clamp((v - lo) / cell_, -2.0, 1e9)));
+    }
+    double reach_, cell_;
+    Imath::Box2d bounds_;
+    int64_t nx_ = 0, ny_ = 0;
+    std::vector<std::vector<Vec3d>> cells_;
+};
+
 // A tooth-row sample is interference when some skin sample at nearly the same place seen from
-// the front (x, y within `reach`) lies behind it: there the tooth would show through the skin.
-int teeth_in_front(const std::vector<Vec3d>& skin, const SplineSurface& row, double reach) {
+// the front (x, y within the reach) lies behind it: there the tooth would show through the skin.
+int teeth_in_front(const SkinFront& skin, const SplineSurface& row) {
     int count = 0;
     for (int j = 0; j <= 16; ++j)
-        for (int i = 0; i < 16; ++i) {
-            const Vec3d q = row.evaluate(i / 16.0, j / 16.0);
-            for (const Vec3d& p : skin)
-                if (std::abs(p.x - q.x) < reach && std::abs(p.y - q.y) < reach && p.z < q.z) {
-                    ++count;
-                    break;
-                }
-        }
+        for (int i = 0; i < 16; ++i) count += skin.behind(row.evaluate(i / 16.0, j / 16.0));
     return count;
 }
 
@@ -183,7 +212,8 @@ MouthInterior build_mouth_interior(const DentalArch& arch, const JawAxis& jaw, d
     }
     m.cavity = ellipsoid_surface(e);
     if (!t.enabled) return m;
-    const double h = t.height * width, reach = 0.03 * width;
+    const double h = t.height * width;
+    const SkinFront skin_front(samples, 0.03 * width);
     // Both rows step back together until the skin hides them (at most 0.3 mouth widths).
     for (int step = 0; step <= 15; ++step) {
         const Vec3d back(0, 0, -0.02 * width * step);
@@ -195,7 +225,7 @@ MouthInterior build_mouth_interior(const DentalArch& arch, const JawAxis& jaw, d
         for (int j = 0; j < row.nw(); ++j)
             for (int i = 0; i < row.nu(); ++i) row.control(i, j) = jaw.turn(row.control(i, j), jaw_angle);
         m.teeth[1] = std::move(row);
-        m.teeth_interference_samples = teeth_in_front(samples, *m.teeth[0], reach) + teeth_in_front(samples, *m.teeth[1], reach);
+        m.teeth_interference_samples = teeth_in_front(skin_front, *m.teeth[0]) + teeth_in_front(skin_front, *m.teeth[1]);
         if (m.teeth_interference_samples == 0) break;
     }
     return m;

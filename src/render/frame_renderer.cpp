@@ -8,6 +8,9 @@
 #include "render/shutter_camera.h"
 #include "tessellate/dice.h"
 #include "tessellate/mesh_vertices.h"
+#include <tbb/task_group.h>
+#include <algorithm>
+#include <cmath>
 #include <chrono>
 
 namespace kao {
@@ -109,63 +112,150 @@ FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*>
     : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
       world_(animated_ ? WorldSurfaces{} : build_world_surfaces(shot)),
       props_(shot.props.empty() ? nullptr : std::make_shared<const PropMesh>(combined_prop_mesh(shot))),
-      preview_irradiance_(shot.settings.preview_fast ? preview_irradiance(emitters_) : decltype(preview_irradiance_){}) {}
+      preview_irradiance_(shot.settings.preview_fast ? preview_irradiance(emitters_) : decltype(preview_irradiance_){}) {
+    if (shot.settings.preview_fast) dice_preview_meshes();
+}
+
+void FrameRenderer::dice_preview_meshes() {
+    // The sampled frames grouped by topology (lips that touch at rest join their borders, and part
+    // as the mouth opens), each group's plans merged count by count.
+    struct Group {
+        std::shared_ptr<const PatchNetwork> network;
+        std::shared_ptr<const std::vector<BiquarticPatch>> reference;
+        std::vector<PatchDicing> plan;
+    };
+    std::vector<Group> groups;
+    const int first = shot_.frame_start, last = std::max(shot_.frame_start, shot_.frame_end);
+    int previous = first - 1;
+    for (int k = 0; k < kPreviewPlanFrames; ++k) {
+        const int frame = first + int(std::lround(double(last - first) * k / (kPreviewPlanFrames - 1)));
+        if (frame == previous) continue;
+        previous = frame;
+        const FrameState state = state_at(frame);
+        const FilmCamera camera(state.camera, shot_.format);
+        const std::vector<PatchDicing> own = plan_dicing(*state.network, camera.dicing_camera(), frame_dicing_rate(shot_.settings));
+        const auto same = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+            return g.network == state.network || same_topology(*g.network, *state.network);
+        });
+        if (same == groups.end()) groups.push_back({state.network, state.reference, own});
+        else take_finer(same->plan, own);
+    }
+    for (const Group& g : groups) {
+        PreviewMesh m{g.network, dice(*g.network, g.plan), g.reference, nullptr};
+        if (g.reference) m.reference_vertices = std::make_shared<const MeshVertices>(vertices_on(m.mesh, *g.reference));
+        preview_meshes_.push_back(std::move(m));
+    }
+}
+
+namespace {
+
+bool same_patches(const std::vector<BiquarticPatch>* a, const std::vector<BiquarticPatch>* b) {
+    if (a == b) return true;
+    if (!a || !b || a->size() != b->size()) return false;
+    for (size_t p = 0; p < a->size(); ++p)
+        if ((*a)[p].net() != (*b)[p].net()) return false;
+    return true;
+}
+
+}  // namespace
+
+FrameRenderer::FrameMesh FrameRenderer::frame_mesh(const FrameState& state, const FilmCamera& camera,
+                                                   FrameTimings& seconds) const {
+    const PatchNetwork& net = *state.network;
+    for (const PreviewMesh& m : preview_meshes_) {
+        if (m.network != state.network && !same_topology(*m.network, net)) continue;
+        FrameMesh f{m.mesh, nullptr};
+        if (m.network != state.network) {
+            MeshVertices moved = vertices_on(f.mesh, net);
+            f.mesh.positions = std::move(moved.positions);
+            f.mesh.normals = std::move(moved.normals);
+        }
+        if (same_patches(m.reference.get(), state.reference.get())) f.reference_vertices = m.reference_vertices;
+        return f;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<PatchDicing> plan = plan_dicing(net, camera.dicing_camera(), frame_dicing_rate(shot_.settings));
+    seconds.dicing_plan = since(t0);
+    return {dice(net, plan), nullptr};
+}
 
 FrameState FrameRenderer::state_at(double frame) const {
     // An animated face is rebuilt for every time [S5.3]: part of evaluating the frame.
     return evaluate(shot_, animated_ ? build_world_surfaces(shot_, frame) : world_, frame);
 }
 
-FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
-    FrameResult r;
+// A frame evaluated, diced and built, waiting to be traced.
+struct PreparedFrame {
+    int frame = 0;
+    FrameResult result;  // the matrices, triangles, time steps and the first three stages' seconds
+    std::optional<FilmCamera> camera;
+    Shutter shutter;
+    MotionStates motion;
+    bool blur = false;
+    MotionGeometry moved;  // the motion AOV's two ends (without blur)
+    std::shared_ptr<RayScene> scene;
+};
+
+void PreparedFrameDelete::operator()(PreparedFrame* p) const { delete p; }
+
+PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) const {
+    PreparedFramePtr p(new PreparedFrame);
+    p->frame = frame;
+    FrameResult& r = p->result;
     auto t0 = std::chrono::steady_clock::now();
     const FrameState state = state_at(frame);
-    const FilmCamera camera(state.camera, shot_.format);
+    const FilmCamera& camera = p->camera.emplace(state.camera, shot_.format);
     r.world_to_camera = camera.exr_world_to_camera();
     r.world_to_ndc = camera.world_to_ndc();
-    const Shutter shutter = shutter_of(shot_.settings.motion_blur, frame);
-    const MotionStates motion =
-        evaluate_motion(motion_times(shutter, shot_.settings.aovs.motion, frame), frame, state, shot_.format, animated_,
-                        [this](double t) { return state_at(t); });
-    const bool blur = shutter.blurs() && motion.any();
+    p->shutter = shutter_of(shot_.settings.motion_blur, frame);
+    p->motion = evaluate_motion(motion_times(p->shutter, shot_.settings.aovs.motion, frame), frame, state, shot_.format,
+                                animated_, [this](double t) { return state_at(t); });
+    p->blur = p->shutter.blurs() && p->motion.any();
     r.seconds.evaluate = since(t0);
     throw_if_stopped(stop);
 
     t0 = std::chrono::steady_clock::now();
-    const std::vector<PatchDicing> plan = plan_dicing(*state.network, camera.dicing_camera(), frame_dicing_rate(shot_.settings));
-    r.seconds.dicing_plan = since(t0);
-    TriangleMesh mesh = dice(*state.network, plan);
+    FrameMesh diced = frame_mesh(state, camera, r.seconds);
+    TriangleMesh& mesh = diced.mesh;
     r.triangles = mesh.triangle_count();
     // The same vertices on every time's network: Embree's steps when blurring, else the motion
     // AOV's two ends.
-    MotionGeometry moved = motion.deforms ? geometry_at(motion, mesh) : MotionGeometry{};
+    p->moved = p->motion.deforms ? geometry_at(p->motion, mesh) : MotionGeometry{};
     SceneMotion steps;
-    if (blur) {
-        steps.vertices = std::move(moved.vertices);
-        steps.spheres = std::move(moved.spheres);
-        moved = {};
+    if (p->blur) {
+        steps.vertices = std::move(p->moved.vertices);
+        steps.spheres = std::move(p->moved.spheres);
+        p->moved = {};
     }
     r.seconds.tessellate = since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const auto traced =
+    p->scene =
         std::make_shared<RayScene>(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
-    RayScene& scene = *traced;
-    scene.set_reference(state.reference);
-    r.time_steps = scene.mesh_steps();
+    p->scene->set_reference(state.reference);
+    p->scene->set_reference_vertices(std::move(diced.reference_vertices));
+    r.time_steps = p->scene->mesh_steps();
     r.seconds.bvh = since(t0);
     throw_if_stopped(stop);
+    return p;
+}
 
-    t0 = std::chrono::steady_clock::now();
-    const ShutterCamera cameras = blur && motion.camera_moves ? ShutterCamera(camera, motion.cameras) : ShutterCamera(camera);
+FrameResult FrameRenderer::trace(PreparedFramePtr prepared, const StopRequest* stop) const {
+    PreparedFrame& p = *prepared;
+    FrameResult r = std::move(p.result);
+    const RayScene& scene = *p.scene;
+    const FilmCamera& camera = *p.camera;
+    const MotionStates& motion = p.motion;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ShutterCamera cameras = p.blur && motion.camera_moves ? ShutterCamera(camera, motion.cameras) : ShutterCamera(camera);
     r.camera_steps = cameras.steps();
-    const MotionSpan span = motion.any() ? span_of(motion, scene, moved, blur ? shutter.length() : 1.0) : MotionSpan{};
+    const MotionSpan span = motion.any() ? span_of(motion, scene, p.moved, p.blur ? p.shutter.length() : 1.0) : MotionSpan{};
     IntegratorSettings is;
     is.samples = shot_.settings.samples;
     is.filter_width_px = shot_.settings.filter_width_px;
     // A seed other than 0 (tools/bench's independent references) moves every pixel's samples.
-    is.frame_key = int64_t(frame) + int64_t(shot_.settings.sample_seed) * (int64_t(1) << 40);
-    is.frame_time = blur ? shutter.ray_time(frame) : 0.0f;
+    is.frame_key = int64_t(p.frame) + int64_t(shot_.settings.sample_seed) * (int64_t(1) << 40);
+    is.frame_time = p.blur ? p.shutter.ray_time(p.frame) : 0.0f;
     is.stop = stop;
     is.centre_samples = shot_.settings.preview_fast;
     is.max_light_samples = shot_.settings.preview_fast ? 1 : 0;
@@ -177,11 +267,34 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const {
     render_image(scene, cameras, shaders_, emitters_, is, r.film, &r.stats, motion.any() ? &span : nullptr);
     r.seconds.trace = since(t0);
     if (measuring_.keep_scene) {
-        r.scene = traced;
+        r.scene = p.scene;
         r.camera = camera;
         r.frame_time = is.frame_time;
     }
     return r;
+}
+
+FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const { return trace(prepare(frame, stop), stop); }
+
+void FrameRenderer::render_run(const std::vector<int>& frames, const std::function<void(int, FrameResult&&)>& done,
+                               const StopRequest* stop) const {
+    if (frames.empty()) return;
+    PreparedFramePtr next = prepare(frames[0], stop);
+    for (size_t i = 0; i < frames.size(); ++i) {
+        PreparedFramePtr current = std::move(next);
+        tbb::task_group ahead;
+        if (i + 1 < frames.size()) ahead.run([&] { next = prepare(frames[i + 1], stop); });
+        FrameResult r;
+        try {
+            r = trace(std::move(current), stop);
+        } catch (...) {
+            ahead.cancel();
+            ahead.wait();
+            throw;
+        }
+        ahead.wait();  // rethrows what the next frame's preparation threw
+        done(frames[i], std::move(r));
+    }
 }
 
 }  // namespace kao

@@ -17,8 +17,10 @@
 #include "render/ray_scene.h"
 #include "scene/shot.h"
 #include "tessellate/dicing_camera.h"
+#include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace kao {
 
@@ -53,18 +55,45 @@ struct FrameResult {
     float frame_time = 0;                   // the pixel-centre rays' ray time
 };
 
+// A frame evaluated, diced and its Embree scene built, not yet traced (frame_renderer.cpp).
+struct PreparedFrame;
+struct PreparedFrameDelete {
+    void operator()(PreparedFrame* p) const;
+};
+using PreparedFramePtr = std::unique_ptr<PreparedFrame, PreparedFrameDelete>;
+
 class FrameRenderer {
 public:
     // `shaders`: one per shading slot; `emitters`: the shot's lights; both owned by the caller.
     FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders, std::vector<const Emitter*> emitters);
     // `stop` (may be null): polled between stages and per tile; Stopped is thrown once it is set.
     FrameResult render(int frame, const StopRequest* stop = nullptr) const;
+    // render() in its two halves: the shot evaluated, diced and built into an Embree scene; then
+    // traced into the film. Each half is a plain function of its inputs too.
+    PreparedFramePtr prepare(int frame, const StopRequest* stop = nullptr) const;
+    FrameResult trace(PreparedFramePtr prepared, const StopRequest* stop = nullptr) const;
+    // `frames` in order, each prepared while the one before it is traced (a face's rebuild is
+    // mostly one thread's work, which tracing's tiles fill in around): `done` gets each frame's
+    // result, in order, before the next is traced. The same films as render() frame by frame; a
+    // stage's seconds include the other frame's work that ran beside it. What a stage throws
+    // comes out of render_run (Stopped included) once nothing runs any more.
+    void render_run(const std::vector<int>& frames, const std::function<void(int, FrameResult&&)>& done,
+                    const StopRequest* stop = nullptr) const;
     const Shot& shot() const { return shot_; }
     void set_measuring(const FrameMeasuring& m) { measuring_ = m; }
 
 private:
     // The shot at a (fractional) frame time.
     FrameState state_at(double frame) const;
+    // The fast preview's meshes for the whole shot (preview_meshes_).
+    void dice_preview_meshes();
+    // The frame's triangles: the preview's shot-wide mesh on the frame's network (with its Pref
+    // per vertex when the frame's reference patches are the mesh's), or diced for the frame.
+    struct FrameMesh {
+        TriangleMesh mesh;
+        std::shared_ptr<const MeshVertices> reference_vertices;  // null: Pref from the patches
+    };
+    FrameMesh frame_mesh(const FrameState& state, const FilmCamera& camera, FrameTimings& seconds) const;
 
     const Shot& shot_;
     std::vector<const SurfaceShader*> shaders_;
@@ -75,6 +104,19 @@ private:
     RayDevice device_;
     // The fast preview's environment and sky, per emitter (render/preview_fast.h); empty otherwise.
     std::vector<std::optional<IrradianceSH>> preview_irradiance_;
+    // The fast preview's meshes for the shot (render/preview_fast.h), one per topology its
+    // surfaces take at up to kPreviewPlanFrames frames spread over its range (lips that touch at
+    // rest share their borders; parted, they do not): each diced once on the first such frame's
+    // network with, count by count, the finest of those frames' plans. A frame moves the vertices
+    // of the mesh of its own topology onto its own network, or dices itself when none has it.
+    // Empty for the full render.
+    struct PreviewMesh {
+        std::shared_ptr<const PatchNetwork> network;  // the network it was diced on
+        TriangleMesh mesh;
+        std::shared_ptr<const std::vector<BiquarticPatch>> reference;  // that frame's reference patches
+        std::shared_ptr<const MeshVertices> reference_vertices;        // the mesh's vertices on them
+    };
+    std::vector<PreviewMesh> preview_meshes_;
     FrameMeasuring measuring_;
 };
 

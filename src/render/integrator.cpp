@@ -293,14 +293,12 @@ void camera_sample_rays(const TileJob& job, const TileSpan& tile, const Film& fi
 
 // One tile: its camera samples in (pixel, sample) order, pixels row by row, kRun at a time made,
 // traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs, one
-// by one (or, with centre_samples, each pixel's first sample's hit).
+// by one (with centre_samples, each pixel's first sample gives them as it is shaded).
 void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally& tally) {
     const size_t n = size_t(job.samples);
     const RayScene& scene = job.L.scene;
     std::vector<SampleValue> sums(tile.pixels());
     const bool centred = job.settings.centre_samples;
-    std::vector<RayHit> centre_hits(centred ? sums.size() : 0);
-    std::vector<ShadingPoint> centre_points(centre_hits.size());
     std::vector<Ray> rays(kRun);
     std::vector<RayHit> hits(kRun);
     const size_t total = sums.size() * n;
@@ -322,9 +320,11 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
             const size_t k = (first + j) / n;
             const uint32_t s = uint32_t((first + j) % n);
             const bool centre = centred && s == 0;
-            if (centre) centre_hits[k] = hits[j];
             const PixelSampler ps(job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0);
-            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally, centre ? &centre_points[k] : nullptr);
+            ShadingPoint sp;
+            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally, centre ? &sp : nullptr);
+            if (centre)
+                centre_aovs(scene, job.camera.at_frame(), job.settings, job.motion, hits[j], sp, tile.x(k), tile.y(k), film);
             SampleValue& sum = sums[k];
             sum.rgb += v.rgb;
             sum.alpha += v.alpha;
@@ -345,13 +345,8 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
             for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
         if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
     }
+    if (centred) return;  // the data AOVs came with the samples
     const FilmCamera& centre_camera = job.camera.at_frame();
-    if (centred) {
-        for (size_t k = 0; k < sums.size(); ++k)
-            centre_aovs(scene, centre_camera, job.settings, job.motion, centre_hits[k], centre_points[k], tile.x(k),
-                        tile.y(k), film);
-        return;
-    }
     if (outside) {
         tally.count(kCulledRays, sums.size());
         return;  // no data AOVs where nothing is met

@@ -384,7 +384,13 @@ ShadingPoint RayScene::mesh_point(const RayHit& hit) const {
     sp.time = time;
     const float bary[3] = {b0, b1, b2};
     const bool flipped = orient_triangle_point(sp, hit.ray.direction, corner_p, corner_n, bary);
-    if (const BiquarticPatch* ref = reference_patch(sp.patch)) {
+    if (reference_vertices_) {
+        const std::vector<Vec3f>& rp = reference_vertices_->positions;
+        const std::vector<Vec3f>& rn = reference_vertices_->normals;
+        sp.pref = rp[idx[0]] * b0 + rp[idx[1]] * b1 + rp[idx[2]] * b2;
+        const Vec3f nr = (rn[idx[0]] * b0 + rn[idx[1]] * b1 + rn[idx[2]] * b2).normalized();
+        sp.nref = flipped ? -nr : nr;
+    } else if (const BiquarticPatch* ref = reference_patch(sp.patch)) {
         sp.pref = to_float(ref->evaluate(sp.uw.x, sp.uw.y));
         const Vec3f nr = to_float(ref->normal(sp.uw.x, sp.uw.y));
         sp.nref = flipped ? -nr : nr;

@@ -155,6 +155,10 @@ public:
     const BiquarticPatch* reference_patch(uint32_t patch) const {
         return reference_ && patch < reference_->size() ? &(*reference_)[patch] : nullptr;
     }
+    // Or Pref per mesh vertex (vertices_on the reference patches), interpolated over each
+    // triangle as RenderMan interpolates a vertex primvar: the fast preview's, made once for its
+    // shot-wide meshes; null (the full render): each hit evaluates its reference patch exactly.
+    void set_reference_vertices(std::shared_ptr<const MeshVertices> v) { reference_vertices_ = std::move(v); }
 
 private:
     // The mesh triangle and its barycentrics (b1, b2) of an Embree hit (primitive, u, v).
@@ -166,6 +170,7 @@ private:
     ShadingPoint prop_point(const RayHit& hit) const;
 
     std::shared_ptr<const std::vector<BiquarticPatch>> reference_;
+    std::shared_ptr<const MeshVertices> reference_vertices_;
     TriangleMesh mesh_;
     std::vector<uint32_t> patch_surface_;
     std::vector<uint32_t> prim_triangle_;  // first triangle of each Embree quad; high bit: a pair

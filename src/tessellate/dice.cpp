@@ -235,6 +235,15 @@ std::vector<PatchDicing> plan_dicing(const PatchNetwork& net, const DicingCamera
     return plan;
 }
 
+void take_finer(std::vector<PatchDicing>& plan, const std::vector<PatchDicing>& other) {
+    if (plan.size() != other.size()) throw std::invalid_argument("take_finer: plans of different networks");
+    for (size_t p = 0; p < plan.size(); ++p) {
+        for (int e = 0; e < 4; ++e) plan[p].edge[e] = std::max(plan[p].edge[e], other[p].edge[e]);
+        plan[p].nu = std::max(plan[p].nu, other[p].nu);
+        plan[p].nw = std::max(plan[p].nw, other[p].nw);
+    }
+}
+
 TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan) {
     const VertexLayout l = lay_out(net, plan);
     TriangleMesh m;

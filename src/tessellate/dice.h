@@ -19,6 +19,11 @@ struct PatchDicing {
 std::vector<PatchDicing> plan_dicing(const PatchNetwork& network, const DicingCamera& camera,
                                      const DicingRate& rate);
 
+// `plan` made at least as fine as `other` everywhere, count by count: the plans of one topology
+// (same_topology) for several cameras or times, so that one mesh serves them all. Still
+// crack-free: both sides of a border hold the same count in each plan, so in their maximum too.
+void take_finer(std::vector<PatchDicing>& plan, const std::vector<PatchDicing>& other);
+
 TriangleMesh dice(const PatchNetwork& network, const std::vector<PatchDicing>& plan);
 
 inline TriangleMesh dice(const PatchNetwork& network, const DicingCamera& camera, const DicingRate& rate) {

@@ -19,5 +19,7 @@ struct MeshVertices {
 // The mesh's vertices on `network`: each at its own patch and (u, w). Throws std::invalid_argument
 // when a vertex names a patch the network does not have (not the same topology).
 MeshVertices vertices_on(const TriangleMesh& mesh, const PatchNetwork& network);
+// The same on patches indexed like the network's (the reference patches of Pref).
+MeshVertices vertices_on(const TriangleMesh& mesh, const std::vector<BiquarticPatch>& patches);
 
 }  // namespace kao

@@ -72,6 +72,27 @@ TEST(Dice, SharedBordersGetTheSameSegmentCountFromBothSides) {
     }
 }
 
+TEST(Dice, TheFinerOfTwoCamerasPlansStaysCrackFreeAndFinerThanEither) {
+    // The fast preview's one plan for a shot: count by count the finer of its frames' plans.
+    const DicingRate rate = DicingRate::for_frame(2.0, 4.0);
+    const Diced near = dice_ring_at(rate, Vec3d(0.1, 0.3, 1.6)), far = dice_ring_at(rate, Vec3d(3, 9, 20));
+    std::vector<PatchDicing> both = far.plan;
+    take_finer(both, near.plan);
+    bool finer_than_far = false;
+    for (size_t p = 0; p < both.size(); ++p) {
+        for (int e = 0; e < 4; ++e) {
+            EXPECT_EQ(both[p].edge[e], std::max(near.plan[p].edge[e], far.plan[p].edge[e]));
+            finer_than_far = finer_than_far || both[p].edge[e] > far.plan[p].edge[e];
+        }
+        EXPECT_EQ(both[p].nu, std::max(near.plan[p].nu, far.plan[p].nu));
+        EXPECT_EQ(both[p].nw, std::max(near.plan[p].nw, far.plan[p].nw));
+    }
+    EXPECT_TRUE(finer_than_far) << "the near camera asks for more somewhere";
+    expect_closed_manifold(dice(near.net, both), "the finer of two plans");
+    std::vector<PatchDicing> other_network(3);
+    EXPECT_THROW(take_finer(both, other_network), std::invalid_argument);
+}
+
 TEST(Dice, ClosedNetworkGivesAClosedManifold) {
     for (double rate : {1.0, 3.0, 17.0}) expect_closed_manifold(dice_ring(rate).mesh, "at rate " + std::to_string(rate));
     // A frame's rate: the flatness rule and hidden patches coarser, from near, far and inside.

@@ -157,7 +157,9 @@ int bench_animated(const std::string& shot_path) {
 
 // --preview: `frames` frames of the shot from `first` (default: the middle frame less half of them)
 // at width x height in the fast preview, after one warm-up frame (the one before the run); frames
-// per wall second and the median seconds per stage; then the run's first frame rendered normally
+// per wall second as FrameRenderer::render_run renders them (each prepared while the one before
+// is traced) and, measured first in the same run, one frame after another; the median seconds per
+// stage (overlapping in the run); then the run's first frame rendered normally
 // at 16 samples and the preview's relative RMSE against it (render/film_difference.h); with --out
 // PATH both frames are written to look at (PATH.preview.exr, PATH.16spp.exr).
 int bench_preview(const std::string& shot_path, int first, int frames, int width, int height, const std::string& out) {
@@ -175,20 +177,28 @@ int bench_preview(const std::string& shot_path, int first, int frames, int width
     const kao::ShotBinding bound = kao::bind_shot(shot, photos);
     const std::unique_ptr<kao::FrameRenderer> renderer = bound.renderer();
     renderer->render(first - 1);  // warm-up: caches, TBB's threads, first allocations
+    std::vector<int> run;
+    for (int f = first; f < first + frames; ++f) run.push_back(f);
+    // The baseline in the same run: frame after frame, each prepared only once the one before it
+    // is traced.
+    const auto t_alone = Clock::now();
+    for (int f : run) renderer->render(f);
+    const double wall_alone = seconds_since(t_alone);
+    // The preview as kao renders a run: each frame prepared while the one before it is traced.
     std::vector<double> evaluate, tessellate, bvh, trace, frame_seconds;
     std::optional<kao::Film> preview;
     size_t triangles = 0;
     const auto t0 = Clock::now();
-    for (int f = first; f < first + frames; ++f) {
-        const auto t = Clock::now();
-        kao::FrameResult r = renderer->render(f);
+    auto t = t0;
+    renderer->render_run(run, [&](int, kao::FrameResult&& r) {
         frame_seconds.push_back(seconds_since(t));
+        t = Clock::now();
         evaluate.push_back(r.seconds.evaluate);
         tessellate.push_back(r.seconds.tessellate);
         bvh.push_back(r.seconds.bvh);
         trace.push_back(r.seconds.trace);
         if (!preview) preview = std::move(r.film), triangles = r.triangles;
-    }
+    });
     const double wall = seconds_since(t0);
     const kao::ShotBinding full_bound = kao::bind_shot(full_shot, photos);
     const kao::FrameResult full = full_bound.renderer()->render(first);
@@ -203,6 +213,7 @@ int bench_preview(const std::string& shot_path, int first, int frames, int width
         {"threads", tbb::this_task_arena::max_concurrency()}, {"samples", shot.settings.samples},
         {"dicing_rate_px", shot.settings.dicing_rate_px}, {"triangles", triangles},
         {"preview_fps", frames / wall}, {"wall_seconds", wall}, {"frame_seconds", spread(frame_seconds)},
+        {"preview_fps_frame_by_frame", frames / wall_alone},
         {"stage_seconds_median", {{"evaluate", spread(evaluate)["median"]}, {"tessellate", spread(tessellate)["median"]},
                                   {"bvh_build", spread(bvh)["median"]}, {"trace_shade", spread(trace)["median"]}}},
         {"reference", {{"samples", 16}, {"triangles", full.triangles}, {"seconds", full.seconds.evaluate +
