@@ -51,13 +51,6 @@ struct RayTally {
         rays[kind] += count;
         if (timed) spent[kind] += ticks() - t0;
     }
-    // Whether a shadow ray of `kind` is blocked.
-    bool occluded(const RayScene& scene, const Ray& ray, RayKind kind) {
-        const uint64_t t0 = start();
-        const bool blocked = scene.occluded(ray);
-        stop(kind, 1, t0);
-        return blocked;
-    }
 };
 
 // A tent filter's inverse CDF on [-1, 1]: samples distributed as the filter (weights all 1).
@@ -92,30 +85,94 @@ float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
 
 Vec3f mul(const Vec3f& a, const Vec3f& b) { return Vec3f(a.x * b.x, a.y * b.y, a.z * b.z); }
 
-// What one strategy's sample brings: the light if unshadowed, and the same regardless of shadow.
-struct LightContribution {
-    Vec3f lit{0, 0, 0}, all{0, 0, 0};
+// A run's light samples waiting for their shadow rays. Every camera sample's direct light is a
+// list of terms, one per emitter in the emitters' order; a term is a light with rays (its samples'
+// entries, each a value and a shadow ray) or one without (the preview's irradiance: a value).
+// The run's shadow rays toward lights at a position or direction are traced together in packets
+// (neighbouring hits toward one light: coherent), the environment's one by one (incoherent);
+// then each sample's terms are summed in the order a one-by-one trace would have summed them.
+struct LightEntry {
+    Vec3f value;
+    RayKind kind;    // kShadowRays or kEnvironmentRays
+    uint32_t ray;    // its index among the run's rays of that kind
+};
+struct LightTerm {
+    Vec3f fixed{0, 0, 0};  // no rays: the value itself
+    float samples = 0;     // with rays: what the sum is divided by (0: a fixed term)
+    uint32_t first = 0, count = 0;  // its entries
+};
+struct LightBatch {
+    std::vector<LightEntry> entries;
+    std::vector<LightTerm> terms;
+    std::vector<Ray> rays[2];          // shadow, environment
+    std::vector<uint8_t> blocked[2];
+
+    static int slot(RayKind kind) { return kind == kShadowRays ? 0 : 1; }
+    void clear() {
+        entries.clear();
+        terms.clear();
+        for (int k = 0; k < 2; ++k) rays[k].clear();
+    }
+    void add(const Vec3f& value, const Ray& ray, RayKind kind) {
+        std::vector<Ray>& r = rays[slot(kind)];
+        entries.push_back({value, kind, uint32_t(r.size())});
+        r.push_back(ray);
+    }
+    // Traces the run's rays: shadow rays in packets, environment rays one by one.
+    void trace(const RayScene& scene, RayTally& tally) {
+        for (int k = 0; k < 2; ++k) {
+            const std::vector<Ray>& r = rays[k];
+            blocked[k].resize(r.size());
+            if (r.empty()) continue;
+            const RayKind kind = k == 0 ? kShadowRays : kEnvironmentRays;
+            const uint64_t t0 = tally.start();
+            if (k == 0) {
+                scene.occluded_run(r.data(), r.size(), blocked[k].data());
+            } else {
+                for (size_t i = 0; i < r.size(); ++i) blocked[k][i] = scene.occluded(r[i]);
+            }
+            tally.stop(kind, r.size(), t0);
+        }
+    }
+    // The direct light of terms [first, first + count): lit, and (with `unshadowed`) unblocked.
+    Vec3f sum(uint32_t first, uint32_t count, Vec3f* unshadowed) const {
+        Vec3f total(0.0f);
+        for (uint32_t t = first; t < first + count; ++t) {
+            const LightTerm& term = terms[t];
+            if (term.samples == 0) {
+                total += term.fixed;
+                if (unshadowed) *unshadowed += term.fixed;
+                continue;
+            }
+            Vec3f lit(0.0f), all(0.0f);
+            for (uint32_t e = term.first; e < term.first + term.count; ++e) {
+                const LightEntry& entry = entries[e];
+                all += entry.value;
+                if (!blocked[slot(entry.kind)][entry.ray]) lit += entry.value;
+            }
+            total += lit / term.samples;
+            if (unshadowed) *unshadowed += all / term.samples;
+        }
+        return total;
+    }
 };
 
 // One sample of emitter `e` by the emitter's own strategy, weighted against the shader's
-// (`mis`: the emitter is also found by shader sampling).
-void sample_emitter(const Lighting& L, const Emitter& e, bool mis, const ShadingPoint& sp, const SurfaceShader& shader,
-                    const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, RayTally& tally) {
+// (`mis`: the emitter is also found by shader sampling), with its shadow ray.
+void sample_emitter(const Emitter& e, bool mis, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
+                    const Vec3f& origin, const Vec2f& u, LightBatch& batch) {
     const LightSample ls = e.sample(sp.p, sp.n, u);
     if (ls.weight == Vec3f(0.0f) || ls.wi.dot(sp.ng) <= 0.0f) return;
     Vec3f f = shader.scatter(sp, ls.wi, wo);
     if (f == Vec3f(0.0f)) return;
     if (mis && !ls.delta) f *= power_heuristic(ls.pdf, shader.direction_pdf(sp, wo, ls.wi));
-    const Vec3f v = mul(f, ls.weight);
-    c.all += v;
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    const RayKind kind = mis ? kEnvironmentRays : kShadowRays;
-    if (!tally.occluded(L.scene, Ray{origin, ls.wi, tfar, sp.time}, kind)) c.lit += v;
+    batch.add(mul(f, ls.weight), Ray{origin, ls.wi, tfar, sp.time}, mis ? kEnvironmentRays : kShadowRays);
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
-void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, const SurfaceShader& shader,
-                   const Vec3f& wo, const Vec3f& origin, const Vec2f& u, LightContribution& c, RayTally& tally) {
+void sample_shader(const Emitter& e, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
+                   const Vec3f& origin, const Vec2f& u, LightBatch& batch) {
     Vec3f wi;
     const float pdf = shader.sample_direction(sp, wo, u, wi);
     if (pdf <= 0.0f || wi.dot(sp.ng) <= 0.0f) return;
@@ -123,22 +180,21 @@ void sample_shader(const Lighting& L, const Emitter& e, const ShadingPoint& sp, 
     if (le == Vec3f(0.0f)) return;
     const Vec3f f = shader.scatter(sp, wi, wo);
     if (f == Vec3f(0.0f)) return;
-    const Vec3f v = mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf);
-    c.all += v;
-    if (!tally.occluded(L.scene, Ray{origin, wi, INFINITY, sp.time}, kEnvironmentRays)) c.lit += v;
+    batch.add(mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf), Ray{origin, wi, INFINITY, sp.time},
+              kEnvironmentRays);
 }
 
-// Direct light at a hit: each emitter's own number of samples, averaged; lights that escaping
-// rays see get as many shader samples beside them (multiple importance sampling). With
-// `unshadowed`, also the same sum without occlusion (what a shadow catcher compares against).
-Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
-                   const Vec3f& origin, const PixelSampler& ps, uint32_t s, RayTally& tally, Vec3f* unshadowed) {
-    Vec3f total(0.0f);
+// Direct light at a hit, as terms of the batch: each emitter's own number of samples (averaged
+// when summed); lights that escaping rays see get as many shader samples beside them (multiple
+// importance sampling). The first of the terms it adds.
+uint32_t gather_direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShader& shader, const Vec3f& wo,
+                             const Vec3f& origin, const PixelSampler& ps, uint32_t s, LightBatch& batch) {
+    const uint32_t first = uint32_t(batch.terms.size());
     for (size_t k = 0; k < L.emitters.size(); ++k) {
+        LightTerm term;
         if (const IrradianceSH* e = L.irradiance_of(k)) {
-            const Vec3f v = mul(shader.albedo(sp), e->at(sp.n)) * float(1.0 / kPi);
-            total += v;
-            if (unshadowed) *unshadowed += v;
+            term.fixed = mul(shader.albedo(sp), e->at(sp.n)) * float(1.0 / kPi);
+            batch.terms.push_back(term);
             continue;
         }
         const Emitter& e = *L.emitters[k];
@@ -146,29 +202,41 @@ Vec3f direct_light(const Lighting& L, const ShadingPoint& sp, const SurfaceShade
         const int own = std::max(1, e.samples);
         const uint32_t n = uint32_t(L.max_light_samples > 0 ? std::min(own, L.max_light_samples) : own);
         const uint32_t pair = PixelSampler::kFirstEmitterPair + 2 * uint32_t(k);
-        LightContribution c;
+        term.samples = float(n);
+        term.first = uint32_t(batch.entries.size());
         for (uint32_t j = 0; j < n; ++j) {
-            sample_emitter(L, e, mis, sp, shader, wo, origin, ps.get_2d(s * n + j, pair), c, tally);
-            if (mis) sample_shader(L, e, sp, shader, wo, origin, ps.get_2d(s * n + j, pair + 1), c, tally);
+            sample_emitter(e, mis, sp, shader, wo, origin, ps.get_2d(s * n + j, pair), batch);
+            if (mis) sample_shader(e, sp, shader, wo, origin, ps.get_2d(s * n + j, pair + 1), batch);
         }
-        total += c.lit / float(n);
-        if (unshadowed) *unshadowed += c.all / float(n);
+        term.count = uint32_t(batch.entries.size()) - term.first;
+        batch.terms.push_back(term);
     }
-    return total;
+    return first;
 }
 
-// What camera sample `s` of a pixel brings, from its ray's first hit; `shaded` (may be null)
-// gets the hit's shading point.
-SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSampler& ps, uint32_t s, RayTally& tally,
-                         ShadingPoint* shaded) {
+// A camera sample shaded but for its shadow rays: what it brings apart from its direct light,
+// and where its direct light's terms are in the batch.
+struct PendingSample {
+    SampleValue value;
+    bool lit = false;      // a hit: add its direct light
+    bool catcher = false;  // a shadow catcher: its direct light makes alpha and the matte instead
+    uint32_t first_term = 0;
+};
+
+// Camera sample `s` of the pixel at display raster (x, y) from its ray's first hit, its light
+// samples (from the pixel's sampler, made only for a hit) added to the batch; `shaded` (may be
+// null) gets the hit's shading point.
+PendingSample begin_sample(const Lighting& L, const RayHit& hit, int64_t frame_key, int x, int y, uint32_t s,
+                           LightBatch& batch, ShadingPoint* shaded) {
     const Vec3f& d = hit.ray.direction;
-    SampleValue v;
+    PendingSample pending;
+    SampleValue& v = pending.value;
     if (!hit.found()) {
-        if (!L.background_visible) return v;
+        if (!L.background_visible) return pending;
         for (const Emitter* e : L.emitters)
             if (e->visible_in_background()) v.rgb += e->escaped(d);
         v.alpha = 1.0f;
-        return v;
+        return pending;
     }
     ShadingPoint sp = L.scene.shading_point(hit);
     const SurfaceShader& shader = *L.shaders[sp.surface];
@@ -178,18 +246,31 @@ SampleValue shade_sample(const Lighting& L, const RayHit& hit, const PixelSample
     // Offset along the geometric normal, scaled to the hit's magnitude (float precision).
     const float eps = 1e-4f * std::max(1.0f, std::max({std::abs(sp.p.x), std::abs(sp.p.y), std::abs(sp.p.z)}));
     const Vec3f origin = sp.shadow_origin + sp.ng * eps;
-    if (shader.shadow_catcher()) {
+    pending.lit = true;
+    pending.catcher = shader.shadow_catcher();
+    const PixelSampler ps(frame_key, x, y);
+    pending.first_term = gather_direct_light(L, sp, shader, wo, origin, ps, s, batch);
+    if (pending.catcher) return pending;
+    v.rgb = shader.emission(sp, wo);
+    v.albedo = shader.albedo(sp);
+    v.alpha = 1.0f;
+    return pending;
+}
+
+// The sample's value once the batch is traced.
+SampleValue finish_sample(const PendingSample& pending, const LightBatch& batch, size_t emitters) {
+    SampleValue v = pending.value;
+    if (!pending.lit) return v;
+    if (pending.catcher) {
         // Invisible in RGB; alpha and the matte are the fraction of its light that is blocked.
         Vec3f unshadowed(0.0f);
-        const float lit = luminance(direct_light(L, sp, shader, wo, origin, ps, s, tally, &unshadowed));
+        const float lit = luminance(batch.sum(pending.first_term, uint32_t(emitters), &unshadowed));
         const float all = luminance(unshadowed);
         v.shadow = all > 0.0f ? std::clamp(1.0f - lit / all, 0.0f, 1.0f) : 0.0f;
         v.alpha = v.shadow;
         return v;
     }
-    v.rgb = shader.emission(sp, wo) + direct_light(L, sp, shader, wo, origin, ps, s, tally, nullptr);
-    v.albedo = shader.albedo(sp);
-    v.alpha = 1.0f;
+    v.rgb = v.rgb + batch.sum(pending.first_term, uint32_t(emitters), nullptr);
     return v;
 }
 
@@ -301,8 +382,15 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
     const bool centred = job.settings.centre_samples;
     std::vector<Ray> rays(kRun);
     std::vector<RayHit> hits(kRun);
+    std::vector<PendingSample> pending(kRun);
+    LightBatch batch;
     const size_t total = sums.size() * n;
     const bool outside = job.misses_scene(tile, film);
+    if (outside && !job.L.background_visible) {
+        // Nothing to meet and nothing behind: the blank film's zeros (and infinite depth) stand.
+        tally.count(kCulledRays, total + (centred ? 0 : sums.size()));
+        return;
+    }
     for (size_t first = 0; first < total; first += kRun) {
         const size_t count = std::min(kRun, total - first);
         const uint64_t t0 = tally.start();
@@ -316,16 +404,21 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
             trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
             tally.stop(kCameraRays, count, t1);
         }
+        batch.clear();
         for (size_t j = 0; j < count; ++j) {
             const size_t k = (first + j) / n;
             const uint32_t s = uint32_t((first + j) % n);
             const bool centre = centred && s == 0;
-            const PixelSampler ps(job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0);
             ShadingPoint sp;
-            const SampleValue v = shade_sample(job.L, hits[j], ps, s, tally, centre ? &sp : nullptr);
+            pending[j] = begin_sample(job.L, hits[j], job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0, s,
+                                      batch, centre ? &sp : nullptr);
             if (centre)
                 centre_aovs(scene, job.camera.at_frame(), job.settings, job.motion, hits[j], sp, tile.x(k), tile.y(k), film);
-            SampleValue& sum = sums[k];
+        }
+        batch.trace(scene, tally);
+        for (size_t j = 0; j < count; ++j) {
+            const SampleValue v = finish_sample(pending[j], batch, job.L.emitters.size());
+            SampleValue& sum = sums[(first + j) / n];
             sum.rgb += v.rgb;
             sum.alpha += v.alpha;
             sum.albedo += v.albedo;

@@ -301,12 +301,7 @@ size_t RayScene::count_hits(const Ray* rays, size_t count, RayPacking packing) c
     return found;
 }
 
-size_t RayScene::count_occluded(const Ray* rays, size_t count, RayPacking packing) const {
-    size_t blocked = 0;
-    if (packing == RayPacking::Single) {
-        for (size_t k = 0; k < count; ++k) blocked += occluded_in(scene_, rays[k]);
-        return blocked;
-    }
+void RayScene::occluded_run(const Ray* rays, size_t count, uint8_t* blocked) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (size_t first = 0; first < count; first += kPacketSize) {
@@ -315,9 +310,20 @@ size_t RayScene::count_occluded(const Ray* rays, size_t count, RayPacking packin
         alignas(32) int valid[kPacketSize];
         fill_packet(rays + first, n, ray, valid);
         rtcOccluded8(valid, scene_, &ctx, &ray);
-        for (size_t k = 0; k < n; ++k) blocked += ray.tfar[k] < 0.0f;
+        for (size_t k = 0; k < n; ++k) blocked[first + k] = ray.tfar[k] < 0.0f;
     }
-    return blocked;
+}
+
+size_t RayScene::count_occluded(const Ray* rays, size_t count, RayPacking packing) const {
+    size_t found = 0;
+    if (packing == RayPacking::Single) {
+        for (size_t k = 0; k < count; ++k) found += occluded_in(scene_, rays[k]);
+        return found;
+    }
+    std::vector<uint8_t> blocked(count);
+    occluded_run(rays, count, blocked.data());
+    for (uint8_t b : blocked) found += b;
+    return found;
 }
 
 bool RayScene::occluded(const Ray& ray) const { return occluded_in(scene_, ray); }

@@ -111,6 +111,9 @@ public:
     void intersect_run(const Ray* rays, size_t count, RayHit* hits) const;
     // Whether anything lies on the ray before tfar, at its time (a shadow ray).
     bool occluded(const Ray& ray) const;
+    // The same for `count` rays in packets of 8 in the order given (shadow rays toward one light
+    // from neighbouring hits, which Embree then traverses together): blocked[k] for rays[k].
+    void occluded_run(const Ray* rays, size_t count, uint8_t* blocked) const;
     // A box around everything the scene holds at every ray time (Embree's bounds at shutter
     // open and close, joined: the scene at any time lies between them); empty for an empty scene.
     Box3d bounds() const;
