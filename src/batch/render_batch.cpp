@@ -5,6 +5,7 @@
 #include "batch/process_memory.h"
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
+#include "render/frame_prefetch.h"
 #include "io/frame_pattern.h"
 #include <chrono>
 #include <future>
@@ -96,6 +97,16 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
         frame_ended(writing->position, writing->seconds.check + writing->seconds.render + writing->seconds.write);
         writing.reset();
     };
+    // The next frame to render is prepared while this one is traced (render/frame_prefetch); with
+    // --resume, only when it is not already complete.
+    FramePrefetch ahead(loaded.renderer(), options.stop);
+    const auto next_to_render = [&](size_t i) -> std::optional<int> {
+        if (i + 1 >= total) return std::nullopt;
+        const int next = options.frames[i + 1];
+        if (options.resume && check_exr_frame(expand_frame_pattern(options.output_pattern, next), expected).complete)
+            return std::nullopt;
+        return next;
+    };
     for (size_t i = 0; i < total; ++i) {
         if (options.stop && options.stop->requested()) break;
         const int frame = options.frames[i];
@@ -117,7 +128,7 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
         t = Clock::now();
         FrameResult r;
         try {
-            r = loaded.renderer().render(frame, options.stop);
+            r = loaded.renderer().trace(ahead.take(frame, next_to_render(i)), options.stop);
         } catch (const Stopped&) {
             break;
         } catch (const std::exception& e) {

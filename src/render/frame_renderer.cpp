@@ -1,6 +1,7 @@
 // FrameRenderer: evaluate -> dice -> Embree -> integrate, timed; with motion, the shot at the
 // shutter's time steps too.
 #include "render/frame_renderer.h"
+#include "render/frame_prefetch.h"
 #include "base/error.h"
 #include "render/motion_span.h"
 #include "render/preview_fast.h"
@@ -8,7 +9,6 @@
 #include "render/shutter_camera.h"
 #include "tessellate/dice.h"
 #include "tessellate/mesh_vertices.h"
-#include <tbb/task_group.h>
 #include <algorithm>
 #include <cmath>
 #include <chrono>
@@ -278,22 +278,11 @@ FrameResult FrameRenderer::render(int frame, const StopRequest* stop) const { re
 
 void FrameRenderer::render_run(const std::vector<int>& frames, const std::function<void(int, FrameResult&&)>& done,
                                const StopRequest* stop) const {
-    if (frames.empty()) return;
-    PreparedFramePtr next = prepare(frames[0], stop);
+    FramePrefetch ahead(*this, stop);
     for (size_t i = 0; i < frames.size(); ++i) {
-        PreparedFramePtr current = std::move(next);
-        tbb::task_group ahead;
-        if (i + 1 < frames.size()) ahead.run([&] { next = prepare(frames[i + 1], stop); });
-        FrameResult r;
-        try {
-            r = trace(std::move(current), stop);
-        } catch (...) {
-            ahead.cancel();
-            ahead.wait();
-            throw;
-        }
-        ahead.wait();  // rethrows what the next frame's preparation threw
-        done(frames[i], std::move(r));
+        PreparedFramePtr prepared =
+            ahead.take(frames[i], i + 1 < frames.size() ? std::optional<int>(frames[i + 1]) : std::nullopt);
+        done(frames[i], trace(std::move(prepared), stop));
     }
 }
 

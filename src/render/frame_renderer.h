@@ -72,11 +72,10 @@ public:
     // traced into the film. Each half is a plain function of its inputs too.
     PreparedFramePtr prepare(int frame, const StopRequest* stop = nullptr) const;
     FrameResult trace(PreparedFramePtr prepared, const StopRequest* stop = nullptr) const;
-    // `frames` in order, each prepared while the one before it is traced (a face's rebuild is
-    // mostly one thread's work, which tracing's tiles fill in around): `done` gets each frame's
-    // result, in order, before the next is traced. The same films as render() frame by frame; a
-    // stage's seconds include the other frame's work that ran beside it. What a stage throws
-    // comes out of render_run (Stopped included) once nothing runs any more.
+    // `frames` in order, each prepared while the one before it is traced (render/frame_prefetch):
+    // `done` gets each frame's result, in order, before the next is traced. The same films as
+    // render() frame by frame; a stage's seconds include the other frame's work that ran beside
+    // it. What a stage throws comes out of render_run (Stopped included) once nothing runs any more.
     void render_run(const std::vector<int>& frames, const std::function<void(int, FrameResult&&)>& done,
                     const StopRequest* stop = nullptr) const;
     const Shot& shot() const { return shot_; }
