@@ -141,10 +141,18 @@ void FrameRenderer::dice_preview_meshes() {
         else take_finer(same->plan, own);
     }
     for (const Group& g : groups) {
-        PreviewMesh m{g.network, dice(*g.network, g.plan), g.reference, nullptr};
+        PreviewMesh m{g.network, dice(*g.network, g.plan), g.reference, nullptr, nullptr};
         if (g.reference) m.reference_vertices = std::make_shared<const MeshVertices>(vertices_on(m.mesh, *g.reference));
         preview_meshes_.push_back(std::move(m));
     }
+    if (animated_ || preview_meshes_.empty()) return;
+    // A still shot (its surfaces the same at every frame, only the camera moving): one scene.
+    PreviewMesh& still = preview_meshes_.front();
+    const FrameState state = state_at(shot_.frame_start);
+    auto scene = std::make_shared<RayScene>(device_, still.mesh, *state.patch_surface, ray_spheres(state), SceneMotion{}, props_);
+    scene->set_reference(state.reference);
+    scene->set_reference_vertices(still.reference_vertices);
+    still.scene = std::move(scene);
 }
 
 namespace {
@@ -193,7 +201,7 @@ struct PreparedFrame {
     MotionStates motion;
     bool blur = false;
     MotionGeometry moved;  // the motion AOV's two ends (without blur)
-    std::shared_ptr<RayScene> scene;
+    std::shared_ptr<const RayScene> scene;
 };
 
 void PreparedFrameDelete::operator()(PreparedFrame* p) const { delete p; }
@@ -214,6 +222,12 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     r.seconds.evaluate = since(t0);
     throw_if_stopped(stop);
 
+    if (!animated_ && !preview_meshes_.empty() && preview_meshes_.front().scene) {
+        // A still shot's preview: every frame traces the one scene made with the renderer.
+        p->scene = preview_meshes_.front().scene;
+        r.triangles = p->scene->mesh().triangle_count();
+        return p;
+    }
     t0 = std::chrono::steady_clock::now();
     FrameMesh diced = frame_mesh(state, camera, r.seconds);
     TriangleMesh& mesh = diced.mesh;
@@ -230,11 +244,12 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     r.seconds.tessellate = since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    p->scene =
+    auto scene =
         std::make_shared<RayScene>(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
-    p->scene->set_reference(state.reference);
-    p->scene->set_reference_vertices(std::move(diced.reference_vertices));
-    r.time_steps = p->scene->mesh_steps();
+    scene->set_reference(state.reference);
+    scene->set_reference_vertices(std::move(diced.reference_vertices));
+    r.time_steps = scene->mesh_steps();
+    p->scene = std::move(scene);
     r.seconds.bvh = since(t0);
     throw_if_stopped(stop);
     return p;

@@ -107,13 +107,15 @@ private:
     // surfaces take at up to kPreviewPlanFrames frames spread over its range (lips that touch at
     // rest share their borders; parted, they do not): each diced once on the first such frame's
     // network with, count by count, the finest of those frames' plans. A frame moves the vertices
-    // of the mesh of its own topology onto its own network, or dices itself when none has it.
-    // Empty for the full render.
+    // of the mesh of its own topology onto its own network, or dices itself when none has it. A
+    // still shot (no animated face: its surfaces, eyes and props the same at every frame) has one
+    // mesh and one Embree scene, built here and traced by every frame. Empty for the full render.
     struct PreviewMesh {
         std::shared_ptr<const PatchNetwork> network;  // the network it was diced on
         TriangleMesh mesh;
         std::shared_ptr<const std::vector<BiquarticPatch>> reference;  // that frame's reference patches
         std::shared_ptr<const MeshVertices> reference_vertices;        // the mesh's vertices on them
+        std::shared_ptr<const RayScene> scene;  // a still shot's: the one scene every frame traces
     };
     std::vector<PreviewMesh> preview_meshes_;
     FrameMeasuring measuring_;

@@ -110,5 +110,27 @@ TEST(FrameRenderer, APreviewFrameDependsOnTheShotAloneNotOnTheFramesBeforeIt) {
     EXPECT_EQ(after.seconds.dicing_plan, 0.0);
 }
 
+TEST(FrameRenderer, AStillShotsPreviewTracesOneSceneWhateverTheCamera) {
+    nlohmann::json j = test::minimal_shot();
+    j["format"] = {{"width", 48}, {"height", 27}};
+    j["lights"] = nlohmann::json::array({{{"type", "distant"}, {"direction", {0.3, 0.5, 1}}, {"intensity", 2}}});
+    j["camera"]["keys"] = {{{"frame", 1}, {"position", {0, 0, 5}}, {"look_at", {0, 0, 0}}},
+                           {{"frame", 10}, {"position", {3, 1, 4}}, {"look_at", {0, 0, 0}}}};
+    Shot shot = load_shot(test::write_shot("still_preview", j));
+    make_preview_fast(shot.settings);
+    DecodedPhotos photos;
+    const ShotBinding bound = bind_shot(shot, photos);
+    const auto renderer = bound.renderer();
+    FrameMeasuring keep;
+    keep.keep_scene = true;
+    renderer->set_measuring(keep);
+    const FrameResult a = renderer->render(2), b = renderer->render(9);
+    EXPECT_EQ(a.scene, b.scene) << "one scene for the shot";
+    EXPECT_EQ(a.seconds.bvh, 0.0);
+    EXPECT_NE(a.film.rgba, b.film.rgba) << "seen from where each frame's camera is";
+    const auto fresh = bound.renderer();
+    EXPECT_EQ(fresh->render(9).film.rgba, b.film.rgba);
+}
+
 }  // namespace
 }  // namespace kao
