@@ -318,17 +318,10 @@ struct TileJob {
     }
 };
 
-// The raster rectangle outside which no camera ray meets the scene: the scene's box projected,
-// grown by how far a sample strays from its pixel's centre (the filter's radius) and a pixel for
-// rounding. Nullopt (anywhere) when the camera moves over the shutter or the box reaches behind it.
-std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const ShutterCamera& camera, float radius,
-                                         bool cull) {
+// camera_reach for the tiles, when they may be culled: a still camera and the setting on.
+std::optional<Imath::Box2d> tile_reach(const RayScene& scene, const ShutterCamera& camera, float radius, bool cull) {
     if (!cull || camera.steps() > 1) return std::nullopt;
-    Imath::Box2d r;
-    if (!camera.at_frame().project_box(scene.bounds(), r)) return std::nullopt;
-    if (r.isEmpty()) return r;
-    const double grow = double(radius) + 1.0;
-    return Imath::Box2d(r.min - Vec2d(grow), r.max + Vec2d(grow));
+    return camera_reach(scene, camera.at_frame(), radius);
 }
 
 // The first hits of `count` rays, in packets or one by one as the settings ask (the same hits).
@@ -467,6 +460,14 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
 
 }  // namespace
 
+std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const FilmCamera& camera, float radius) {
+    Imath::Box2d r;
+    if (!camera.project_box(scene.bounds(), r)) return std::nullopt;
+    if (r.isEmpty()) return r;
+    const double grow = double(radius) + 1.0;
+    return Imath::Box2d(r.min - Vec2d(grow), r.max + Vec2d(grow));
+}
+
 int overscan_pixels(int side, double overscan_percent) { return int(std::lround(side * overscan_percent / 100.0)); }
 
 Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs) {
@@ -492,7 +493,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
     const bool blur = camera.steps() > 1 || scene.mesh_steps() > 1 || scene.sphere_steps() > 1;
     const float radius = float(0.5 * settings.filter_width_px);
     const TileJob job{L,    camera, settings, motion, std::max(1, settings.samples), radius,
-                      blur, camera_reach(scene, camera, radius, settings.cull_outside_scene)};
+                      blur, tile_reach(scene, camera, radius, settings.cull_outside_scene)};
     RayTally frame;
     std::mutex frame_mutex;
     const auto clock0 = std::chrono::steady_clock::now();

@@ -17,6 +17,7 @@
 #include "render/shader.h"
 #include "render/shutter_camera.h"
 #include "scene/shot.h"
+#include <optional>
 #include <vector>
 
 namespace kao {
@@ -65,6 +66,12 @@ struct RenderStats {
     // scene's box projects to, so they meet nothing (a still camera; render_image's camera_reach).
     RayKindStats culled;
 };
+
+// The raster rectangle outside which no ray from `camera` meets the scene, for samples that stray
+// up to `radius` pixels from their pixel's centre: the scene's box projected, grown by the radius
+// and a pixel for rounding (empty: an empty scene); nullopt, anywhere, when the box reaches
+// behind the camera. The integrator traces no tile outside it (IntegratorSettings::cull_outside_scene).
+std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const FilmCamera& camera, float radius);
 
 // A blank film for the format: the display window grown by `overscan_percent` of its width and
 // height on every side, with the buffers of the chosen AOVs.

@@ -19,14 +19,18 @@ namespace {
 constexpr size_t kBlock = 4096;
 
 // The frame's camera rays through its pixel centres, row by row (kao's own camera at the frame's
-// time, as the pixel-centre rays are made).
-std::vector<Ray> camera_rays(const FilmCamera& camera, const Film& film, float time) {
+// time, as the pixel-centre rays are made), inside `reach` (the rays that may meet the scene: what
+// kao traces; the rest it culls without tracing).
+std::vector<Ray> camera_rays(const FilmCamera& camera, const Film& film, float time,
+                             const std::optional<Imath::Box2d>& reach) {
     std::vector<Ray> rays;
     rays.reserve(film.pixels());
     for (int y = 0; y < film.height; ++y)
         for (int x = 0; x < film.width; ++x) {
+            const Vec2d centre(x + film.x0 + 0.5, y + film.y0 + 0.5);
+            if (reach && !reach->intersects(centre)) continue;
             Vec3f o, d;
-            camera.generate_ray(x + film.x0 + 0.5, y + film.y0 + 0.5, o, d);
+            camera.generate_ray(centre.x, centre.y, o, d);
             rays.push_back(Ray{o, d, INFINITY, time});
         }
     return rays;
@@ -91,7 +95,7 @@ RayCeiling measure_ray_ceiling(const RayScene& scene, const FilmCamera& camera, 
     RayCeiling c;
     c.passes = passes;
     c.threads = tbb::this_task_arena::max_concurrency();
-    const std::vector<Ray> coherent = camera_rays(camera, film, frame_time);
+    const std::vector<Ray> coherent = camera_rays(camera, film, frame_time, camera_reach(scene, camera, 0.0f));
     const std::vector<Ray> incoherent = surface_rays(scene.mesh(), film.pixels(), frame_time);
     c.coherent_rays = coherent.size();
     c.incoherent_rays = incoherent.size();

@@ -1,13 +1,15 @@
 // The ceiling of kao's ray throughput, measured by tools/bench in the same run as the frame and on
 // the very scene kao traced for it: Embree alone (RayScene::count_hits, count_occluded: nothing
 // made of the hits), every core. Coherent rays are the frame's camera rays through its pixel
-// centres, in row order, traced one by one and in packets of 8 along the rows; incoherent rays
+// centres inside camera_reach (those that may meet the scene, the ones kao traces: it culls the
+// rest without tracing), in row order, traced one by one and in packets of 8 along the rows; incoherent rays
 // start at random points on the frame's mesh and leave in cosine-distributed directions about
 // the surface's normal, as shadow and environment rays do, traced as occlusion rays. Rates are
 // rays per second of tracing on all threads (each block's trace timed, summed over threads).
 #pragma once
 #include "render/film.h"
 #include "render/film_camera.h"
+#include "render/integrator.h"
 #include "render/ray_scene.h"
 #include <cstdint>
 
