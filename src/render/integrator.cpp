@@ -1,7 +1,8 @@
 // Integrator: emission + direct light from every emitter, per pixel, per sample (each at its
 // shutter time); shadow catchers; the pixel-centre data AOVs. A tile's camera rays are made in
-// (pixel, sample) order, traced in packets and shaded in that same order, so every pixel sums its
-// samples in the same order as when each was traced alone.
+// (pixel, sample) order a run at a time, traced in packets and shaded in that same order; the
+// run's shadow rays wait in a LightBatch and are traced together, and every sample's light is
+// summed in the order it would have been had each ray been traced alone.
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"

@@ -4,8 +4,8 @@
 // catchers turn the shadow they receive into alpha and the `shadow` AOV; tent-filtered pixels by
 // filter importance sampling; data AOVs (Z, N, P, partId, motion) from the ray through the pixel
 // centre; motion blur: each camera sample at a stratified time over the shutter, traced (with its
-// shadow rays) at that time; TBB over 16x16 tiles; every sample from the counter-based
-// PixelSampler.
+// shadow rays) at that time; TBB over 16x16 tiles, none traced outside the raster rectangle
+// the scene can reach (camera_reach); every sample from the counter-based PixelSampler.
 #pragma once
 #include "render/emitter.h"
 #include "render/film.h"
