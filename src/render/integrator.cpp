@@ -366,60 +366,63 @@ void camera_sample_rays(const TileJob& job, const TileSpan& tile, const Film& fi
     }
 }
 
-// One tile: its camera samples in (pixel, sample) order, pixels row by row, kRun at a time made,
-// traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs, one
-// by one (with centre_samples, each pixel's first sample gives them as it is shaded).
-void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally& tally) {
-    const size_t n = size_t(job.samples);
-    const RayScene& scene = job.L.scene;
-    std::vector<SampleValue> sums(tile.pixels());
-    const bool centred = job.settings.centre_samples;
-    std::vector<Ray> rays(kRun);
-    std::vector<RayHit> hits(kRun);
-    std::vector<PendingSample> pending(kRun);
+// A tile's working buffers: one run of camera samples and their shading.
+struct TileRun {
+    std::vector<Ray> rays = std::vector<Ray>(kRun);
+    std::vector<RayHit> hits = std::vector<RayHit>(kRun);
+    std::vector<PendingSample> pending = std::vector<PendingSample>(kRun);
     LightBatch batch;
-    const size_t total = sums.size() * n;
-    const bool outside = job.misses_scene(tile, film);
-    if (outside && !job.L.background_visible) {
-        // Nothing to meet and nothing behind: the blank film's zeros (and infinite depth) stand.
-        tally.count(kCulledRays, total + (centred ? 0 : sums.size()));
+};
+
+// Camera samples [first, first + count) of the tile made and traced (or, outside the scene's
+// reach, given their misses untraced) into run.hits.
+void trace_camera_run(const TileJob& job, const TileSpan& tile, const Film& film, size_t first, size_t count,
+                      bool outside, TileRun& run, RayTally& tally) {
+    const uint64_t t0 = tally.start();
+    camera_sample_rays(job, tile, film, first, count, run.rays.data());
+    tally.stop(kCameraMaking, count, t0);
+    if (outside) {
+        for (size_t j = 0; j < count; ++j)
+            run.hits[j] = RayHit{RayHit::kNothing, 0, 0, 0, run.rays[j].tfar, Vec3f(0.0f), run.rays[j]};
+        tally.count(kCulledRays, count);
         return;
     }
-    for (size_t first = 0; first < total; first += kRun) {
-        const size_t count = std::min(kRun, total - first);
-        const uint64_t t0 = tally.start();
-        camera_sample_rays(job, tile, film, first, count, rays.data());
-        tally.stop(kCameraMaking, count, t0);
-        if (outside) {
-            for (size_t j = 0; j < count; ++j) hits[j] = RayHit{RayHit::kNothing, 0, 0, 0, rays[j].tfar, Vec3f(0.0f), rays[j]};
-            tally.count(kCulledRays, count);
-        } else {
-            const uint64_t t1 = tally.start();
-            trace_run(scene, job.settings.camera_packing, rays.data(), count, hits.data());
-            tally.stop(kCameraRays, count, t1);
-        }
-        batch.clear();
-        for (size_t j = 0; j < count; ++j) {
-            const size_t k = (first + j) / n;
-            const uint32_t s = uint32_t((first + j) % n);
-            const bool centre = centred && s == 0;
-            ShadingPoint sp;
-            pending[j] = begin_sample(job.L, hits[j], job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0, s,
-                                      batch, centre ? &sp : nullptr);
-            if (centre)
-                centre_aovs(scene, job.camera.at_frame(), job.settings, job.motion, hits[j], sp, tile.x(k), tile.y(k), film);
-        }
-        batch.trace(scene, tally);
-        for (size_t j = 0; j < count; ++j) {
-            const SampleValue v = finish_sample(pending[j], batch, job.L.emitters.size());
-            SampleValue& sum = sums[(first + j) / n];
-            sum.rgb += v.rgb;
-            sum.alpha += v.alpha;
-            sum.albedo += v.albedo;
-            sum.shadow += v.shadow;
-        }
+    const uint64_t t1 = tally.start();
+    trace_run(job.L.scene, job.settings.camera_packing, run.rays.data(), count, run.hits.data());
+    tally.stop(kCameraRays, count, t1);
+}
+
+// The run's samples shaded, their shadow rays traced together, each added to its pixel's sum;
+// with centre_samples, each pixel's first sample writes the data AOVs.
+void shade_run(const TileJob& job, const TileSpan& tile, Film& film, size_t first, size_t count, TileRun& run,
+               std::vector<SampleValue>& sums, RayTally& tally) {
+    const size_t n = size_t(job.samples);
+    run.batch.clear();
+    for (size_t j = 0; j < count; ++j) {
+        const size_t k = (first + j) / n;
+        const uint32_t s = uint32_t((first + j) % n);
+        const bool centre = job.settings.centre_samples && s == 0;
+        ShadingPoint sp;
+        run.pending[j] = begin_sample(job.L, run.hits[j], job.settings.frame_key, tile.x(k) + film.x0, tile.y(k) + film.y0,
+                                      s, run.batch, centre ? &sp : nullptr);
+        if (centre)
+            centre_aovs(job.L.scene, job.camera.at_frame(), job.settings, job.motion, run.hits[j], sp, tile.x(k), tile.y(k),
+                        film);
     }
-    const float inv = 1.0f / float(n);
+    run.batch.trace(job.L.scene, tally);
+    for (size_t j = 0; j < count; ++j) {
+        const SampleValue v = finish_sample(run.pending[j], run.batch, job.L.emitters.size());
+        SampleValue& sum = sums[(first + j) / n];
+        sum.rgb += v.rgb;
+        sum.alpha += v.alpha;
+        sum.albedo += v.albedo;
+        sum.shadow += v.shadow;
+    }
+}
+
+// The tile's pixels: their sums over `samples` into the film's beauty, albedo and shadow.
+void store_pixels(const std::vector<SampleValue>& sums, int samples, const TileSpan& tile, Film& film) {
+    const float inv = 1.0f / float(samples);
     for (size_t k = 0; k < sums.size(); ++k) {
         const SampleValue& sum = sums[k];
         const size_t i = film.index(tile.x(k), tile.y(k));
@@ -432,31 +435,60 @@ void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally&
             for (int c = 0; c < 3; ++c) film.albedo[3 * i + size_t(c)] = sum.albedo[c] * inv;
         if (!film.shadow.empty()) film.shadow[i] = sum.shadow * inv;
     }
-    if (centred) return;  // the data AOVs came with the samples
-    const FilmCamera& centre_camera = job.camera.at_frame();
-    if (outside) {
-        tally.count(kCulledRays, sums.size());
-        return;  // no data AOVs where nothing is met
-    }
-    for (size_t first = 0; first < sums.size(); first += kRun) {
-        const size_t count = std::min(kRun, sums.size() - first);
+}
+
+// The tile's pixel-centre rays, one by one, and the data AOVs of their hits.
+void trace_centre_rays(const TileJob& job, const TileSpan& tile, Film& film, TileRun& run, RayTally& tally) {
+    const FilmCamera& camera = job.camera.at_frame();
+    const RayScene& scene = job.L.scene;
+    for (size_t first = 0; first < tile.pixels(); first += kRun) {
+        const size_t count = std::min(kRun, tile.pixels() - first);
         const uint64_t t0 = tally.start();
         for (size_t j = 0; j < count; ++j) {
             Vec3f o, d;
             const size_t k = first + j;
-            centre_camera.generate_ray(tile.x(k) + film.x0 + 0.5, tile.y(k) + film.y0 + 0.5, o, d);
-            rays[j] = Ray{o, d, INFINITY, job.settings.frame_time};
+            camera.generate_ray(tile.x(k) + film.x0 + 0.5, tile.y(k) + film.y0 + 0.5, o, d);
+            run.rays[j] = Ray{o, d, INFINITY, job.settings.frame_time};
         }
         // One by one: packets would round t in the last bits for some hits, and these rays make
         // Z, P and the motion AOV (a tenth of the packets' gain at 16 samples).
-        trace_run(scene, RayPacking::Single, rays.data(), count, hits.data());
+        trace_run(scene, RayPacking::Single, run.rays.data(), count, run.hits.data());
         tally.stop(kCentreRays, count, t0);
         for (size_t j = 0; j < count; ++j) {
-            if (!hits[j].found()) continue;
-            centre_aovs(scene, centre_camera, job.settings, job.motion, hits[j], scene.shading_point(hits[j]),
+            if (!run.hits[j].found()) continue;
+            centre_aovs(scene, camera, job.settings, job.motion, run.hits[j], scene.shading_point(run.hits[j]),
                         tile.x(first + j), tile.y(first + j), film);
         }
     }
+}
+
+// One tile: its camera samples in (pixel, sample) order, pixels row by row, kRun at a time made,
+// traced in packets and shaded in that order; then the pixel-centre rays of the data AOVs, one
+// by one (with centre_samples, each pixel's first sample gives them as it is shaded).
+void render_tile(const TileJob& job, const TileSpan& tile, Film& film, RayTally& tally) {
+    const size_t n = size_t(job.samples);
+    const size_t total = tile.pixels() * n;
+    const bool centred = job.settings.centre_samples;
+    const bool outside = job.misses_scene(tile, film);
+    if (outside && !job.L.background_visible) {
+        // Nothing to meet and nothing behind: the blank film's zeros (and infinite depth) stand.
+        tally.count(kCulledRays, total + (centred ? 0 : tile.pixels()));
+        return;
+    }
+    std::vector<SampleValue> sums(tile.pixels());
+    TileRun run;
+    for (size_t first = 0; first < total; first += kRun) {
+        const size_t count = std::min(kRun, total - first);
+        trace_camera_run(job, tile, film, first, count, outside, run, tally);
+        shade_run(job, tile, film, first, count, run, sums, tally);
+    }
+    store_pixels(sums, job.samples, tile, film);
+    if (centred) return;  // the data AOVs came with the samples
+    if (outside) {
+        tally.count(kCulledRays, tile.pixels());
+        return;  // no data AOVs where nothing is met
+    }
+    trace_centre_rays(job, tile, film, run, tally);
 }
 
 }  // namespace
