@@ -222,7 +222,7 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     r.seconds.evaluate = since(t0);
     throw_if_stopped(stop);
 
-    if (!animated_ && !preview_meshes_.empty() && preview_meshes_.front().scene) {
+    if (!preview_meshes_.empty() && preview_meshes_.front().scene) {
         // A still shot's preview: every frame traces the one scene made with the renderer.
         p->scene = preview_meshes_.front().scene;
         r.triangles = p->scene->mesh().triangle_count();
