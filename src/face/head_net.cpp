@@ -166,6 +166,12 @@ SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, con
         if (p.name == "v" && p.known == kKnownAll) pole = p.position;
     auto target = [&](const std::string& name) {
         Vec3d t = fit.to_world(model.landmark(shape, name));
+        // The mouth's corners stay where the fitted head has them: the lips curl tightly there,
+        // and a row pulling the net toward a photographed corner the head misses (the demo face's
+        // by about 0.6 cm, the test heads' alike) pinches a fold into it, a dark slit in a
+        // three-quarter view. Their residuals go to the smoothing levels (face_surface's
+        // head_shape), whose wider reach spreads them over the lips and cheek.
+        if (name == "ch_l" || name == "ch_r") return t;
         for (const FeaturePoint& p : points)
             if (p.name == name)
                 for (int a = 0; a < 3; ++a)

@@ -75,8 +75,9 @@ private:
 std::vector<NetPull> outline_pulls(const HeadModel& model, const FittedHead& fit);
 
 // The fitted head's net: each landmark's target is the feature point on its known axes and the
-// fitted head on the rest; the pole is the vertex landmark "v" (the feature point when fully
-// known); pulled onto the outline at the fit's outline contacts.
+// fitted head on the rest, but the mouth's corners' the fitted head on every axis (their residuals
+// are left to the smoothing levels); the pole is the vertex landmark "v" (the feature point when
+// fully known); pulled onto the outline at the fit's outline contacts.
 SplineSurface fitted_head_net(const HeadModel& model, const FittedHead& fit, const std::vector<FeaturePoint>& points);
 
 // The net of one of the model's own shapes in the model's frame (cm), every landmark where the
