@@ -111,9 +111,13 @@ target_link_libraries(kao PRIVATE kao_cli)
 # --- Tools --------------------------------------------------------------------------------------
 add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/cycles_meshes.cpp
                tools/src/image_error.cpp tools/src/expression_truth.cpp tools/src/motion_truth.cpp
-               tools/src/photographer.cpp tools/src/arkit_shapes.cpp tools/src/ray_ceiling.cpp)
+               tools/src/photographer.cpp tools/src/arkit_shapes.cpp tools/src/ray_ceiling.cpp
+               tools/src/edit_latency.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
-target_link_libraries(kao_bench PRIVATE kao_export)  # the Cycles scene's patch atlas (export/patch_atlas)
+# The Cycles scene's patch atlas (export/patch_atlas); kao edit's server (--edit), whose client
+# file compiles with httplib's flags as the tests' do.
+target_link_libraries(kao_bench PRIVATE kao_export kao_edit)
+set_source_files_properties(tools/src/edit_latency.cpp PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS_OTHER}")
 add_executable(kao_photograph tools/src/photograph.cpp tools/src/photographer.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_photograph PRIVATE kao_io)

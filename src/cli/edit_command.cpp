@@ -61,8 +61,9 @@ int edit_command(const EditRequest& r) {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-    const int port = server.bind(r.port);
-    std::cout << "kao edit: " << r.face_path << " at http://127.0.0.1:" << port << "/ (Ctrl-C stops)" << std::endl;
+    server.bind(r.port);
+    // The address carries the session's token: the page opened from it is the only one served.
+    std::cout << "kao edit: " << r.face_path << " at " << server.page_address() << " (Ctrl-C stops)" << std::endl;
     int caught = 0;
     std::thread waiter([&] {
         sigwait(&stop_signals, &caught);

@@ -149,7 +149,34 @@ void EditSession::save() {
     saved_text_ = text;
 }
 
-void EditSession::refit_head() { refresh(true); }
+std::shared_future<void> EditSession::start_refit() {
+    if (refit_) return refit_->done();
+    // Nothing to fit: no head model, a text the reader refuses, points still to place (each
+    // move fits the head then), or the head fitted to these points already.
+    if (!options_.head_model || read_problem_ || !all_points_placed(face_) || preview_->head_fitted()) return {};
+    refit_ = std::make_unique<HeadRefit>(face_, photos_);
+    return refit_->done();
+}
+
+bool EditSession::take_refit() {
+    if (!refit_ || !refit_->ready()) return false;
+    std::unique_ptr<FacePreview> fitted = refit_->take();
+    const bool same_points = refit_->face().photos.front.points == face_.photos.front.points &&
+                             refit_->face().photos.side.points == face_.photos.side.points;
+    refit_.reset();
+    if (same_points) preview_ = std::move(fitted);
+    else if (fitted->built()) preview_ = std::make_unique<FacePreview>(face_, photos_, options_.head_model, fitted.get());
+    else return false;  // a fit of points since moved failed: the head kept until the next refit
+    ++generation_;
+    return true;
+}
+
+void EditSession::refit_head() {
+    const std::shared_future<void> done = start_refit();
+    if (!done.valid()) return;
+    done.wait();
+    take_refit();
+}
 
 // The edited text read as `kao build` reads a file (a problem keeps the last good reading), then
 // the face rebuilt from it, with the head fitted again (`refit`) or kept.
@@ -184,6 +211,7 @@ nlohmann::json EditSession::state() const {
     s["build_seconds"] = preview_->seconds();
     s["build_stage_seconds"] = preview_->stage_seconds();
     s["head_fitted"] = preview_->head_fitted();
+    s["refitting"] = refitting();
     nlohmann::json to_place = nlohmann::json::array(), landmarks = nlohmann::json::array();
     for (const Landmark& l : landmark_table()) {
         const bool on_front = entered_on(l, true, points_.shows), on_side = entered_on(l, false, points_.shows);

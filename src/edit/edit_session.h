@@ -5,10 +5,12 @@
 // its points changed. No HTTP here: edit_server serves it, one request at a time.
 #pragma once
 #include "edit/face_preview.h"
+#include "edit/head_refit.h"
 #include "expression/expression.h"
 #include "face/face_description.h"
 #include "io/decoded_photos.h"
 #include <nlohmann/json.hpp>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -53,8 +55,16 @@ public:
     void move_point(bool front, const std::string& name, Vec2d px);
     bool undo();
     bool redo();
-    // A move, undo or redo rebuilds at once with the fitted head kept (FacePreview); this fits
-    // the head to the current points again (a second or more) and rebuilds.
+    // A move, undo or redo rebuilds at once with the fitted head kept (FacePreview). A refit fits
+    // the head to the current points again (a second or two) in the background (HeadRefit):
+    // start_refit starts one unless one is running or the head fits these points already, and
+    // gives what to wait on (invalid when there is nothing to wait for; waiting needs no lock on
+    // the session). take_refit takes a finished refit in: its preview when the points are still
+    // the ones it fitted, else its head for the points as they are now; false when none is done.
+    std::shared_future<void> start_refit();
+    bool take_refit();
+    bool refitting() const { return refit_ != nullptr; }
+    // start_refit, its wait and take_refit in one.
     void refit_head();
     // Writes the file atomically; only the points change in its text.
     void save();
@@ -89,6 +99,7 @@ private:
     DecodedPhotos photos_;
     std::map<std::string, Expression> library_;
     std::unique_ptr<FacePreview> preview_;
+    std::unique_ptr<HeadRefit> refit_;  // after photos_: it reads them until it is done
     unsigned long generation_ = 0;
 };
 

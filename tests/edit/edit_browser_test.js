@@ -2,7 +2,10 @@
 // puppeteer-core. On a copy of the demo face in a temp folder: open the page, drag a landmark on
 // the front photo (the marker moves, the rendered view changes), save (face.json gets the new
 // pixel position and nothing else changes), drag a point outside the photo (the error shows
-// beside it), undo, turn the view, flip it to zebra, pose it, and leave with unsaved changes. A screenshot of the page at each step goes into the output folder.
+// beside it), undo, turn the view, flip it to zebra, pose it, and leave with unsaved changes;
+// then the address without its token, with another, and a page left open while kao edit was
+// started again: each the notice to open the printed address (issue 29). A screenshot of the
+// page at each step goes into the output folder.
 // Usage: node edit_browser_test.js KAO SOURCE_DIR NODE_DIR OUT_DIR. Exit 77 (skipped) when
 // chromium or puppeteer-core is missing (tools/setup installs both).
 "use strict";
@@ -41,9 +44,10 @@ function demoCopy() {
   return dir;
 }
 
-// Starts `kao edit FACE --port 0` with the expression library and resolves with its address once printed.
-function startEditor(face) {
-  const child = spawn(kao, ["edit", face, "--port", "0", "--expressions", path.join(sourceDir, "scenes/expressions")],
+// Starts `kao edit FACE --port PORT` (0: a free one) with the expression library and resolves
+// with its address (token and all) once printed.
+function startEditor(face, port = 0) {
+  const child = spawn(kao, ["edit", face, "--port", String(port), "--expressions", path.join(sourceDir, "scenes/expressions")],
                       { stdio: ["ignore", "pipe", "pipe"] });
   let out = "", err = "";
   child.stderr.on("data", (d) => { err += d; });
@@ -51,8 +55,8 @@ function startEditor(face) {
     const timer = setTimeout(() => reject(new Error("kao edit printed no address in 60 s: " + err)), 60000);
     child.stdout.on("data", (d) => {
       out += d;
-      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: m[0], stderr: () => err }); }
+      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\/\?token=([0-9a-f]+)/);
+      if (m) { clearTimeout(timer); resolve({ child, url: m[0], port: Number(m[1]), token: m[2], stderr: () => err }); }
     });
     child.on("exit", (code) => reject(new Error(`kao edit exited ${code}: ${err}`)));
   });
@@ -95,13 +99,19 @@ async function drag(page, selector, dx, dy) {
   await page.mouse.up();
 }
 
+// The exit code of a child process (at once if it has exited already).
+function exitCode(child) {
+  if (child.exitCode !== null) return Promise.resolve(child.exitCode);
+  return new Promise((resolve) => child.on("exit", (c) => resolve(c)));
+}
+
 async function main() {
   fs.rmSync(outDir, { recursive: true, force: true });  // this run's screenshots only
   fs.mkdirSync(outDir, { recursive: true });
   const dir = demoCopy();
   const face = path.join(dir, "face.json");
   const original = fs.readFileSync(face, "utf8");
-  const editor = await startEditor(face);
+  let editor = await startEditor(face);
   const browser = await puppeteer.launch({ executablePath: chromium, headless: true,
                                            args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"] });
   try {
@@ -136,7 +146,8 @@ async function main() {
     await shot("3-saved.png");
     const saved = fs.readFileSync(face, "utf8");
     const want = JSON.parse(original);
-    const state = await page.evaluate(() => fetch("/api/state").then((r) => r.json()));
+    const state = await page.evaluate((token) => fetch("/api/state", { headers: { "X-Kao-Token": token } })
+      .then((r) => r.json()), editor.token);
     want.photos.front.points.prn = state.photos.front.points.prn;
     check(JSON.stringify(JSON.parse(saved)) === JSON.stringify(want), "face.json holds the new prn and is otherwise unchanged");
     check(Math.abs(JSON.parse(saved).photos.front.points.prn[0] - after[0]) < 0.01, "the saved x is the marker's");
@@ -208,11 +219,37 @@ async function main() {
     page.on("dialog", (d) => { asked = d.type(); d.accept(); });
     await page.goto("about:blank");
     check(asked === "beforeunload", `leaving with unsaved changes asks first (${asked})`);
+
+    // 8. The address without its token, or with another one: the notice, not the editor.
+    const bare = editor.url.replace(/\?.*$/, "");
+    let res = await page.goto(bare);
+    await shot("10-no-token.png");
+    check(res.status() === 403 && (await page.$eval(".reason", (e) => e.textContent)).includes("no session token"),
+          "the address without its token is the notice to open the printed one");
+    check(!(await page.$("#photos")), "without its token there is no editor");
+    res = await page.goto(bare + "?token=" + "0".repeat(48));
+    check(res.status() === 403 && (await page.$eval(".reason", (e) => e.textContent)).includes("not this session's"),
+          "an address with another token is the notice too");
+
+    // 9. The page left open while kao edit is started again on its port: its next request
+    //    (Save) is refused, and the page turns into the notice without asking to leave.
+    await page.goto(editor.url);
+    await settled(page);
+    editor.child.kill("SIGTERM");
+    const first = await exitCode(editor.child);
+    check(first === 0, `kao edit stopped on SIGTERM (exit ${first})`);
+    editor = await startEditor(face, editor.port);
+    asked = null;
+    await page.click("#save");
+    await page.waitForSelector("body.notice", { timeout: 30000 }).catch(() => {});
+    await shot("11-stale-token.png");
+    check(await page.$("body.notice") !== null, "a page of an earlier session turns into the notice");
+    check(asked === null, `it leaves without asking (${asked})`);
   } finally {
     await browser.close();
     editor.child.kill("SIGTERM");
   }
-  const code = await new Promise((resolve) => editor.child.on("exit", (c) => resolve(c)));
+  const code = await exitCode(editor.child);
   check(code === 0, `kao edit stopped on SIGTERM (exit ${code})`);
   fs.rmSync(dir, { recursive: true, force: true });
   console.log(`screenshots in ${outDir}`);

@@ -1,5 +1,5 @@
 // `kao edit` on the command line: bad input is one message and exit 2; --port 0 prints the
-// address it serves, and SIGTERM stops it cleanly.
+// address it serves (with the session's token), and SIGTERM stops it cleanly.
 #include "support/run_tool.h"
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -45,12 +45,16 @@ TEST(EditCommand, CreatesServesAndStopsOnSigterm) {
     const test::ScratchDir dir("edit_cli_serve");
     const test::BackgroundRun run = test::start_tool(
         KAO_BINARY, "edit " + (dir / "face.json").string() + " --port 0 --front " + (kLee / "front.png").string() + " --side " + (kLee / "side.png").string(), dir);
-    ASSERT_TRUE(test::wait_for_output(run, "/ (Ctrl-C stops)", 60)) << test::slurp(run.err);
+    ASSERT_TRUE(test::wait_for_output(run, " (Ctrl-C stops)", 60)) << test::slurp(run.err);
     EXPECT_TRUE(fs::exists(dir / "face.json"));
     std::smatch m;
     const std::string out = test::slurp(run.out);
-    ASSERT_TRUE(std::regex_search(out, m, std::regex("http://127\\.0\\.0\\.1:([0-9]+)/"))) << out;
+    // The printed address carries the session's token; the API answers only with it.
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("http://127\\.0\\.0\\.1:([0-9]+)/\\?token=([0-9a-f]{48}) "))) << out;
     httplib::Client client("127.0.0.1", std::stoi(m[1]));
+    EXPECT_EQ(client.Get("/api/state")->status, 403);
+    EXPECT_EQ(client.Get("/?token=" + m[2].str())->status, 200);
+    client.set_default_headers({{"X-Kao-Token", m[2].str()}});
     auto state = client.Get("/api/state");
     ASSERT_TRUE(state);
     EXPECT_EQ(state->status, 200);

@@ -73,6 +73,35 @@ TEST(EditSession, AMoveKeepsTheFittedHeadUntilARefit) {
     EXPECT_NE(s.view_png({}), kept);  // the refitted head moves the cheek's surroundings too
 }
 
+
+TEST(EditSession, ARefitRunsBesideMovesAndItsHeadIsTakenForTheirPoints) {
+    const test::ScratchDir dir("edit_background_refit");
+    EditSession s(demo_copy(dir).string());
+    EXPECT_FALSE(s.start_refit().valid());  // fitted to these points already: nothing to wait for
+    s.move_point(true, "zy_l", Vec2d(712, 335));
+    const std::shared_future<void> done = s.start_refit();
+    ASSERT_TRUE(done.valid());
+    EXPECT_TRUE(s.refitting());
+    EXPECT_TRUE(s.state()["refitting"].get<bool>());
+    // Moves, undo and views go on with the head the preview has, the fit still running.
+    s.move_point(true, "sn", Vec2d(540, 414));
+    EXPECT_TRUE(s.preview().built());
+    EXPECT_FALSE(s.view_png({}).empty());
+    const unsigned long before = s.generation();
+    done.wait();
+    ASSERT_TRUE(s.take_refit());
+    EXPECT_FALSE(s.refitting());
+    EXPECT_GT(s.generation(), before);
+    // Its fit was of the points before sn moved: the head is taken for the points as they are.
+    EXPECT_FALSE(s.preview().head_fitted());
+    EXPECT_TRUE(s.preview().built());
+    EXPECT_EQ(point(s.state(), "front", "sn"), nlohmann::json({540.0, 414.0}));
+    EXPECT_FALSE(s.take_refit());  // taken once
+    // A refit of the points as they are is the preview itself.
+    s.refit_head();
+    EXPECT_TRUE(s.preview().head_fitted());
+    EXPECT_FALSE(s.start_refit().valid());
+}
 TEST(EditSession, SaveChangesOnlyTheMovedPoint) {
     const test::ScratchDir dir("edit_save");
     const fs::path face = demo_copy(dir);

@@ -6,9 +6,11 @@
 // --image-error IMAGE --against REF gives one frame's error against another (image_error.h).
 // Its other modes: --face (kao build's stages, rebuilds), --animated (an animated shot's frames),
 // --preview (a run of fast-preview frames: preview_fps, preview_rmse_vs_16spp), --expression-truth
-// (the expression library against the head model's truth: expression_truth.h).
+// (the expression library against the head model's truth: expression_truth.h), --edit (kao edit's
+// move to view over its own server: edit_latency.h).
 #include "batch/atomic_output.h"
 #include "cycles_scene.h"
+#include "edit_latency.h"
 #include "expression_truth.h"
 #include "ray_ceiling.h"
 #include "image_error.h"
@@ -244,6 +246,11 @@ nlohmann::json ceiling_json(const kao::RayCeiling& c, size_t triangles, size_t p
 // How the one-frame bench measures: camera rays in packets or singly, and the Embree-alone ceiling
 // after the frame (skipped with --no-ceiling).
 struct FrameBenchRays {
+    bool edit = false;
+    kao::EditLatencyOptions edit_options;
+    app.add_flag("--edit", edit, "Instead: kao edit's move to view through its server (edit_move_to_view_seconds_p95)");
+    app.add_option("--edit-face", edit_options.face, "--edit: the face file (default the demo face; never written)");
+    app.add_option("--moves", edit_options.moves, "--edit: timed moves per series")->check(CLI::Range(1, 100000));
     std::string camera_rays = "packets";
     bool ceiling = true;
 };
@@ -345,6 +352,11 @@ int main(int argc, char** argv) {
     app.add_option("--expressions", t.only, "--expression-truth: only these of the library (names)")->delimiter(',');
     app.add_option("--library", t.library, "--expression-truth: the expression library folder (default scenes/expressions/arkit)");
     app.add_option("--keep", t.keep, "--expression-truth: keep the identities' photographs in this folder");
+    bool edit = false;
+    kao::EditLatencyOptions edit_options;
+    app.add_flag("--edit", edit, "Instead: kao edit's move to view through its server (edit_move_to_view_seconds_p95)");
+    app.add_option("--edit-face", edit_options.face, "--edit: the face file (default the demo face; never written)");
+    app.add_option("--moves", edit_options.moves, "--edit: timed moves per series")->check(CLI::Range(1, 100000));
     std::string camera_rays = "packets";
     app.add_option("--camera-rays", camera_rays, "How kao traces camera rays: packets (8) or single (the same image)")
         ->check(CLI::IsMember({"packets", "single"}));
@@ -376,6 +388,7 @@ int main(int argc, char** argv) {
         return rc == 0 ? 0 : 2;
     }
     if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
+    if (edit) return kao::run_edit_latency(edit_options);
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (preview) {
         if (app.count("--width") == 0) width = 960;

@@ -9,12 +9,34 @@ let viewBusy = false, viewWanted = false;
 const $ = (id) => document.getElementById(id);
 const SVG = "http://www.w3.org/2000/svg";
 
+// The session's token, from the page's own address (the one kao edit prints): every API request
+// carries it in X-Kao-Token. When the server refuses it (kao edit was started again), the page
+// loads its address again, which the server answers with its notice to open the printed one.
+const token = new URLSearchParams(location.search).get("token") || "";
+let tokenRefused = false;
+
+// An API request with the token; a POST's body is always JSON. Null when the token is refused.
+async function call(method, path, body) {
+  const headers = { "X-Kao-Token": token };
+  if (method === "POST") headers["Content-Type"] = "application/json";
+  const res = await fetch(path, { method, headers, body: method === "POST" ? JSON.stringify(body || {}) : undefined });
+  if (res.status === 403 && (res.headers.get("Content-Type") || "").startsWith("application/json")) {
+    const json = await res.clone().json();
+    if (json.token_refused) {
+      tokenRefused = true;  // nothing here is the running session's: leave without asking
+      location.reload();
+      return null;
+    }
+  }
+  return res;
+}
+
 let requestsOut = 0;  // the page is busy (data-busy) while any request is out
 async function api(method, path, body) {
   document.body.dataset.busy = String(++requestsOut);
   try {
-    const res = await fetch(path, { method, headers: body ? { "Content-Type": "application/json" } : {},
-                                    body: body ? JSON.stringify(body) : undefined });
+    const res = await call(method, path, body);
+    if (!res) return;
     const json = await res.json();
     if (!res.ok) { showProblem(json.error || res.statusText); return; }
     setState(json);
@@ -22,6 +44,17 @@ async function api(method, path, body) {
     if (--requestsOut === 0) delete document.body.dataset.busy;
     else document.body.dataset.busy = String(requestsOut);
   }
+}
+
+// An image of the API (a photo, the view) shown in `img` through a blob: URL (an <img src> could
+// not carry the token); resolves once it is shown, or at once when the server answers no image.
+async function showImage(img, path) {
+  const res = await call("GET", path);
+  if (!res || !res.ok) return;
+  const url = URL.createObjectURL(await res.blob());
+  await new Promise((resolve) => { img.onload = img.onerror = resolve; img.src = url; });
+  if (img.dataset.url) URL.revokeObjectURL(img.dataset.url);
+  img.dataset.url = url;
 }
 
 function showProblem(message) {
@@ -33,6 +66,7 @@ function showProblem(message) {
 function landmark(name) { return state.landmarks.find((l) => l.name === name); }
 
 function setState(s) {
+  if (state && s.generation < state.generation) return;  // an answer overtaken by a newer one
   const rebuilt = !state || s.generation !== state.generation;
   state = s;
   $("face-name").textContent = s.name;
@@ -41,7 +75,7 @@ function setState(s) {
   $("redo").disabled = !s.can_redo;
   $("status").textContent = (s.dirty ? "unsaved changes" : "saved") +
       (s.built ? ` · built in ${s.build_seconds.toFixed(2)} s` : "") +
-      (s.built && !s.head_fitted ? " · head refit pending" : "");
+      (s.built && !s.head_fitted ? (s.refitting ? " · fitting the head" : " · head refit pending") : "");
   $("status").className = s.dirty ? "dirty" : "";
   $("side-shows").textContent = `(shows the subject's ${s.photos.side.shows})`;
   $("side-view").dataset.yaw = s.photos.side.shows === "right" ? "-90" : "90";
@@ -57,11 +91,17 @@ function setState(s) {
 }
 
 // A move rebuilds at once with the fitted head kept; the head is fitted to the points again
-// (a second or more) once they have rested for a moment.
-let refitTimer = null;
+// (a second or two, in the server's background: moves and views go on) once they have rested for
+// a moment. The refit's answer comes when it is done; one at a time.
+let refitTimer = null, refitOut = false;
 function scheduleRefit() {
   clearTimeout(refitTimer);
-  if (state.built && !state.head_fitted) refitTimer = setTimeout(() => api("POST", "/api/refit"), 1500);
+  if (!state.built || state.head_fitted || refitOut) return;
+  refitTimer = setTimeout(async () => {
+    refitOut = true;
+    try { await api("POST", "/api/refit"); } finally { refitOut = false; }
+    scheduleRefit();  // points moved while it fitted: once more when they rest
+  }, 1500);
 }
 
 // --- the photos ---------------------------------------------------------------------------------
@@ -272,13 +312,12 @@ function requestView() {
   if (viewBusy) { viewWanted = true; return; }
   viewBusy = true;
   const generation = state.generation;
-  img.onload = img.onerror = () => {
+  showImage(img, viewUrl()).finally(() => {
     viewBusy = false;
     img.dataset.generation = generation;
     if (viewWanted) { viewWanted = false; requestView(); }
     else img.dataset.state = "ready";
-  };
-  img.src = viewUrl();
+  });
 }
 
 {
@@ -322,9 +361,12 @@ document.addEventListener("keydown", (e) => {
   e.preventDefault();
 });
 window.addEventListener("beforeunload", (e) => {
-  if (state && state.dirty) { e.preventDefault(); e.returnValue = ""; }
+  if (state && state.dirty && !tokenRefused) { e.preventDefault(); e.returnValue = ""; }
 });
 window.addEventListener("resize", () => state && drawPhotos());
-for (const photo of ["front", "side"]) $("photo-" + photo).addEventListener("load", () => state && drawPhotos());
+for (const photo of ["front", "side"]) {
+  $("photo-" + photo).addEventListener("load", () => state && drawPhotos());
+  showImage($("photo-" + photo), "/api/photo/" + photo);
+}
 
 api("GET", "/api/state");
