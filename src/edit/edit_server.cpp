@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "edit/page_files.h"
 #include <httplib.h>
+#include <sys/socket.h>
 #include <fstream>
 #include <functional>
 #include <future>
@@ -110,6 +111,16 @@ void move_point(EditSession& session, const std::string& body) {
     session.move_point(photo == "front", j["name"], Vec2d(j["x"].get<double>(), j["y"].get<double>()));
 }
 
+// httplib's server with room for more connections waiting to be accepted: Debian's library
+// listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, fixed when it was built), so a crowd of
+// connections arriving at once has the kernel drop the next ones and their clients retry a
+// second later. Listening again on the bound socket (the server's own, protected) widens it.
+class Listener : public httplib::Server {
+public:
+    static constexpr int kBacklog = 256;
+    void widen_backlog() { ::listen(svr_sock_, kBacklog); }
+};
+
 }  // namespace
 
 struct EditServer::Routes {
@@ -122,7 +133,7 @@ struct EditServer::Routes {
     const std::string token;
     std::optional<RequestGuard> guard;  // bind() makes it: it needs the port
     std::mutex mutex;  // the session answers one request at a time
-    httplib::Server server;
+    Listener server;
 
     // `handle` under the session's lock, after a finished refit is taken in; an InputError is a
     // 400 with its message.
@@ -242,6 +253,7 @@ int EditServer::bind(int port) {
     } else if (!routes_->server.bind_to_port(host, port)) {
         throw InputError("--port", "", "cannot bind 127.0.0.1:" + std::to_string(port) + " (in use?)");
     }
+    routes_->server.widen_backlog();
     routes_->guard.emplace(port, routes_->token);
     return port;
 }

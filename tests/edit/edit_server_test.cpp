@@ -196,7 +196,7 @@ TEST(EditServer, AForeignHostIsRefused) {
     const std::string file = s.file();
     httplib::Client page = s.client();
     const std::string port = ":" + std::to_string(s.port);
-    for (const std::string host : {"evil.example", "evil.example" + port}) {
+    for (const std::string& host : {std::string("evil.example"), "evil.example" + port}) {
         const httplib::Headers rebound{{"Host", host}, {"Origin", "http://" + host}};
         expect_refused(page.Get("/api/state", rebound), 403, host);
         expect_refused(page.Get("/api/view.png", rebound), 403, host);
@@ -280,7 +280,7 @@ TEST(EditServer, IdleHalfSentConnectionsDoNotStarveIt) {
 TEST(EditServer, ThePageAddressWithoutTheTokenIsANoticeToOpenThePrintedOne) {
     RunningServer s;
     httplib::Client browser("127.0.0.1", s.port);
-    for (const std::string query : {"", "?token=", "?token=" + new_session_token()}) {
+    for (const std::string& query : {std::string(), std::string("?token="), "?token=" + new_session_token()}) {
         const auto r = browser.Get("/" + query);
         ASSERT_TRUE(r);
         EXPECT_EQ(r->status, 403);

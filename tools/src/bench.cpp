@@ -246,11 +246,6 @@ nlohmann::json ceiling_json(const kao::RayCeiling& c, size_t triangles, size_t p
 // How the one-frame bench measures: camera rays in packets or singly, and the Embree-alone ceiling
 // after the frame (skipped with --no-ceiling).
 struct FrameBenchRays {
-    bool edit = false;
-    kao::EditLatencyOptions edit_options;
-    app.add_flag("--edit", edit, "Instead: kao edit's move to view through its server (edit_move_to_view_seconds_p95)");
-    app.add_option("--edit-face", edit_options.face, "--edit: the face file (default the demo face; never written)");
-    app.add_option("--moves", edit_options.moves, "--edit: timed moves per series")->check(CLI::Range(1, 100000));
     std::string camera_rays = "packets";
     bool ceiling = true;
 };
