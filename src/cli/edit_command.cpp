@@ -48,19 +48,20 @@ void open_or_create(const EditRequest& r) {
 }  // namespace
 
 int edit_command(const EditRequest& r) {
+    // SIGINT and SIGTERM are blocked first, before any thread starts (the session's view and
+    // refit threads, TBB's workers, the server's: they inherit the mask), and taken by the
+    // waiter below; one that comes while the face is read waits for it.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     open_or_create(r);
     EditOptions options;
     options.expressions_dir = expression_library(r);
     options.view_size = r.view_size;
     EditSession session(r.face_path, options);
     EditServer server(session);
-    // SIGINT and SIGTERM are blocked here, before the server's threads start (they inherit the
-    // mask), and taken by the waiter below.
-    sigset_t stop_signals;
-    sigemptyset(&stop_signals);
-    sigaddset(&stop_signals, SIGINT);
-    sigaddset(&stop_signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     server.bind(r.port);
     // The address carries the session's token: the page opened from it is the only one served.
     std::cout << "kao edit: " << r.face_path << " at " << server.page_address() << " (Ctrl-C stops)" << std::endl;

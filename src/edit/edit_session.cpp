@@ -7,11 +7,9 @@
 #include "io/face_file.h"
 #include "io/json_document.h"
 #include "io/png_output.h"
-#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 namespace kao {
 
@@ -62,11 +60,7 @@ PointProblem problem_of(std::string message, const std::string& where, const std
 }
 
 double hundredth(double x) { return std::round(x * 100) / 100; }
-
-std::vector<unsigned char> file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), {});
-}
+double tenth(double x) { return std::round(x * 10) / 10; }
 
 // A photo's path as the new face file writes it: relative to the file's folder when it is in it
 // or below, else absolute (a path up through a folder not yet made cannot be opened).
@@ -165,9 +159,10 @@ bool EditSession::take_refit() {
                              refit_->face().photos.side.points == face_.photos.side.points;
     refit_.reset();
     if (same_points) preview_ = std::move(fitted);
-    else if (fitted->built()) preview_ = std::make_unique<FacePreview>(face_, photos_, options_.head_model, fitted.get());
+    else if (fitted->built()) preview_ = std::make_shared<const FacePreview>(face_, photos_, options_.head_model, fitted.get());
     else return false;  // a fit of points since moved failed: the head kept until the next refit
     ++generation_;
+    render_ahead();
     return true;
 }
 
@@ -188,8 +183,16 @@ void EditSession::refresh(bool refit) {
         read_problem_ = problem_of(e.what(), e.where(), e.file());
     }
     if (!read_problem_ || !preview_)
-        preview_ = std::make_unique<FacePreview>(face_, photos_, options_.head_model, refit ? nullptr : preview_.get());
+        preview_ = std::make_shared<const FacePreview>(face_, photos_, options_.head_model, refit ? nullptr : preview_.get());
     ++generation_;
+    render_ahead();
+}
+
+// The page's last view of the new build, started now (a face that cannot be built has none).
+void EditSession::render_ahead() {
+    if (!last_view_ || read_problem_ || !preview_->built()) return;
+    ahead_.start(generation_, *last_view_,
+                 [this, preview = preview_, view = *last_view_] { return render_png(*preview, view); });
 }
 
 std::vector<PointProblem> EditSession::problems() const {
@@ -228,7 +231,8 @@ nlohmann::json EditSession::state() const {
         const FacePhoto& p = front ? points_.front : points_.side;
         const FacePhoto& read = front ? face_.photos.front : face_.photos.side;
         nlohmann::json outline = nlohmann::json::array();
-        for (const PhotoSegment& seg : preview_->outline(front)) outline.push_back({seg.a.x, seg.a.y, seg.b.x, seg.b.y});
+        for (const PhotoSegment& seg : preview_->outline(front))  // a tenth of a pixel: the page draws no finer
+            outline.push_back({tenth(seg.a.x), tenth(seg.a.y), tenth(seg.b.x), tenth(seg.b.y)});
         s["photos"][front ? "front" : "side"] = {{"width", read.width},         {"height", read.height},
                                                   {"points", pixels(p.points)}, {"predicted", pixels(preview_->predicted(front))},
                                                   {"outline", outline}};
@@ -246,12 +250,15 @@ nlohmann::json EditSession::state() const {
 }
 
 std::vector<unsigned char> EditSession::view_png(const ViewRequest& view) {
-    const Image image = preview_->render(view, options_.view_size, library_, photos_);
-    const fs::path temp = fs::temp_directory_path() / ("kao-edit-view-" + std::to_string(::getpid()) + ".png");
-    write_png(temp.string(), image);
-    std::vector<unsigned char> bytes = file_bytes(temp.string());
-    fs::remove(temp);
-    return bytes;
+    last_view_ = view;
+    if (std::optional<std::vector<unsigned char>> ahead = ahead_.take(generation_, view)) return std::move(*ahead);
+    return render_png(*preview_, view);
+}
+
+// On the session's thread or ViewAhead's: reads only what no request changes (the preview
+// given, the library, the photos' cache, which locks itself).
+std::vector<unsigned char> EditSession::render_png(const FacePreview& preview, const ViewRequest& view) {
+    return png_bytes(preview.render(view, options_.view_size, library_, photos_));
 }
 
 }  // namespace kao

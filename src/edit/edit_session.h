@@ -6,6 +6,7 @@
 #pragma once
 #include "edit/face_preview.h"
 #include "edit/head_refit.h"
+#include "edit/view_ahead.h"
 #include "expression/expression.h"
 #include "face/face_description.h"
 #include "io/decoded_photos.h"
@@ -74,7 +75,9 @@ public:
     // still to place, problems and warnings, undo/redo and save state, the expressions.
     nlohmann::json state() const;
     std::vector<PointProblem> problems() const;
-    // The built face's view as PNG bytes; InputError while the face cannot be built.
+    // The built face's view as PNG bytes; InputError while the face cannot be built. The view
+    // asked for last is rendered again for every rebuild as soon as it is made (ViewAhead), so
+    // a move's view is under way before the page asks for it.
     std::vector<unsigned char> view_png(const ViewRequest& view);
     // The photo's file, for the page to show.
     std::string photo_file(bool front) const { return front ? face_.photos.front.image : face_.photos.side.image; }
@@ -88,6 +91,8 @@ private:
     void apply(const PointMove& m, bool forward);
     bool step(std::vector<PointMove>& from, std::vector<PointMove>& to, bool forward);
     void refresh(bool refit);
+    void render_ahead();
+    std::vector<unsigned char> render_png(const FacePreview& preview, const ViewRequest& view);
 
     std::string path_;
     EditOptions options_;
@@ -98,9 +103,11 @@ private:
     std::vector<PointMove> undo_, redo_;
     DecodedPhotos photos_;
     std::map<std::string, Expression> library_;
-    std::unique_ptr<FacePreview> preview_;
+    std::shared_ptr<const FacePreview> preview_;  // shared with the view rendered ahead
     std::unique_ptr<HeadRefit> refit_;  // after photos_: it reads them until it is done
     unsigned long generation_ = 0;
+    std::optional<ViewRequest> last_view_;
+    ViewAhead ahead_;  // last: its render reads the preview, the photos and the library
 };
 
 }  // namespace kao

@@ -5,6 +5,7 @@
 #include "inspection/inspection_views.h"
 #include "io/face_file.h"
 #include "io/head_model_file.h"
+#include "render/preview_fast.h"
 #include "surface/silhouette.h"
 #include <algorithm>
 #include <chrono>
@@ -23,13 +24,24 @@ Vec3d view_direction(double yaw_deg, double pitch_deg) {
     return Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
 }
 
-FaceInstance preview_instance(const FaceDescription& face, const PhotoReconstruction& rec, const FaceBuildInput& input) {
+FaceInstance preview_instance(const FaceDescription& face, const PhotoReconstruction& rec, const FaceBuildInput& input,
+                              std::shared_ptr<const PhotoChoice> choice) {
     FaceInstance f;
     f.id = face.name;
     f.description = face;
     f.reconstruction = rec;
     f.head = input.head;
+    f.photo_choice = std::move(choice);
     return f;
+}
+
+// A photo's silhouette segments in its pixels.
+std::vector<PhotoSegment> photo_pixels(const std::vector<SilhouetteSegment>& segments, const PhotoMapping& m, bool front) {
+    std::vector<PhotoSegment> out;
+    for (const SilhouetteSegment& seg : segments)
+        out.push_back(front ? PhotoSegment{m.front_pixel(seg.a), m.front_pixel(seg.b)}
+                            : PhotoSegment{m.side_pixel(seg.a), m.side_pixel(seg.b)});
+    return out;
 }
 
 // The face's skin (no mouth interior) with reflection lines, unlit, framed on the face a little
@@ -38,9 +50,7 @@ Image render_zebra(const FaceInstance& face, const FaceSurface& s, const Vec3d& 
     Shot shot = view_shot(face, s, face_centre(s), dir, 1.3);
     shot.format = Format{size, size, 1.0};
     shot.settings.samples = 4;
-    std::vector<BiquarticPatch> skin = s.patches().patches;
-    skin.resize(s.skin_patch_count());
-    return film_image(render_zebra_view(std::move(shot), face, std::move(skin)));
+    return film_image(render_zebra_view(std::move(shot), face, s.skin_patches()));
 }
 
 }  // namespace
@@ -80,7 +90,8 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
                 total += std::chrono::duration<double>(now - t).count();
                 t = now;
             };
-            if (head_model && keep_head_of && keep_head_of->built() && keep_head_of->input_.head) {
+            const bool keep = head_model && keep_head_of && keep_head_of->built() && keep_head_of->input_.head;
+            if (keep) {
                 head = keep_head_of->input_.head;
                 head_warnings_ = keep_head_of->head_warnings_;
             } else if (head_model) {
@@ -94,6 +105,11 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
             input_ = neutral_input(face_, rec_, std::move(head));
             surface_ = std::make_shared<const FaceSurface>(build_face_surface(input_));
             lap(stages_["surface"]);
+            if (keep) choice_ = keep_head_of->choice_;
+            if (!choice_) {
+                choice_ = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(*surface_), face_.params.texture));
+                lap(stages_["photo_choice"]);
+            }
         } catch (const InputError& e) {
             error_ = {{e.what(), e.where()}};
         } catch (const std::exception& e) {
@@ -115,16 +131,18 @@ void FacePreview::predict_unplaced(const FittedHead& fit, const HeadModel& model
     }
 }
 
-std::vector<PhotoSegment> FacePreview::outline(bool front) const {
-    std::vector<PhotoSegment> out;
-    if (!surface_) return out;
-    std::vector<BiquarticPatch> skin = surface_->patches().reference;  // the skin as photographed
-    skin.resize(surface_->skin_patch_count());
-    const PhotoMapping& m = rec_.mapping;
-    for (const SilhouetteSegment& seg : silhouette_segments(skin, photo_view(m, front), 4))
-        out.push_back(front ? PhotoSegment{m.front_pixel(seg.a), m.front_pixel(seg.b)}
-                            : PhotoSegment{m.side_pixel(seg.a), m.side_pixel(seg.b)});
-    return out;
+const std::vector<PhotoSegment>& FacePreview::outline(bool front) const {
+    std::call_once(outlined_, [this] {
+        if (!surface_) return;
+        const auto t0 = std::chrono::steady_clock::now();
+        // The skin as photographed, seen by both photos' cameras.
+        const PhotoMapping& m = rec_.mapping;
+        const auto segments = silhouette_segments(surface_->skin_patches(true), {photo_view(m, true), photo_view(m, false)}, 4);
+        outline_[0] = photo_pixels(segments[0], m, true);
+        outline_[1] = photo_pixels(segments[1], m, false);
+        outline_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    });
+    return outline_[front ? 0 : 1];
 }
 
 Image FacePreview::render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
@@ -136,12 +154,12 @@ Image FacePreview::render(const ViewRequest& view, int size, const std::map<std:
         if (e == library.end()) throw InputError("view", "expression", "no expression \"" + view.expression + "\" in the library");
         shown = std::make_shared<const FaceSurface>(build_face_surface(posed_input(input_, *surface_, {{&e->second, view.weight}})));
     }
-    const FaceInstance face = preview_instance(face_, rec_, input_);
+    const FaceInstance face = preview_instance(face_, rec_, input_, choice_);
     const Vec3d dir = view_direction(view.yaw_deg, view.pitch_deg);
     if (view.kind == ViewKind::Zebra) return render_zebra(face, *shown, dir, size);
     Shot shot = view_shot(face, *surface_, points_centre(*surface_), dir, 1.6);  // framed on the neutral face
     shot.format = Format{size, size, 1.0};
-    shot.settings.samples = 2;
+    make_preview_fast(shot.settings);
     return render_face_view(shot, face, *shown, SkinShading::Photo, photos);
 }
 

@@ -8,11 +8,13 @@
 #include "face/face_description.h"
 #include "face/face_surface.h"
 #include "face/head_fit.h"
+#include "face/photo_choice.h"
 #include "face/photo_reconstruction.h"
 #include "io/decoded_photos.h"
 #include "render/image.h"
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,9 @@ struct ViewRequest {
     ViewKind kind = ViewKind::Textured;
     std::string expression;  // "" or a library name
     double weight = 0;
+    bool operator==(const ViewRequest& o) const {
+        return yaw_deg == o.yaw_deg && pitch_deg == o.pitch_deg && kind == o.kind && expression == o.expression && weight == o.weight;
+    }
 };
 
 class FacePreview {
@@ -54,14 +59,18 @@ public:
     const std::vector<std::string>& warnings() const { return warnings_; }
     // Where the fitted head puts each landmark not placed on a photo (front: true), in its pixels.
     const std::map<std::string, Vec2d>& predicted(bool front) const { return front ? front_guess_ : side_guess_; }
-    // The built surface's outline as each photo's camera sees it (empty until built).
-    std::vector<PhotoSegment> outline(bool front) const;
+    // The built surface's outline as each photo's camera sees it (empty until built): made on
+    // the first call (both photos'), from one thread at a time (the session's), so that a move's
+    // view can start rendering before it.
+    const std::vector<PhotoSegment>& outline(bool front) const;
+    double outline_seconds() const { return outline_seconds_; }
     double seconds() const { return seconds_; }
-    // Where the rebuild's time went: "head_fit" (the model fitted to the points and outlines) and
-    // "surface" (the S3 build), seconds.
+    // Where the rebuild's time went: "head_fit" (the model fitted to the points and outlines),
+    // "surface" (the S3 build), "photo_choice" (when made), seconds.
     const std::map<std::string, double>& stage_seconds() const { return stages_; }
 
-    // The built face rendered `size` pixels square (needs built()).
+    // The built face rendered `size` pixels square (needs built()), with the renderer's fast
+    // preview settings (render/preview_fast.h: a move's view in tens of milliseconds).
     Image render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
                  DecodedPhotos& photos) const;
 
@@ -72,6 +81,12 @@ private:
     PhotoReconstruction rec_;
     FaceBuildInput input_;
     std::shared_ptr<const FaceSurface> surface_;
+    // The photo choice [S4.8] the view's skin reads: made with the head's fit and kept with the
+    // head (a move shifts it little; the refit makes it again).
+    std::shared_ptr<const PhotoChoice> choice_;
+    mutable std::once_flag outlined_;
+    mutable std::vector<PhotoSegment> outline_[2];  // front, side
+    mutable double outline_seconds_ = 0;
     std::optional<std::pair<std::string, std::string>> error_;
     std::vector<std::string> warnings_, head_warnings_;
     bool head_fitted_ = false;

@@ -5,6 +5,7 @@
 #include "face/grid_openings.h"
 #include "face/landmarks.h"
 #include "face/opening_corners.h"
+#include <tbb/parallel_invoke.h>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -325,10 +326,24 @@ Vec3d FaceSurface::landmark_point(const std::string& name, bool as_photographed)
     return as_photographed ? evaluate_photographed(uw.x, uw.y, lower) : evaluate(uw.x, uw.y, lower);
 }
 
+std::vector<BiquarticPatch> FaceSurface::skin_patches(bool as_photographed) const {
+    return as_photographed ? assemble_skin(fine_photographed, photographed) : assemble_skin(fine, openings);
+}
+
+size_t FaceSurface::patch_count() const {
+    const auto spans = [](const SplineSurface& s) { return size_t(s.u().spans()) * size_t(s.w().spans()); };
+    size_t n = skin_patch_count() + spans(mouth.cavity);
+    for (const auto& t : mouth.teeth)
+        if (t) n += spans(*t);
+    return n;
+}
+
 FacePatches FaceSurface::patches(bool with_reference) const {
     FacePatches out;
-    out.patches = assemble_skin(fine, openings);
-    if (with_reference) out.reference = assemble_skin(fine_photographed, photographed);
+    if (with_reference)  // the posed skin and the skin as photographed side by side
+        tbb::parallel_invoke([&] { out.patches = skin_patches(false); }, [&] { out.reference = skin_patches(true); });
+    else
+        out.patches = skin_patches(false);
     out.part.assign(out.patches.size(), FacePart::Skin);
     auto add = [&](const SplineSurface& s, FacePart part) {
         for (const BiquarticPatch& p : s.patches()) {

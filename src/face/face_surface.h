@@ -94,8 +94,13 @@ struct FaceSurface {
     // The patches; with `reference`, also each patch as photographed (else `reference` is empty:
     // an animated face takes its reference from its neutral build).
     FacePatches patches(bool reference = true) const;
+    // The skin's patches alone, posed or as photographed (`photographed`): the first
+    // skin_patch_count() of patches() or of its reference, in one assembly where patches() makes two.
+    std::vector<BiquarticPatch> skin_patches(bool photographed = false) const;
     // How many of those patches are skin (they come first, span (ku, kw) at ku + spans_u * kw).
     size_t skin_patch_count() const { return size_t(fine.u().spans()) * size_t(fine.w().spans()); }
+    // How many patches patches() gives (skin, mouth cavity, teeth), none of them assembled.
+    size_t patch_count() const;
 };
 
 FaceSurface build_face_surface(const FaceBuildInput& input);

@@ -10,8 +10,7 @@ namespace kao {
 
 SkinGrid photographed_skin(const FaceSurface& face) {
     SkinGrid g;
-    g.patches = face.patches().reference;
-    g.patches.resize(face.skin_patch_count());
+    g.patches = face.skin_patches(true);
     g.u_breaks = face.fine_photographed.u().breaks();
     g.w_breaks = face.fine_photographed.w().breaks();
     return g;

@@ -1,28 +1,76 @@
-// PNG output through OpenImageIO; a film shows its display window (the overscan cropped).
+// PNG output through OpenImageIO, to a file or into memory; a film shows its display window (the
+// overscan cropped).
 #include "io/png_output.h"
 #include "io/image_input.h"
 #include "base/error.h"
 #include "render/film_crop.h"
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 
 namespace kao {
 
 namespace {
 
-unsigned char encode(float linear) {
+// The sRGB curve's 8-bit code of a linear value.
+unsigned char encode_exactly(float linear) {
     const float v = std::clamp(linear, 0.0f, 1.0f);
     const float s = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
     return static_cast<unsigned char>(std::lround(s * 255.0f));
 }
 
-void write_rgb8(const std::string& path, int w, int h, const std::vector<unsigned char>& px) {
+// Where the code steps up: steps[b] is the least linear value whose code is b (b > 0), found once
+// by bisection on the curve itself (over the floats in [0, 1], ordered as their bits are), so that
+// a pixel's code is a search among 255 values instead of a power, and the same code.
+const std::array<float, 256>& code_steps() {
+    static const std::array<float, 256> steps = [] {
+        std::array<float, 256> s{};
+        const auto bits = [](float f) { uint32_t u; std::memcpy(&u, &f, 4); return u; };
+        const auto value = [](uint32_t u) { float f; std::memcpy(&f, &u, 4); return f; };
+        s[0] = -INFINITY;
+        for (int b = 1; b < 256; ++b) {
+            uint32_t lo = bits(0.0f), hi = bits(1.0f);  // encode(lo) < b <= encode(hi)
+            while (hi - lo > 1) {
+                const uint32_t mid = lo + (hi - lo) / 2;
+                (encode_exactly(value(mid)) >= b ? hi : lo) = mid;
+            }
+            s[size_t(b)] = value(hi);
+        }
+        return s;
+    }();
+    return steps;
+}
+
+unsigned char encode(float linear) {
+    if (std::isnan(linear)) return encode_exactly(linear);
+    const std::array<float, 256>& s = code_steps();
+    return static_cast<unsigned char>(std::upper_bound(s.begin() + 1, s.end(), linear) - s.begin() - 1);
+}
+
+// The pixels as a PNG at `path`, or, with `memory`, into it (the path then only names the
+// format) made for speed over size: the fastest deflate, no row filter (a third of the time).
+void write_rgb8(const std::string& path, int w, int h, const std::vector<unsigned char>& px,
+                OIIO::Filesystem::IOProxy* memory = nullptr) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw RenderError(path + ": cannot write a PNG: " + OIIO::geterror());
-    const OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
+    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+    if (memory) {
+        spec.attribute("compression", "zip:1");
+        spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
+    }
+    if ((memory && !out->set_ioproxy(memory)) || !out->open(path, spec) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
         throw RenderError(path + ": cannot write a PNG: " + out->geterror());
+}
+
+std::vector<unsigned char> srgb8(const Image& image) {
+    std::vector<unsigned char> px(image.rgb.size());
+    for (size_t i = 0; i < px.size(); ++i) px[i] = encode(image.rgb[i]);
+    return px;
 }
 
 }  // namespace
@@ -37,10 +85,13 @@ void write_png(const std::string& path, const Film& frame, const Vec3f& bg) {
     write_rgb8(path, film.width, film.height, px);
 }
 
-void write_png(const std::string& path, const Image& image) {
-    std::vector<unsigned char> px(image.rgb.size());
-    for (size_t i = 0; i < px.size(); ++i) px[i] = encode(image.rgb[i]);
-    write_rgb8(path, image.width, image.height, px);
+void write_png(const std::string& path, const Image& image) { write_rgb8(path, image.width, image.height, srgb8(image)); }
+
+std::vector<unsigned char> png_bytes(const Image& image) {
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    write_rgb8("image.png", image.width, image.height, srgb8(image), &memory);
+    return bytes;
 }
 
 }  // namespace kao

@@ -4,11 +4,15 @@
 #include "render/film.h"
 #include "render/image.h"
 #include <string>
+#include <vector>
 
 namespace kao {
 
 // A film's display window (the overscan cropped) composited over a flat background (scene-linear RGB).
 void write_png(const std::string& path, const Film& film, const Vec3f& background);
 void write_png(const std::string& path, const Image& image);
+// The same pixels as a PNG made in memory for speed over size (kao edit's views: a 320 px view
+// in about 3 ms where the file takes 7).
+std::vector<unsigned char> png_bytes(const Image& image);
 
 }  // namespace kao

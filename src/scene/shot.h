@@ -7,6 +7,7 @@
 #include "scene/lights.h"
 #include "face/face_description.h"
 #include "face/face_surface.h"
+#include "face/photo_choice.h"
 #include "face/photo_reconstruction.h"
 #include "scene/frame_rate.h"
 #include "scene/prop_mesh.h"
@@ -85,6 +86,9 @@ struct FaceInstance {
     // The neutral build's patches as photographed: every frame's texture reference (Pref), so
     // the photos stay on the skin however the expressions move it.
     std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
+    // The photo choice [S4.8] when the caller has one for this face (kao edit keeps its fitted
+    // head's while points move); else the binding makes it from the skin as photographed.
+    std::shared_ptr<const PhotoChoice> photo_choice;
     // The point a capture take's head turn rotates the face about (face frame): the centre of
     // the neutral build's neck landmarks nk_f, nk_b, nk_l, nk_r.
     Vec3d neck_pivot{0, 0, 0};

@@ -38,25 +38,33 @@ void cell_segments(const Vec3d p[4], const double f[4], const CentreValue& centr
 
 std::vector<SilhouetteSegment> silhouette_segments(const std::vector<BiquarticPatch>& patches, const Vec3d& view,
                                                    int samples_per_patch) {
+    return std::move(silhouette_segments(patches, std::vector<Vec3d>{view}, samples_per_patch).front());
+}
+
+std::vector<std::vector<SilhouetteSegment>> silhouette_segments(const std::vector<BiquarticPatch>& patches,
+                                                                const std::vector<Vec3d>& views, int samples_per_patch) {
     const int n = samples_per_patch + 1;
     std::vector<double> t(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k) t[size_t(k)] = double(k) / samples_per_patch;
     std::vector<Vec3d> points(size_t(n) * size_t(n)), normals(points.size());
-    std::vector<SilhouetteSegment> out;
+    std::vector<std::vector<SilhouetteSegment>> out(views.size());
     for (const BiquarticPatch& patch : patches) {
         patch.evaluate_grid(t.data(), n, t.data(), n, points.data(), normals.data());
-        for (int j = 0; j + 1 < n; ++j)
-            for (int i = 0; i + 1 < n; ++i) {
-                const size_t c[4] = {size_t(i + n * j), size_t(i + 1 + n * j), size_t(i + 1 + n * (j + 1)), size_t(i + n * (j + 1))};
-                Vec3d p[4];
-                double f[4];
-                for (int k = 0; k < 4; ++k) {
-                    p[k] = points[c[k]];
-                    f[k] = normals[c[k]].dot(view);
+        for (size_t v = 0; v < views.size(); ++v)
+            for (int j = 0; j + 1 < n; ++j)
+                for (int i = 0; i + 1 < n; ++i) {
+                    const size_t c[4] = {size_t(i + n * j), size_t(i + 1 + n * j), size_t(i + 1 + n * (j + 1)), size_t(i + n * (j + 1))};
+                    Vec3d p[4];
+                    double f[4];
+                    for (int k = 0; k < 4; ++k) {
+                        p[k] = points[c[k]];
+                        f[k] = normals[c[k]].dot(views[v]);
+                    }
+                    auto centre = [&] {
+                        return patch.normal(t[size_t(i)] + 0.5 / samples_per_patch, t[size_t(j)] + 0.5 / samples_per_patch).dot(views[v]);
+                    };
+                    cell_segments(p, f, centre, out[v]);
                 }
-                auto centre = [&] { return patch.normal(t[size_t(i)] + 0.5 / samples_per_patch, t[size_t(j)] + 0.5 / samples_per_patch).dot(view); };
-                cell_segments(p, f, centre, out);
-            }
     }
     return out;
 }

@@ -17,5 +17,9 @@ struct SilhouetteSegment {
 // (marching squares; a cell with four crossings pairs them by its centre's sign).
 std::vector<SilhouetteSegment> silhouette_segments(const std::vector<BiquarticPatch>& patches, const Vec3d& view,
                                                    int samples_per_patch = 16);
+// The same for several views at once (each view's segments, in its order): the sample grids
+// are evaluated once for all of them.
+std::vector<std::vector<SilhouetteSegment>> silhouette_segments(const std::vector<BiquarticPatch>& patches,
+                                                                const std::vector<Vec3d>& views, int samples_per_patch = 16);
 
 }  // namespace kao

@@ -1,6 +1,7 @@
 // The face surface build [S3.1-S3.2]: through every feature point, C2, local (moving the chin
 // leaves the forehead bit-identical, moving an eye corner leaves the chin bit-identical), and
-// fixing points kept by their own control points.
+// fixing points kept by their own control points; the skin's patches and the patch count without
+// assembling them all.
 #include "face/face_layout.h"
 #include "face/face_surface.h"
 #include "face/landmarks.h"
@@ -46,6 +47,21 @@ TEST(FaceSurface, PassesThroughEveryFeaturePoint) {
     for (const FeatureFit& fit : f.fits) worst = std::max(worst, fit.residual / f.face_width);
     EXPECT_LE(worst, 1e-9);
     EXPECT_EQ(f.fits.size(), landmark_table().size());
+}
+
+TEST(FaceSurface, SkinPatchesAndPatchCountAreThoseOfPatches) {
+    // The shortcuts the shader binding and kao edit take: the same patches, one assembly fewer.
+    const FaceSurface f = build(photos_of(synthetic_landmarks()));
+    const FacePatches all = f.patches();
+    EXPECT_EQ(f.patch_count(), all.patches.size());
+    EXPECT_EQ(f.patch_count(), f.patches(false).patches.size());
+    const std::vector<BiquarticPatch> posed = f.skin_patches(), photographed = f.skin_patches(true);
+    ASSERT_EQ(posed.size(), f.skin_patch_count());
+    ASSERT_EQ(photographed.size(), f.skin_patch_count());
+    for (size_t p = 0; p < posed.size(); ++p) {
+        EXPECT_EQ(posed[p].net(), all.patches[p].net()) << p;
+        EXPECT_EQ(photographed[p].net(), all.reference[p].net()) << p;
+    }
 }
 
 // The locality of S3 is the build's: one feature point moved in 3D, all others as they were. (The

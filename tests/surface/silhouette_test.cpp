@@ -1,5 +1,6 @@
 // Silhouette curves: on a paraboloid z = x^2 + y^2 seen along v = (1, 0, 0.3) the normal
-// (-2x, -2y, 1) is perpendicular to v exactly on the line x = 0.15, across the whole surface.
+// (-2x, -2y, 1) is perpendicular to v exactly on the line x = 0.15, across the whole surface; and
+// several views at once give each view's own segments.
 #include "surface/silhouette.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -41,6 +42,24 @@ TEST(Silhouette, IsWhereTheNormalIsPerpendicularToTheView) {
 TEST(Silhouette, NoneWhereTheSurfaceNeverTurnsAway) {
     // Seen from straight above, the paraboloid faces the viewer everywhere: no outline on it.
     EXPECT_TRUE(silhouette_segments({paraboloid()}, Vec3d(0, 0, 1), 16).empty());
+}
+
+TEST(Silhouette, SeveralViewsAtOnceAreEachViewsOwn) {
+    const BiquarticPatch whole = paraboloid();
+    const std::vector<BiquarticPatch> patches = {whole.sub_patch(0, 0.5, 0, 1), whole.sub_patch(0.5, 1, 0, 1)};
+    const std::vector<Vec3d> views = {Vec3d(1, 0, 0.3), Vec3d(0, 0, 1), Vec3d(0.2, -1, 0.5)};
+    const auto all = silhouette_segments(patches, views, 8);
+    ASSERT_EQ(all.size(), 3u);
+    for (size_t v = 0; v < views.size(); ++v) {
+        const auto one = silhouette_segments(patches, views[v], 8);
+        ASSERT_EQ(all[v].size(), one.size()) << v;
+        for (size_t k = 0; k < one.size(); ++k) {
+            EXPECT_EQ(all[v][k].a, one[k].a);
+            EXPECT_EQ(all[v][k].b, one[k].b);
+        }
+    }
+    EXPECT_TRUE(all[1].empty());
+    EXPECT_FALSE(all[2].empty());
 }
 
 }  // namespace

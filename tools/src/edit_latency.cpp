@@ -4,6 +4,7 @@
 #include "edit/edit_server.h"
 #include <httplib.h>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 #include <tbb/task_arena.h>
 #include <algorithm>
 #include <atomic>
@@ -31,6 +32,14 @@ struct Timed {
         total.insert(total.end(), t.total.begin(), t.total.end());
     }
 };
+
+// This process's processor time so far, every thread's, user and system.
+double cpu_seconds() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const auto sec = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+    return sec(ru.ru_utime) + sec(ru.ru_stime);
+}
 
 double at_fraction(std::vector<double> t, double f) {
     std::sort(t.begin(), t.end());
@@ -91,7 +100,9 @@ int measure(const EditLatencyOptions& o) {
         page.move_and_view(0, nullptr);  // warm-up: first allocations, TBB's threads
         page.move_and_view(1, nullptr);
         Timed quiet, refitting;
+        const double cpu0 = cpu_seconds();
         for (int k = 0; k < o.moves; ++k) page.move_and_view(k, &quiet);
+        const double cpu_per_move = (cpu_seconds() - cpu0) / o.moves;
         // The same moves while the head refits in the background (a refit at a time, each
         // asked as the page asks it): the moves answered while one ran.
         for (int k = 0, refits = 0; int(refitting.total.size()) < o.moves && refits < 4 * o.moves; ++refits) {
@@ -114,6 +125,9 @@ int measure(const EditLatencyOptions& o) {
              {"edit_move_to_view_seconds_p95", q["move_to_view_seconds_p95"]},
              {"edit_move_to_view_seconds_median", q["move_to_view_seconds_median"]},
              {"target_seconds_p95", 0.100},
+             // The processor time a move and its view take (server and client, every thread):
+             // what a busy machine's other work does not change.
+             {"edit_cpu_seconds_per_move_and_view", cpu_per_move},
              {"quiet", q},
              {"during_refit", r},
              {"edit_move_to_view_during_refit_seconds_p95", r["move_to_view_seconds_p95"]}};
