@@ -221,15 +221,15 @@ TEST(EditServer, AHugeBodyIsRefusedBeforeItIsRead) {
     const std::string file = s.file();
     const int c = raw_connection(s.port);
     ASSERT_GE(c, 0);
-    const size_t total = size_t(300) << 20;
+    const size_t total = size_t(300) << 20;  // the body's bytes: the move, then spaces
     const std::string head = "POST /api/move HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(s.port) +
                              "\r\nX-Kao-Token: " + s.server->token() +
-                             "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(total) + "\r\n\r\n" +
-                             kMovePrn;
-    std::atomic<size_t> sent{0};
+                             "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(total) + "\r\n\r\n";
+    std::atomic<size_t> sent{0};  // of the body
     std::thread sender([&] {
-        ::send(c, head.data(), head.size(), MSG_NOSIGNAL);
-        sent = head.size();
+        const std::string start = head + kMovePrn;
+        ::send(c, start.data(), start.size(), MSG_NOSIGNAL);
+        sent = start.size() - head.size();
         const std::string spaces(1 << 20, ' ');
         while (sent < total) {
             const ssize_t n = ::send(c, spaces.data(), std::min(spaces.size(), total - sent), MSG_NOSIGNAL);
