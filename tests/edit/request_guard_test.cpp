@@ -21,6 +21,14 @@ RequestFacts page_move() {
     return r;
 }
 
+// The guard refuses `r` with `status`, its message naming `what`.
+void expect_refusal(const RequestGuard& g, const RequestFacts& r, int status, const std::string& what) {
+    const auto refusal = g.check(r);
+    ASSERT_TRUE(refusal) << what;
+    EXPECT_EQ(refusal->status, status) << what;
+    EXPECT_NE(refusal->message.find(what), std::string::npos) << refusal->message;
+}
+
 int status_of(const RequestGuard& g, const RequestFacts& r) {
     const auto refusal = g.check(r);
     return refusal ? refusal->status : 0;
@@ -56,10 +64,7 @@ TEST(RequestGuard, AForeignHostIsRefused) {
     for (const char* host : {"evil.example", "evil.example:8017", "127.0.0.1:8018", "127.0.0.1", "localhost.evil.example:8017"}) {
         RequestFacts r = page_move();
         r.host = host;
-        const auto refusal = g.check(r);
-        ASSERT_TRUE(refusal) << host;
-        EXPECT_EQ(refusal->status, 403);
-        EXPECT_NE(refusal->message.find(host), std::string::npos) << refusal->message;
+        expect_refusal(g, r, 403, host);
     }
     RequestFacts none = page_move();
     none.host.reset();
@@ -71,10 +76,7 @@ TEST(RequestGuard, AForeignOriginIsRefused) {
     for (const char* origin : {"http://evil.example", "null", "https://127.0.0.1:8017", "http://127.0.0.1:8018"}) {
         RequestFacts r = page_move();
         r.origin = origin;
-        const auto refusal = g.check(r);
-        ASSERT_TRUE(refusal) << origin;
-        EXPECT_EQ(refusal->status, 403);
-        EXPECT_NE(refusal->message.find(origin), std::string::npos) << refusal->message;
+        expect_refusal(g, r, 403, origin);
     }
 }
 
