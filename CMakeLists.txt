@@ -63,10 +63,18 @@ function(kao_layer name)
   endif()
 endfunction()
 
+# CHOLMOD (libsuitesparse-dev): the head net's sparse Cholesky, supernodal (face/head_net). No CMake
+# config on Debian 12: its header and library by name.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(kao_cholmod INTERFACE)
+target_include_directories(kao_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(kao_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+
 kao_layer(base       USES Imath::Imath TBB::tbb)
 kao_layer(surface    USES kao_base Eigen3::Eigen)
 kao_layer(tessellate USES kao_surface TBB::tbb)
-kao_layer(face       USES kao_surface)
+kao_layer(face       USES kao_surface kao_cholmod)
 kao_layer(expression USES kao_face kao_surface Eigen3::Eigen)
 kao_layer(scene      USES kao_expression kao_face kao_surface)
 kao_layer(render     USES kao_tessellate kao_scene embree TBB::tbb)
@@ -112,11 +120,11 @@ target_link_libraries(kao PRIVATE kao_cli)
 add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/cycles_meshes.cpp
                tools/src/image_error.cpp tools/src/expression_truth.cpp tools/src/motion_truth.cpp
                tools/src/photographer.cpp tools/src/arkit_shapes.cpp tools/src/ray_ceiling.cpp
-               tools/src/edit_latency.cpp)
+               tools/src/edit_latency.cpp tools/src/likeness.cpp)
 target_compile_options(kao_bench PRIVATE ${KAO_WARNINGS})
 # The Cycles scene's patch atlas (export/patch_atlas); kao edit's server (--edit), whose client
-# file compiles with httplib's flags as the tests' do.
-target_link_libraries(kao_bench PRIVATE kao_export kao_edit)
+# file compiles with httplib's flags as the tests' do; the likeness bench's views (inspection_views).
+target_link_libraries(kao_bench PRIVATE kao_export kao_edit kao_inspection)
 set_source_files_properties(tools/src/edit_latency.cpp PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS_OTHER}")
 add_executable(kao_photograph tools/src/photograph.cpp tools/src/photographer.cpp)
 target_compile_options(kao_photograph PRIVATE ${KAO_WARNINGS})

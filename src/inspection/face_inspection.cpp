@@ -115,6 +115,22 @@ std::shared_ptr<const PhotoProjection> photo_choice_colours(const FaceInstance& 
                                                    face.reconstruction.mapping, face.transform.inverse(), choice);
 }
 
+// The fitted head's triangles in the world, with area-weighted vertex normals.
+PropMesh fitted_head_mesh(const FittedHeadMesh& head, const FaceInstance& face) {
+    PropMesh m;
+    for (const Vec3d& v : *head.vertices) m.positions.push_back(to_float(transform_point(face.transform, v)));
+    m.normals.assign(m.positions.size(), Vec3f(0.0f));
+    for (const auto& t : *head.triangles) {
+        const Vec3f n = (m.positions[size_t(t[1])] - m.positions[size_t(t[0])]).cross(m.positions[size_t(t[2])] - m.positions[size_t(t[0])]);
+        for (int k : t) {
+            m.normals[size_t(k)] += n;
+            m.indices.push_back(uint32_t(k));
+        }
+    }
+    for (Vec3f& n : m.normals) n = n.length() > 0 ? n.normalized() : Vec3f(0, 0, 1);
+    return m;
+}
+
 // [S3.5, Fig. 12] Patches in the face's place with reflection lines, unlit. Framed closer than the
 // photo renders, so the face's small patches (and a G1 build's kinks at their borders) are large
 // enough to see; more samples, as the stripes are fine.
@@ -156,6 +172,8 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001), photos);
     render_view(out("model_three_quarter.png"), face, s, kThreeQuarterView, photos);
     render_view(out("model_top.png"), face, s, Vec3d(0, 1, 0.05), photos);
+    // From below the chin: the neck's end is closed skin, never the inside of the head.
+    render_view(out("model_below.png"), face, s, Vec3d(0, -1, 0.35), photos);
     // Where the side photo is stretched most [S4.8]: the back of the head and the neck, and the
     // side the side photo does not show (its colours mirrored from the shown side).
     render_view(out("model_back.png"), face, s, Vec3d(0, 0.15, -1), photos);
@@ -168,6 +186,12 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     std::vector<BiquarticPatch> g1;
     for (const BiquarticPatch& p : c2) g1.push_back(bicubic_comparison(p));
     render_zebra(out("zebra_c2.png"), face, s, c2, kThreeQuarterView);
+    if (head.vertices && head.triangles) {  // the fitted head's own reflection lines, to compare
+        Shot shot = view_shot(face, s, face_centre(s), kThreeQuarterView, 1.0);
+        shot.settings.samples = 16;
+        write_png(out("zebra_fitted_head.png"), render_zebra_view(std::move(shot), fitted_head_mesh(head, face)),
+                  kInspectionBackground);
+    }
     render_zebra(out("zebra_g1_bicubic.png"), face, s, std::move(g1), kThreeQuarterView);
     write_turntable(out("turntable.png"), face, s, photos);
 }

@@ -64,4 +64,16 @@ Film render_zebra_view(Shot view, const FaceInstance& face, std::vector<Biquarti
     return renderer.render(1).film;
 }
 
+Film render_zebra_view(Shot view, PropMesh mesh) {
+    Prop prop;
+    prop.file = "mesh";
+    mesh.triangle_material.assign(mesh.triangle_count(), 0);
+    prop.mesh = std::move(mesh);
+    prop.materials = {PropMaterial{}};
+    view.props = {std::move(prop)};
+    const ZebraShader zebra;
+    const FrameRenderer renderer(view, {&zebra}, {});
+    return renderer.render(1).film;
+}
+
 }  // namespace kao

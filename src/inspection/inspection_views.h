@@ -39,5 +39,8 @@ Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s
 // [S3.5, Fig. 12] `patches` in the face's place with reflection lines, unlit, rendered in `view`
 // (a view_shot, its samples and format the caller's): the inspection's zebra and kao edit's.
 Film render_zebra_view(Shot view, const FaceInstance& face, std::vector<BiquarticPatch> patches);
+// The same reflection lines on a triangle mesh in the face's place (its vertex normals
+// interpolated): the fitted head model's own zebra, to compare the build's with.
+Film render_zebra_view(Shot view, PropMesh mesh);
 
 }  // namespace kao

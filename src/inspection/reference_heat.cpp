@@ -5,6 +5,7 @@
 #include "inspection/inspection_views.h"
 #include "io/png_output.h"
 #include "render/frame_renderer.h"
+#include "render/reference_head.h"
 #include "shaders/distance_heat.h"
 #include <cmath>
 #include <filesystem>
@@ -12,20 +13,6 @@
 namespace kao {
 
 namespace {
-
-// The reference mesh as a ray-traced triangle mesh (one patch, no (u, w)).
-TriangleMesh traced_mesh(const TexturedMesh& m) {
-    TriangleMesh t;
-    t.positions = m.positions;
-    t.normals = m.normals;
-    t.indices = m.indices;
-    t.vertex_patch.assign(m.vertex_count(), 0);
-    t.vertex_uw.assign(m.vertex_count(), Vec2f(0.0f));
-    t.triangle_patch.assign(m.triangle_count(), 0);
-    t.quad_start.assign(m.triangle_count(), 0);
-    t.corner_uw.assign(m.indices.size(), Vec2f(0.0f));
-    return t;
-}
 
 // The colour scale along the bottom: -full scale at the left, +full scale at the right.
 void draw_legend(Image& img) {
@@ -66,7 +53,8 @@ void write_reference_heat(const std::string& dir, const FaceInstance& face, cons
     namespace fs = std::filesystem;
     fs::create_directories(dir);
     const RayDevice device;
-    const RayScene reference(device, traced_mesh(load_gltf_mesh(reference_mesh)), {0});
+    const TexturedMesh mesh = load_gltf_mesh(reference_mesh);
+    const RayScene reference(device, traced_triangles(mesh.positions, mesh.normals, mesh.indices), {0});
     const double side = face.reconstruction.mapping.side_sign;
     render_heat((fs::path(dir) / "reference_heat_front.png").string(), face, s, reference, Vec3d(0, 0, 1));
     render_heat((fs::path(dir) / "reference_heat_side.png").string(), face, s, reference,

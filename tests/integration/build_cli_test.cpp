@@ -123,7 +123,7 @@ TEST(BuildCli, InspectWritesThePicturesAUserLooksAt) {
                             " --reference-mesh " + lee + "scan/LeePerrySmith.glb >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     for (const char* f : {"reference_heat_front.png", "reference_heat_side.png", "front_points.png", "side_points.png",
-                          "front_patches.png", "model_front.png", "model_side.png", "model_three_quarter.png", "model_top.png",
+                          "front_patches.png", "model_front.png", "model_side.png", "model_three_quarter.png", "model_top.png", "model_below.png",
                           "model_back.png", "model_far_side.png", "photo_choice.png", "photo_choice_back.png", "zebra_c2.png",
                           "zebra_g1_bicubic.png", "turntable.png"})
         EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0, 1000u) << f;

@@ -1,5 +1,6 @@
-// The test heads of scenes/faces/test-heads/ (issue 12): the CC BY 3.0 demo scan deformed by the
-// smooth fields their deformation.json files name. Each is regenerated here by
+// The test heads of scenes/faces/test-heads/ (issues 12 and 27): the CC BY 3.0 demo scan deformed
+// by the smooth fields their deformation.json files name, and identities of the head model their
+// identity.json files give (shapes from elsewhere than the demo scan). Each is regenerated here by
 // tools/make-test-head (its mesh is not committed), its committed landmarks compared with the
 // regenerated ones (so the committed photos are the tool's), then `kao build` of its committed
 // face file is measured against its regenerated mesh. Its distances to its mesh must be at most
@@ -29,7 +30,7 @@ constexpr double kOutlineTarget = 0.01;  // of the face width
 std::vector<fs::path> test_heads() {
     std::vector<fs::path> heads;
     for (const auto& e : fs::directory_iterator(kSource + "/scenes/faces/test-heads"))
-        if (fs::exists(e.path() / "deformation.json")) heads.push_back(e.path());
+        if (fs::exists(e.path() / "deformation.json") || fs::exists(e.path() / "identity.json")) heads.push_back(e.path());
     std::sort(heads.begin(), heads.end());
     return heads;
 }
@@ -97,6 +98,21 @@ TEST(TestHeads, ABadDeformationFileIsExitTwoNamingTheKey) {
     const auto range = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
     EXPECT_EQ(range.code, 2);
     EXPECT_NE(range.err.find("/face_length: expected a number in [0.8, 1.25], got 2"), std::string::npos) << range.err;
+    EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
+}
+
+TEST(TestHeads, ABadIdentityFileIsExitTwoNamingTheKey) {
+    ScratchDir dir("test_head_bad_identity");
+    fs::create_directories(dir / "bad");
+    std::ofstream(dir / "bad" / "identity.json") << R"({"name": "bad", "identity": [0.5, 1.0]})";
+    const auto run = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.err.find("identity.json: /identity: expected 100 coefficients"), std::string::npos) << run.err;
+    std::vector<double> c(100, 0.0);
+    std::ofstream(dir / "bad" / "identity.json") << nlohmann::json{{"identity", c}, {"expression", {{"eyeBlink_X", 1}}}}.dump();
+    const auto shape = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
+    EXPECT_EQ(shape.code, 2);
+    EXPECT_NE(shape.err.find("/expression/eyeBlink_X: not an expression shape of the head model"), std::string::npos) << shape.err;
     EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
 }
 

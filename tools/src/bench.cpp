@@ -12,6 +12,7 @@
 #include "cycles_scene.h"
 #include "edit_latency.h"
 #include "expression_truth.h"
+#include "likeness.h"
 #include "ray_ceiling.h"
 #include "image_error.h"
 #include "base/exit_codes.h"
@@ -340,6 +341,13 @@ int main(int argc, char** argv) {
     app.add_flag("--animated", animated, "Instead: time every frame's decode + rebuild of the shot's animated faces");
     bool truth = false;
     kao::ExpressionTruthOptions t;
+    kao::LikenessOptions likeness;
+    std::vector<std::string> likeness_files;
+    app.add_option("--likeness", likeness_files,
+                   "Instead: FACE.json HEAD.glb: the built face's normals against its true head's through ten cameras")
+        ->expected(2);
+    app.add_option("--surface", likeness.surface, "--likeness: build (default), net or fitted-head: what stands for the face");
+    app.add_option("--size", likeness.size, "--likeness: each view's size in pixels")->check(CLI::Range(64, 4096));
     app.add_flag("--expression-truth", truth,
                  "Instead: the ARKit library against the head model's own motion on seeded identities (JSON on stdout)");
     app.add_option("--seed", t.seed, "--expression-truth: the identities' seed (std::mt19937_64)");
@@ -384,6 +392,12 @@ int main(int argc, char** argv) {
     }
     if (truth) return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_expression_truth(t); });
     if (edit) return kao::run_edit_latency(edit_options);
+    if (!likeness_files.empty()) {
+        likeness.face = likeness_files[0];
+        likeness.reference = likeness_files[1];
+        if (app.count("--out")) likeness.out = out;
+        return kao::run_with_exit_codes("kao_bench", [&] { return kao::run_likeness(likeness); });
+    }
     if (!face_path.empty()) return bench_face(face_path, rebuilds);
     if (preview) {
         if (app.count("--width") == 0) width = 960;
