@@ -87,33 +87,30 @@ TEST(TestHeads, EachIsWithinOneAndAHalfTimesTheDemoFacesFigures) {
     }
 }
 
+// Writes `text` as DIR/bad/FILE and expects make-test-head to refuse it with exit 2, naming `expected`.
+void expect_refused(const ScratchDir& dir, const std::string& file, const std::string& text, const std::string& expected) {
+    fs::create_directories(dir / "bad");
+    std::ofstream(dir / "bad" / file) << text;
+    const auto run = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
+    EXPECT_EQ(run.code, 2) << file << ": " << text;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
+}
+
 TEST(TestHeads, ABadDeformationFileIsExitTwoNamingTheKey) {
     ScratchDir dir("test_head_bad");
-    fs::create_directories(dir / "bad");
-    std::ofstream(dir / "bad" / "deformation.json") << R"({"name": "bad", "nose_sise": 1.2})";
-    const auto run = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
-    EXPECT_EQ(run.code, 2);
-    EXPECT_NE(run.err.find("deformation.json: /nose_sise: unknown parameter"), std::string::npos) << run.err;
-    std::ofstream(dir / "bad" / "deformation.json") << R"({"face_length": 2})";
-    const auto range = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
-    EXPECT_EQ(range.code, 2);
-    EXPECT_NE(range.err.find("/face_length: expected a number in [0.8, 1.25], got 2"), std::string::npos) << range.err;
-    EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
+    expect_refused(dir, "deformation.json", R"({"name": "bad", "nose_sise": 1.2})",
+                   "deformation.json: /nose_sise: unknown parameter");
+    expect_refused(dir, "deformation.json", R"({"face_length": 2})", "/face_length: expected a number in [0.8, 1.25], got 2");
 }
 
 TEST(TestHeads, ABadIdentityFileIsExitTwoNamingTheKey) {
     ScratchDir dir("test_head_bad_identity");
-    fs::create_directories(dir / "bad");
-    std::ofstream(dir / "bad" / "identity.json") << R"({"name": "bad", "identity": [0.5, 1.0]})";
-    const auto run = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
-    EXPECT_EQ(run.code, 2);
-    EXPECT_NE(run.err.find("identity.json: /identity: expected 100 coefficients"), std::string::npos) << run.err;
-    std::vector<double> c(100, 0.0);
-    std::ofstream(dir / "bad" / "identity.json") << nlohmann::json{{"identity", c}, {"expression", {{"eyeBlink_X", 1}}}}.dump();
-    const auto shape = run_tool(kSource + "/tools/make-test-head", (dir / "bad").string(), dir);
-    EXPECT_EQ(shape.code, 2);
-    EXPECT_NE(shape.err.find("/expression/eyeBlink_X: not an expression shape of the head model"), std::string::npos) << shape.err;
-    EXPECT_FALSE(fs::exists(dir / "bad" / "bad.glb"));
+    expect_refused(dir, "identity.json", R"({"name": "bad", "identity": [0.5, 1.0]})",
+                   "identity.json: /identity: expected 100 coefficients");
+    const std::vector<double> c(100, 0.0);
+    expect_refused(dir, "identity.json", nlohmann::json{{"identity", c}, {"expression", {{"eyeBlink_X", 1}}}}.dump(),
+                   "/expression/eyeBlink_X: not an expression shape of the head model");
 }
 
 }  // namespace

@@ -56,11 +56,26 @@ TEST(LikenessBench, AFacesOwnHeadIsNearerThanAnotherHead) {
     EXPECT_NEAR(share, 1.0, 1e-9);
 }
 
+// The bench on model-a's face against `reference` (one mesh primitive, or none when empty):
+// exit 2 with a message naming the file and containing `expected`.
+void expect_refused(const ScratchDir& dir, const std::string& file, const nlohmann::json& primitive,
+                    kao::test::GltfBuilder& glb, const std::string& expected) {
+    if (!primitive.is_null()) {
+        glb.doc["meshes"] = {{{"primitives", {primitive}}}};
+        glb.doc["nodes"] = {{{"mesh", 0}}};
+        glb.doc["scenes"] = {{{"nodes", {0}}}};
+    }
+    const std::string path = glb.write_glb((dir / file).string());
+    const std::string face = kSource + "/scenes/faces/test-heads/model-a/face.json";
+    const auto run = run_tool(KAO_BENCH_BINARY, "--likeness " + face + " " + path + " --size 64", dir);
+    EXPECT_EQ(run.code, 2) << file;
+    EXPECT_NE(run.err.find(file), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+}
+
 TEST(LikenessBench, AReferenceThatIsNotAHeadIsExitTwoNamingIt) {
     ScratchDir dir("likeness_bad");
-    const std::string face = kSource + "/scenes/faces/test-heads/model-a/face.json";
     // A cube round the whole head (the model's centimetres): it lies nowhere near the face's points.
-    kao::test::GltfBuilder cube;
     std::vector<float> p;
     for (int k = 0; k < 8; ++k)
         for (int a = 0; a < 3; ++a) p.push_back((k >> a) & 1 ? 30.0f : -30.0f);
@@ -68,31 +83,17 @@ TEST(LikenessBench, AReferenceThatIsNotAHeadIsExitTwoNamingIt) {
     std::vector<uint32_t> tris;
     for (size_t q = 0; q < quads.size(); q += 4)
         for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) tris.push_back(quads[q + k]);
-    cube.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", cube.floats(p, "VEC3")}}},
-                                            {"indices", cube.accessor(tris, "SCALAR")}}}}}};
-    cube.doc["nodes"] = {{{"mesh", 0}}};
-    cube.doc["scenes"] = {{{"nodes", {0}}}};
-    const std::string cube_path = cube.write_glb((dir / "cube.glb").string());
-    const auto boxed = run_tool(KAO_BENCH_BINARY, "--likeness " + face + " " + cube_path + " --size 64", dir);
-    EXPECT_EQ(boxed.code, 2);
-    EXPECT_NE(boxed.err.find("cube.glb"), std::string::npos) << boxed.err;
-    EXPECT_NE(boxed.err.find("expected a head"), std::string::npos) << boxed.err;
+    kao::test::GltfBuilder cube;
+    expect_refused(dir, "cube.glb",
+                   {{"attributes", {{"POSITION", cube.floats(p, "VEC3")}}}, {"indices", cube.accessor(tris, "SCALAR")}},
+                   cube, "expected a head");
     // An empty GLB: no meshes at all.
     kao::test::GltfBuilder empty;
-    const std::string empty_path = empty.write_glb((dir / "empty.glb").string());
-    const auto none = run_tool(KAO_BENCH_BINARY, "--likeness " + face + " " + empty_path + " --size 64", dir);
-    EXPECT_EQ(none.code, 2);
-    EXPECT_NE(none.err.find("empty.glb"), std::string::npos) << none.err;
+    expect_refused(dir, "empty.glb", nullptr, empty, "mesh");
     // A mesh with no triangles: the cube's corners as points.
     kao::test::GltfBuilder dots;
-    dots.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", dots.floats(p, "VEC3")}}}, {"mode", 0}}}}}};
-    dots.doc["nodes"] = {{{"mesh", 0}}};
-    dots.doc["scenes"] = {{{"nodes", {0}}}};
-    const std::string dots_path = dots.write_glb((dir / "points.glb").string());
-    const auto pointy = run_tool(KAO_BENCH_BINARY, "--likeness " + face + " " + dots_path + " --size 64", dir);
-    EXPECT_EQ(pointy.code, 2);
-    EXPECT_NE(pointy.err.find("points.glb"), std::string::npos) << pointy.err;
-    EXPECT_NE(pointy.err.find("TRIANGLES"), std::string::npos) << pointy.err;
+    expect_refused(dir, "points.glb", {{"attributes", {{"POSITION", dots.floats(p, "VEC3")}}}, {"mode", 0}}, dots,
+                   "TRIANGLES");
 }
 
 }  // namespace
