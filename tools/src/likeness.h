@@ -58,7 +58,7 @@ const std::vector<LikenessCamera>& likeness_cameras();
 LikenessFigures measure_likeness(const LikenessOptions& options);
 
 // tools/bench --likeness: measure_likeness's figures as one JSON line on stdout (the names are a
-// contract: README, tools/bench). Returns the exit code.
+// contract: docs/DEVELOPING.md, tools/bench). Returns the exit code.
 int run_likeness(const LikenessOptions& options);
 
 }  // namespace kao
