@@ -256,9 +256,9 @@ std::vector<unsigned char> EditSession::view_png(const ViewRequest& view) {
 }
 
 // On the session's thread or ViewAhead's: reads only what no request changes (the preview
-// given, the library, the photos' cache, which locks itself).
+// given, the library, the photos' cache and the views' renderer, which lock themselves).
 std::vector<unsigned char> EditSession::render_png(const FacePreview& preview, const ViewRequest& view) {
-    return png_bytes(preview.render(view, options_.view_size, library_, photos_));
+    return png_bytes(preview.render(view, options_.view_size, library_, photos_, &views_));
 }
 
 }  // namespace kao

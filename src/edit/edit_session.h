@@ -7,6 +7,7 @@
 #include "edit/face_preview.h"
 #include "edit/head_refit.h"
 #include "edit/view_ahead.h"
+#include "edit/view_renderer.h"
 #include "expression/expression.h"
 #include "face/face_description.h"
 #include "io/decoded_photos.h"
@@ -107,7 +108,8 @@ private:
     std::unique_ptr<HeadRefit> refit_;  // after photos_: it reads them until it is done
     unsigned long generation_ = 0;
     std::optional<ViewRequest> last_view_;
-    ViewAhead ahead_;  // last: its render reads the preview, the photos and the library
+    ViewRenderer views_;  // the textured views' tessellation work, kept from build to build
+    ViewAhead ahead_;  // last: its render reads the preview, the photos, the library and views_
 };
 
 }  // namespace kao

@@ -1,5 +1,6 @@
 // FacePreview: the rebuild, the predictions and the views behind `kao edit`'s page.
 #include "edit/face_preview.h"
+#include "edit/view_renderer.h"
 #include "base/error.h"
 #include "face/neutral_input.h"
 #include "inspection/inspection_views.h"
@@ -105,6 +106,7 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
             input_ = neutral_input(face_, rec_, std::move(head));
             surface_ = std::make_shared<const FaceSurface>(build_face_surface(input_));
             lap(stages_["surface"]);
+            framing_ = keep ? keep_head_of->framing_ : ViewFraming{points_centre(*surface_), head_height(*surface_)};
             if (keep) choice_ = keep_head_of->choice_;
             if (!choice_) {
                 choice_ = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(*surface_), face_.params.texture));
@@ -146,7 +148,7 @@ const std::vector<PhotoSegment>& FacePreview::outline(bool front) const {
 }
 
 Image FacePreview::render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
-                          DecodedPhotos& photos) const {
+                          DecodedPhotos& photos, ViewRenderer* kept) const {
     if (!surface_) throw InputError(face_.path, "", "the face is not built yet");
     std::shared_ptr<const FaceSurface> shown = surface_;
     if (!view.expression.empty() && view.weight != 0) {
@@ -157,10 +159,11 @@ Image FacePreview::render(const ViewRequest& view, int size, const std::map<std:
     const FaceInstance face = preview_instance(face_, rec_, input_, choice_);
     const Vec3d dir = view_direction(view.yaw_deg, view.pitch_deg);
     if (view.kind == ViewKind::Zebra) return render_zebra(face, *shown, dir, size);
-    Shot shot = view_shot(face, *surface_, points_centre(*surface_), dir, 1.6);  // framed on the neutral face
-    shot.format = Format{size, size, 1.0};
-    make_preview_fast(shot.settings);
-    return render_face_view(shot, face, *shown, SkinShading::Photo, photos);
+    Shot view_of_face = view_shot(face, framing_.head_height, framing_.centre, dir, 1.6);  // framed on the neutral face
+    view_of_face.format = Format{size, size, 1.0};
+    make_preview_fast(view_of_face.settings);
+    const Shot shot = face_view_shot(std::move(view_of_face), face, std::move(shown), SkinShading::Photo);
+    return kept ? kept->render(shot, photos) : render_face_view(shot, photos);
 }
 
 }  // namespace kao

@@ -40,6 +40,16 @@ struct ViewRequest {
     }
 };
 
+class ViewRenderer;
+
+// Where the textured views look and how much they take in: the feature points' centre and the
+// head's height (vertex to chin) of a build. Kept with the head: moves keep the views' camera
+// still (so a view's tessellation can be kept: edit/view_renderer), and a refit frames again.
+struct ViewFraming {
+    Vec3d centre{0, 0, 0};
+    double head_height = 1;
+};
+
 class FacePreview {
 public:
     // `face`: as read, points perhaps incomplete. Rebuilds when every point is placed; otherwise
@@ -69,10 +79,13 @@ public:
     // "surface" (the S3 build), "photo_choice" (when made), seconds.
     const std::map<std::string, double>& stage_seconds() const { return stages_; }
 
-    // The built face rendered `size` pixels square (needs built()), with the renderer's fast
-    // preview settings (render/preview_fast.h: a move's view in tens of milliseconds).
+    // The built face rendered `size` pixels square (needs built()), the textured views with the
+    // renderer's fast preview settings (render/preview_fast.h: a move's view in tens of
+    // milliseconds) framed by framing(). With `kept`, a textured view goes through it: the same
+    // image, with the tessellation work of the builds it rendered before kept where it holds.
     Image render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
-                 DecodedPhotos& photos) const;
+                 DecodedPhotos& photos, ViewRenderer* kept = nullptr) const;
+    const ViewFraming& framing() const { return framing_; }
 
 private:
     void predict_unplaced(const FittedHead& fit, const HeadModel& model);
@@ -84,6 +97,7 @@ private:
     // The photo choice [S4.8] the view's skin reads: made with the head's fit and kept with the
     // head (a move shifts it little; the refit makes it again).
     std::shared_ptr<const PhotoChoice> choice_;
+    ViewFraming framing_;  // made with the head's fit and kept with the head, as the photo choice
     mutable std::once_flag outlined_;
     mutable std::vector<PhotoSegment> outline_[2];  // front, side
     mutable double outline_seconds_ = 0;

@@ -19,12 +19,18 @@ Vec3d face_centre(const FaceSurface& s) {
     return (s.fit("zy_l")->on_surface + s.fit("zy_r")->on_surface + s.fit("prn")->on_surface * 2.0) / 4.0;
 }
 
+double head_height(const FaceSurface& s) { return (s.fit("v")->on_surface - s.fit("me")->on_surface).length(); }
+
 Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& centre, const Vec3d& dir, double height) {
+    return view_shot(face, head_height(s), centre, dir, height);
+}
+
+Shot view_shot(const FaceInstance& face, double head, const Vec3d& centre, const Vec3d& dir, double height) {
     Shot shot;
     shot.path = face.description.path;
     shot.format = Format{640, 640, 1.0};
     shot.settings.samples = 4;
-    const double size = (s.fit("v")->on_surface - s.fit("me")->on_surface).length() * height;
+    const double size = head * height;
     CameraKey key;
     key.position = centre + dir.normalized() * (size * 4.0);
     key.look_at = centre;
@@ -45,16 +51,25 @@ Image film_image(const Film& frame, const Vec3f& bg) {
     return img;
 }
 
+Shot face_view_shot(Shot view, const FaceInstance& face, std::shared_ptr<const FaceSurface> s, SkinShading skin) {
+    view.faces = {face};
+    view.faces[0].built = std::move(s);  // the very surface inspected
+    view.faces[0].skin = skin;
+    return view;
+}
+
 Image render_face_view(Shot view, const FaceInstance& face, const FaceSurface& s, SkinShading skin,
                        DecodedPhotos& photos, std::shared_ptr<const PhotoProjection> projection) {
-    view.faces = {face};
-    view.faces[0].built = std::make_shared<const FaceSurface>(s);  // the very surface inspected
-    view.faces[0].skin = skin;
-    ShotBinding bound = bind_shot(view, photos);
+    const Shot shot = face_view_shot(std::move(view), face, std::make_shared<const FaceSurface>(s), skin);
+    ShotBinding bound = bind_shot(shot, photos);
     if (projection)
-        bound.shaders.owned[face_slot(view, 0, FacePart::Skin)] =
+        bound.shaders.owned[face_slot(shot, 0, FacePart::Skin)] =
             std::make_unique<SkinShader>(projection, SkinShader::Mode::Photo);
     return film_image(bound.renderer()->render(1).film);
+}
+
+Image render_face_view(const Shot& shot, DecodedPhotos& photos) {
+    return film_image(bind_shot(shot, photos).renderer()->render(shot.frame_start).film);
 }
 
 Film render_zebra_view(Shot view, const FaceInstance& face, std::vector<BiquarticPatch> patches) {

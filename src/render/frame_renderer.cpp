@@ -116,6 +116,27 @@ FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*>
     if (shot.settings.preview_fast) dice_preview_meshes();
 }
 
+FrameRenderer::FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders,
+                             std::vector<const Emitter*> emitters, StillGeometry geometry)
+    : shot_(shot), shaders_(std::move(shaders)), emitters_(std::move(emitters)), animated_(has_animation(shot)),
+      world_(std::move(geometry.world)),
+      preview_irradiance_(shot.settings.preview_fast ? preview_irradiance(emitters_) : decltype(preview_irradiance_){}),
+      still_scene_(std::move(geometry.scene)) {
+    if (animated_) throw RenderError(shot.path + ": a shot with an animated face has no still geometry");
+    if (!still_scene_ || !world_.network) throw RenderError(shot.path + ": still geometry without a world or a scene");
+}
+
+std::shared_ptr<const RayScene> preview_scene(const RayDevice& device, const FrameState& state, TriangleMesh mesh,
+                                              std::shared_ptr<const PropMesh> props) {
+    std::shared_ptr<const MeshVertices> reference_vertices;
+    if (state.reference) reference_vertices = std::make_shared<const MeshVertices>(vertices_on(mesh, *state.reference));
+    auto scene = std::make_shared<RayScene>(device, std::move(mesh), *state.patch_surface, ray_spheres(state), SceneMotion{},
+                                            std::move(props));
+    scene->set_reference(state.reference);
+    scene->set_reference_vertices(std::move(reference_vertices));
+    return scene;
+}
+
 void FrameRenderer::dice_preview_meshes() {
     // The sampled frames grouped by topology (lips that touch at rest join their borders, and part
     // as the mouth opens), each group's plans merged count by count.
@@ -140,19 +161,17 @@ void FrameRenderer::dice_preview_meshes() {
         if (same == groups.end()) groups.push_back({state.network, state.reference, own});
         else take_finer(same->plan, own);
     }
+    if (!animated_ && !groups.empty()) {
+        // A still shot (its surfaces the same at every frame, only the camera moving): one scene.
+        const FrameState state = state_at(shot_.frame_start);
+        still_scene_ = preview_scene(device_, state, dice(*groups.front().network, groups.front().plan), props_);
+        return;
+    }
     for (const Group& g : groups) {
-        PreviewMesh m{g.network, dice(*g.network, g.plan), g.reference, nullptr, nullptr};
+        PreviewMesh m{g.network, dice(*g.network, g.plan), g.reference, nullptr};
         if (g.reference) m.reference_vertices = std::make_shared<const MeshVertices>(vertices_on(m.mesh, *g.reference));
         preview_meshes_.push_back(std::move(m));
     }
-    if (animated_ || preview_meshes_.empty()) return;
-    // A still shot (its surfaces the same at every frame, only the camera moving): one scene.
-    PreviewMesh& still = preview_meshes_.front();
-    const FrameState state = state_at(shot_.frame_start);
-    auto scene = std::make_shared<RayScene>(device_, still.mesh, *state.patch_surface, ray_spheres(state), SceneMotion{}, props_);
-    scene->set_reference(state.reference);
-    scene->set_reference_vertices(still.reference_vertices);
-    still.scene = std::move(scene);
 }
 
 namespace {
@@ -222,9 +241,9 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     r.seconds.evaluate = since(t0);
     throw_if_stopped(stop);
 
-    if (!preview_meshes_.empty() && preview_meshes_.front().scene) {
-        // A still shot's preview: every frame traces the one scene made with the renderer.
-        p->scene = preview_meshes_.front().scene;
+    if (still_scene_) {
+        // A still shot's one scene, the preview's or the caller's: every frame traces it.
+        p->scene = still_scene_;
         r.triangles = p->scene->mesh().triangle_count();
         return p;
     }

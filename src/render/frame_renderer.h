@@ -55,6 +55,22 @@ struct FrameResult {
     float frame_time = 0;                   // the pixel-centre rays' ray time
 };
 
+// The fast preview's scene of a still frame (render/preview_fast.h): `mesh`, diced from the
+// state's network, with Pref per vertex on its reference patches, the state's eyeballs and the
+// props. What FrameRenderer traces for every frame of a still preview shot, made the same way
+// for the scene a caller hands it (StillGeometry).
+std::shared_ptr<const RayScene> preview_scene(const RayDevice& device, const FrameState& state, TriangleMesh mesh,
+                                              std::shared_ptr<const PropMesh> props);
+
+// A still shot's geometry made by its caller: the world (build_world_surfaces) and the one scene
+// every frame traces (preview_scene over a mesh of the world's network). For a caller that renders
+// one still shot after another and keeps what it can of the tessellation between them (kao edit's
+// view while a point is dragged: edit/view_renderer); `device` made the scene and outlives it.
+struct StillGeometry {
+    WorldSurfaces world;
+    std::shared_ptr<const RayScene> scene;
+};
+
 // A frame evaluated, diced and its Embree scene built, not yet traced (frame_renderer.cpp).
 struct PreparedFrame;
 struct PreparedFrameDelete {
@@ -66,6 +82,10 @@ class FrameRenderer {
 public:
     // `shaders`: one per shading slot; `emitters`: the shot's lights; both owned by the caller.
     FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders, std::vector<const Emitter*> emitters);
+    // A still shot (no animated face) whose frames all trace `geometry`'s scene: nothing is built
+    // or diced here. RenderError for an animated shot.
+    FrameRenderer(const Shot& shot, std::vector<const SurfaceShader*> shaders, std::vector<const Emitter*> emitters,
+                  StillGeometry geometry);
     // `stop` (may be null): polled between stages and per tile; Stopped is thrown once it is set.
     FrameResult render(int frame, const StopRequest* stop = nullptr) const;
     // render() in its two halves: the shot evaluated, diced and built into an Embree scene; then
@@ -103,21 +123,23 @@ private:
     RayDevice device_;
     // The fast preview's environment and sky, per emitter (render/preview_fast.h); empty otherwise.
     std::vector<std::optional<IrradianceSH>> preview_irradiance_;
-    // The fast preview's meshes for the shot (render/preview_fast.h), one per topology its
+    // The fast preview's meshes for an animated shot (render/preview_fast.h), one per topology its
     // surfaces take at up to kPreviewPlanFrames frames spread over its range (lips that touch at
     // rest share their borders; parted, they do not): each diced once on the first such frame's
     // network with, count by count, the finest of those frames' plans. A frame moves the vertices
-    // of the mesh of its own topology onto its own network, or dices itself when none has it. A
-    // still shot (no animated face: its surfaces, eyes and props the same at every frame) has one
-    // mesh and one Embree scene, built here and traced by every frame. Empty for the full render.
+    // of the mesh of its own topology onto its own network, or dices itself when none has it.
+    // Empty for the full render and for a still shot.
     struct PreviewMesh {
         std::shared_ptr<const PatchNetwork> network;  // the network it was diced on
         TriangleMesh mesh;
         std::shared_ptr<const std::vector<BiquarticPatch>> reference;  // that frame's reference patches
         std::shared_ptr<const MeshVertices> reference_vertices;        // the mesh's vertices on them
-        std::shared_ptr<const RayScene> scene;  // a still shot's: the one scene every frame traces
     };
     std::vector<PreviewMesh> preview_meshes_;
+    // A still shot's one scene, traced by every frame: the fast preview's (its surfaces, eyes and
+    // props the same at every frame: one mesh with the finest of the frames' plans, built here),
+    // or the caller's (StillGeometry). Null otherwise: every frame builds its own.
+    std::shared_ptr<const RayScene> still_scene_;
     FrameMeasuring measuring_;
 };
 

@@ -1,9 +1,5 @@
 // Dicing: shared corner and border vertices, per-patch inner grids, and the stitching strips.
 #include "tessellate/dice.h"
-#include "tessellate/edge_factor.h"
-#include "tessellate/flatness.h"
-#include "tessellate/normal_turn.h"
-#include "tessellate/patch_visibility.h"
 #include <tbb/parallel_for.h>
 #include <algorithm>
 #include <numeric>
@@ -178,71 +174,7 @@ void dice_patch(const PatchNetwork& net, const VertexLayout& l, const PatchDicin
     std::fill_n(m.triangle_patch.begin() + l.tri_start[p], written, p);
 }
 
-// The flatness rule's inner-grid counts for a patch ({0, 0}: no bound, as flat_factor).
-std::pair<int, int> flat_grid_counts(const BiquarticPatch& patch, const NormalTurn& turn, const DicingCamera& cam,
-                                     const DicingRate& rate, bool hidden) {
-    if (rate.flatness_px <= 0) return {0, 0};
-    const double px_per_unit = pixels_per_unit_bound(patch.net().data(), patch.net().size(), cam);
-    if (px_per_unit <= 0) return {0, 0};
-    const double scale = hidden ? rate.offscreen_scale : 1.0;
-    PatchBend bend = patch_bend(patch);
-    bend.uu *= px_per_unit;
-    bend.uw *= px_per_unit;
-    bend.ww *= px_per_unit;
-    const auto [nu, nw] = flat_grid(bend, rate.flatness_px * scale);
-    const double per_segment = rate.max_normal_turn * scale;
-    return {std::max(nu, int(std::ceil(turn.u / per_segment - 1e-9))),
-            std::max(nw, int(std::ceil(turn.w / per_segment - 1e-9)))};
-}
-
 }  // namespace
-
-std::vector<PatchDicing> plan_dicing(const PatchNetwork& net, const DicingCamera& cam, const DicingRate& rate) {
-    // Each patch's normal turn (for the flatness rule) and whether the camera sees it (for
-    // coarser hidden patches): only when the rate asks (the length rule needs only the curves).
-    const bool flat = rate.flatness_px > 0;
-    std::vector<NormalTurn> turn(flat ? net.size() : 0);
-    if (flat) tbb::parallel_for(size_t(0), net.size(), [&](size_t p) { turn[p] = normal_turn(net.patch(uint32_t(p))); });
-    const std::vector<uint8_t> hidden = rate.coarser_hidden ? hidden_patches(net, cam) : std::vector<uint8_t>(net.size(), 0);
-    // Each border's count is made once, from its own curve (the owner side's control points), the
-    // camera and the patches beside it, and both patches read it: crack-free by construction.
-    const auto& borders = net.borders();
-    std::vector<int> factor(borders.size());
-    tbb::parallel_for(size_t(0), borders.size(), [&](size_t b) {
-        const Border& border = borders[b];
-        const EdgeRef& owner = border.sides[0];
-        const auto curve = net.patch(owner.patch).edge_curve(owner.edge);
-        const bool unseen = hidden[owner.patch] && (!border.shared || hidden[border.sides[1].patch]);
-        if (border.collapsed) factor[b] = 1;
-        else if (!flat) factor[b] = edge_factor(curve, cam, rate, unseen);
-        else factor[b] = curve_segments(curve, turn[owner.patch].edge[int(owner.edge)], cam, rate, unseen);
-    });
-    std::vector<PatchDicing> plan(net.size());
-    tbb::parallel_for(size_t(0), net.size(), [&](size_t p) {
-        PatchDicing& d = plan[p];
-        for (int e = 0; e < 4; ++e) d.edge[e] = factor[net.border_of(uint32_t(p), PatchEdge(e))];
-        const BiquarticPatch& patch = net.patch(uint32_t(p));
-        const int mid_u = edge_factor(patch.iso_curve_u(0.5), cam, rate, hidden[p]);
-        const int mid_w = edge_factor(patch.iso_curve_w(0.5), cam, rate, hidden[p]);
-        d.nu = std::max({2, d.edge[0], d.edge[2], mid_u});
-        d.nw = std::max({2, d.edge[1], d.edge[3], mid_w});
-        if (flat) {
-            const auto [flat_u, flat_w] = flat_grid_counts(patch, turn[p], cam, rate, hidden[p]);
-            if (flat_u > 0) d.nu = std::max(2, std::min(d.nu, flat_u));
-            if (flat_w > 0) d.nw = std::max(2, std::min(d.nw, flat_w));
-        }
-    });
-    return plan;
-}
-
-void take_finer(std::vector<PatchDicing>& plan, const std::vector<PatchDicing>& other) {
-    if (plan.size() != other.size()) throw std::invalid_argument("take_finer: plans of different networks");
-    for (size_t p = 0; p < plan.size(); ++p) {
-        for (int e = 0; e < 4; ++e) plan[p].edge[e] = std::max(plan[p].edge[e], other[p].edge[e]);
-        plan[p].nu = std::max(plan[p].nu, other[p].nu);
-        plan[p].nw = std::max(plan[p].nw, other[p].nw);
-    }
-}
 
 TriangleMesh dice(const PatchNetwork& net, const std::vector<PatchDicing>& plan) {
     const VertexLayout l = lay_out(net, plan);
