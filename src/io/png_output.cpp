@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <cmath>
+#include <vector>
 
 namespace kao {
 
@@ -25,7 +26,7 @@ unsigned char encode_exactly(float linear) {
 
 // Where the code steps up: steps[b] is the least linear value whose code is b (b > 0), found once
 // by bisection on the curve itself (over the floats in [0, 1], ordered as their bits are), so that
-// a pixel's code is a search among 255 values instead of a power, and the same code.
+// a pixel's code is a look-up among them instead of a power, and the same code.
 const std::array<float, 256>& code_steps() {
     static const std::array<float, 256> steps = [] {
         std::array<float, 256> s{};
@@ -45,10 +46,35 @@ const std::array<float, 256>& code_steps() {
     return steps;
 }
 
+// The code of the least float of each run of 2^16 floats in [0, 1) (by their bits), where a
+// search for a value's code starts: within a run the code steps up at most once (16 KB, made once).
+constexpr int kRunBits = 16;
+const std::vector<unsigned char>& run_codes() {
+    static const std::vector<unsigned char> codes = [] {
+        const std::array<float, 256>& s = code_steps();
+        std::vector<unsigned char> c(size_t(0x3f800000u >> kRunBits));
+        for (size_t k = 0; k < c.size(); ++k) {
+            const uint32_t bits = uint32_t(k) << kRunBits;
+            float f;
+            std::memcpy(&f, &bits, 4);
+            c[k] = static_cast<unsigned char>(std::upper_bound(s.begin() + 1, s.end(), f) - s.begin() - 1);
+        }
+        return c;
+    }();
+    return codes;
+}
+
+// The greatest b with steps[b] <= linear (0 below the first step, NaN as encode_exactly says).
 unsigned char encode(float linear) {
     if (std::isnan(linear)) return encode_exactly(linear);
     const std::array<float, 256>& s = code_steps();
-    return static_cast<unsigned char>(std::upper_bound(s.begin() + 1, s.end(), linear) - s.begin() - 1);
+    if (!(linear > 0.0f)) return 0;  // every step above 0 is positive
+    if (linear >= 1.0f) return 255;  // steps[255] <= 1
+    uint32_t bits;
+    std::memcpy(&bits, &linear, 4);
+    int b = run_codes()[bits >> kRunBits];
+    while (b < 255 && s[size_t(b + 1)] <= linear) ++b;
+    return static_cast<unsigned char>(b);
 }
 
 // The pixels as a PNG at `path`, or, with `memory`, into it (the path then only names the
