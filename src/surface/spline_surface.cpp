@@ -39,12 +39,15 @@ Vec3d SplineSurface::evaluate(double u, double w) const {
 BiquarticPatch SplineSurface::patch(int ku, int kw) const {
     const std::vector<double>& eu = u_.extraction(ku);
     const std::vector<double>& ew = w_.extraction(kw);
+    const Vec3d* active[5][5];  // [a over u's active points][b over w's]: looked up once, not per product
+    for (int a = 0; a < 5; ++a)
+        for (int b = 0; b < 5; ++b) active[a][b] = &control(u_.active(ku, a), w_.active(kw, b));
     Vec3d tmp[5][5];  // [r in u][b over w's active points]
     for (int r = 0; r < 5; ++r)
         for (int b = 0; b < 5; ++b) {
             tmp[r][b] = Vec3d(0.0);
             for (int a = 0; a < 5; ++a)
-                if (eu[size_t(5 * r + a)] != 0.0) tmp[r][b] += control(u_.active(ku, a), w_.active(kw, b)) * eu[size_t(5 * r + a)];
+                if (eu[size_t(5 * r + a)] != 0.0) tmp[r][b] += *active[a][b] * eu[size_t(5 * r + a)];
         }
     BiquarticPatch p;
     for (int r = 0; r < 5; ++r)
