@@ -97,6 +97,12 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
     auto reference = std::make_shared<std::vector<BiquarticPatch>>();
     std::vector<WorldSphere> spheres;
     auto owner = std::make_shared<std::vector<uint32_t>>();
+    size_t count = 0;
+    for (const Surface& s : shot.surfaces) count += s.patches.size();
+    for (const FaceInstance& face : shot.faces) count += face.built ? face.built->patch_count() : 0;
+    patches.reserve(count);
+    reference->reserve(count);
+    owner->reserve(count);
     for (size_t s = 0; s < shot.surfaces.size(); ++s) {
         for (const BiquarticPatch& p : shot.surfaces[s].patches) {
             patches.push_back(p.transformed(shot.surfaces[s].transform));
