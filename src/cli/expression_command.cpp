@@ -76,6 +76,9 @@ int expression_apply_command(const ExpressionRequest& r) {
                                           {"solved", vec(posed.fits[k].on_surface)}};
         const nlohmann::json report = {{"face", face.face.path}, {"expression", e.name}, {"weight", r.weight},
                                        {"face_width", face.surface.face_width}, {"rebuild_seconds", seconds},
+                                       {"eye_interference_samples", posed.eyes[0].interference_samples +
+                                                                        posed.eyes[1].interference_samples +
+                                                                        posed.eye_interference_samples},
                                        {"points", points}};
         write_json(r.report_path, report);
     }
