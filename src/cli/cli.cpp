@@ -19,6 +19,7 @@
 #include "io/shot_file.h"
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -87,6 +88,21 @@ Shot overridden_shot(const RenderRequest& r, DecodedPhotos& photos) {
     return shot;
 }
 
+// A frame the shot does not have is a typo (a farm chunk past the end, 95-110 for 1-100), not a
+// request to hold the last pose: refused before any frame renders.
+void check_frames_in_shot(const std::vector<int>& frames, const Shot& shot) {
+    std::vector<int> outside;
+    for (int f : frames)
+        if (f < shot.frame_start || f > shot.frame_end) outside.push_back(f);
+    if (outside.empty()) return;
+    const auto [lo, hi] = std::minmax_element(outside.begin(), outside.end());
+    const std::string which = outside.size() == 1 ? "frame " + std::to_string(*lo)
+                                                  : std::to_string(outside.size()) + " frames (" + std::to_string(*lo) +
+                                                        " to " + std::to_string(*hi) + ")";
+    throw InputError("--frames", "", which + " outside the shot's frames " + std::to_string(shot.frame_start) + "-" +
+                                         std::to_string(shot.frame_end) + " (" + shot.path + ": /frames)");
+}
+
 Prepared prepare(const RenderRequest& r) {
     Prepared p;
     DecodedPhotos photos;  // the faces' photos, decoded once for the head fit and the skin
@@ -95,6 +111,7 @@ Prepared prepare(const RenderRequest& r) {
         for (int f = shot.frame_start; f <= shot.frame_end; ++f) p.batch.frames.push_back(f);
     } else {
         p.batch.frames = parse_frame_range(r.frames, "--frames");
+        check_frames_in_shot(p.batch.frames, shot);
     }
     p.batch.output_pattern = r.out.empty() ? shot.output : r.out;
     if (p.batch.frames.size() > 1 && !has_frame_token(p.batch.output_pattern))

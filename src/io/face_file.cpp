@@ -199,6 +199,9 @@ FaceDescription load_face_file(const std::string& path) {
 FaceDescription read_face_file(const std::string& text, const std::string& path, FacePoints points) {
     const JsonDocument doc(text, path);
     const JsonField root = doc.root();
+    if (root.value().is_object() && root.has("kao_shot") && !root.has("kao_face"))
+        throw InputError(path, "", "this is a shot file (it has \"kao_shot\"); expected a face file (\"kao_face\"): "
+                                   "kao render and kao check take shots");
     root.expect_object({"kao_face", "name", "photos", "eyes", "mouth", "teeth", "texture", "head_model",
                         "global_offsets", "local_corrections"},
                        "a face file object");

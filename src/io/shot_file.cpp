@@ -372,6 +372,9 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const Shot& shot, Decod
 Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& photos) {
     const std::string top_level = "a JSON object at the top level";
     if (!root.value().is_object()) root.expected(top_level);
+    if (root.has("kao_face") && !root.has("kao_shot"))
+        throw InputError(path, "", "this is a face file (it has \"kao_face\"); expected a shot file (\"kao_shot\"): "
+                                   "kao build, edit, export and expression take faces, and a shot names one in faces[].face");
     read_version(root);  // first: a newer file's new keys are not "unknown key" mistakes
     root.expect_object(
         {"kao_shot", "format", "fps", "frames", "output", "render", "surfaces", "faces", "props", "camera", "light", "lights", "sky", "color", "timecode"},

@@ -134,7 +134,9 @@ TEST(RenderCli, AovsAndOverscanFromTheShotReachTheExr) {
 // timeCode 00:10:00;00 (drop-frame) in its EXR header.
 TEST(RenderCli, DropFrameTimecodeTenMinutesOnInTheHeader) {
     const kao::test::ScratchDir dir("render_timecode");
-    write(dir / "shot.json", square_shot("tc.####.exr", R"("timecode": "00:00:00;00",)", R"({"samples": 1})"));
+    std::string text = square_shot("tc.####.exr", R"("timecode": "00:00:00;00",)", R"({"samples": 1})");
+    text.replace(text.find("\"frames\": [1, 3]"), 16, "\"frames\": [1, 17983]");
+    write(dir / "shot.json", text);
     const kao::test::ToolRun r =
         run_kao("render " + (dir / "shot.json").string() + " --frames 17983 --resolution 16x12", dir);
     ASSERT_EQ(r.code, 0) << r.err << r.out;
@@ -166,6 +168,14 @@ TEST(RenderCli, BadFrameRangeAndPatternAreExitTwo) {
     r = run_kao("check " + (dir / "shot.json").string(), dir);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));  // check renders nothing
+    // Frames the shot (1-3) does not have: refused by check and render alike, nothing written.
+    for (const char* command : {"check", "render"}) {
+        r = run_kao(std::string(command) + " " + (dir / "shot.json").string() + " --frames 2-5", dir);
+        EXPECT_EQ(r.code, 2) << command;
+        EXPECT_NE(r.err.find("--frames: 2 frames (4 to 5) outside the shot's frames 1-3"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("shot.json: /frames"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "out.0002.exr"));
 }
 
 // Issue 16: the command line's overrides have the shot file's limits (io/shot_limits.h).

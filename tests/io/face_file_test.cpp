@@ -104,6 +104,13 @@ TEST_F(FaceFileTest, MissingPhotoNamesTheFile) {
     EXPECT_NE(e.find("nowhere.png"), std::string::npos) << e;
 }
 
+TEST_F(FaceFileTest, AShotFileIsNamedAsOne) {
+    face = {{"kao_shot", 1}, {"camera", nlohmann::json::object()}};
+    const std::string e = error();
+    EXPECT_NE(e.find("face.json: this is a shot file"), std::string::npos) << e;
+    EXPECT_NE(e.find("expected a face file"), std::string::npos) << e;
+}
+
 TEST_F(FaceFileTest, HiddenSidePointOnTheSidePhoto) {
     face["photos"]["side"]["points"]["ex_l"] = {10, 10};
     EXPECT_NE(error().find("landmark \"ex_l\" is not entered on the side photo (it shows the subject's right side)"),

@@ -200,6 +200,13 @@ TEST(ShotFileErrors, MissingFile) {
     EXPECT_EQ(load_error(path, ""), "cannot read the shot file: No such file or directory");
 }
 
+TEST(ShotFileErrors, AFaceFileIsNamedAsOne) {
+    const std::string path = write_shot_text("a_face", R"({"kao_face": 1, "photos": {}})");
+    const std::string e = load_error(path, "");
+    EXPECT_NE(e.find("this is a face file"), std::string::npos) << e;
+    EXPECT_NE(e.find("expected a shot file"), std::string::npos) << e;
+}
+
 TEST(ShotFileErrors, SyntaxErrorGivesLineAndColumn) {
     const std::string path =
         write_shot_text("syntax", "{\n  \"kao_shot\": 1,\n  \"format\": {\"width\": 320,}\n}\n");
