@@ -105,11 +105,30 @@ TEST(ExpressionTruth, OneHeadTwoExpressionsThroughTheBench) {
     }
     EXPECT_TRUE(std::isfinite(j.at("worst_mean_error_over_largest").get<double>()));
     EXPECT_GT(j.at("per_head")[0].at("seam_side_corrections").get<int>(), 0);  // the lips' contact surfaces
-    EXPECT_GE(j.at("expressions_within_target").get<int>(), 0);
+    EXPECT_EQ(j.at("expressions_within_target").get<int>(), 2);
     EXPECT_TRUE(std::filesystem::exists(dir / "photos" / "identity-0" / "front.png"));  // --keep keeps them
     const double width = j.at("per_head")[0].at("face_width_cm").get<double>();
     EXPECT_GT(width, 10.0);  // a human face in the model's centimetres
     EXPECT_LT(width, 20.0);
+}
+
+// The bench's target on three seeded heads, for every expression of the library: the mean error
+// within a tenth of the expression's largest displacement, and within a fifth over the vertices
+// that move (the ones a viewer sees move).
+TEST(ExpressionTruth, EveryExpressionIsWithinTheTargetOnThreeHeads) {
+    const auto dir = kao::test::fresh_folder("expression_truth_all");
+    const std::string library = std::string(KAO_SOURCE_DIR) + "/scenes/expressions/arkit";
+    const auto run = kao::test::run_tool(KAO_BENCH_BINARY, "--expression-truth --seed 1 --heads 3 --library " + library, dir);
+    ASSERT_EQ(run.code, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out).at("expression_truth");
+    ASSERT_EQ(j.at("heads"), 3);
+    const nlohmann::json& all = j.at("per_expression");
+    EXPECT_EQ(all.size(), 51u);  // the ARKit set but tongueOut, which the model does not have
+    for (const auto& e : all) {
+        EXPECT_LE(e.at("mean_error_over_largest").get<double>(), 0.10) << e.at("name");
+        EXPECT_LE(e.at("moving_mean_error_over_largest").get<double>(), 0.20) << e.at("name");
+    }
+    EXPECT_EQ(j.at("expressions_within_target").get<size_t>(), all.size());
 }
 
 TEST(ExpressionTruth, AnExpressionTheLibraryDoesNotHaveIsBadInput) {
