@@ -7,7 +7,9 @@
 #include "io/exr_writer.h"
 #include "render/frame_prefetch.h"
 #include "io/frame_pattern.h"
+#include <unistd.h>
 #include <chrono>
+#include <filesystem>
 #include <future>
 #include <memory>
 
@@ -17,6 +19,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string host_name() {
+    char name[256] = {};
+    return gethostname(name, sizeof(name) - 1) == 0 ? std::string(name) : std::string("unknown");
+}
 
 ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int frame) {
     const Shot& shot = loaded.shot();
@@ -29,9 +36,21 @@ ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int fram
     meta.timecode = timecode_of(shot, frame);
     meta.overscan_percent = shot.settings.overscan_percent;
     meta.software = std::string("kao ") + KAO_VERSION_STRING;
-    meta.strings["kao/shotFile"] = shot.path;
+    // Where and how the frame was made, for the compositor and for a farm's logs: the shot's
+    // absolute path (a farm node's working folder is not the artist's), the host, the colour
+    // space the pixels are in, the lens and filmback, the samples and the render's seconds.
+    meta.strings["kao/shotFile"] = std::filesystem::absolute(shot.path).lexically_normal().string();
     meta.strings["kao/shotHash"] = shot.hash;  // of the bytes load_shot read
     meta.strings["kao/frame"] = std::to_string(frame);
+    meta.strings["kao/host"] = host_name();
+    meta.strings["kao/colorSpace"] = loaded.color().working_space();
+    const CameraState lens = shot.camera.at(frame);
+    meta.numbers["kao/focalLengthMm"] = lens.focal_mm;
+    meta.numbers["kao/filmbackWidthMm"] = lens.filmback_w_mm;
+    meta.numbers["kao/filmbackHeightMm"] = lens.filmback_h_mm;
+    meta.numbers["kao/samples"] = shot.settings.samples;
+    const FrameTimings& t = r.seconds;
+    meta.numbers["kao/renderSeconds"] = t.evaluate + t.tessellate + t.bvh + t.trace;
     return meta;
 }
 

@@ -143,12 +143,14 @@ Imf::Header base_header(const std::string& path, const Film& film, const ExrMeta
     // Debian's OpenEXR 3.1.5 reads back the attribute after an idManifest with its name's first
     // four bytes lost (a kao/x after it comes back as "x"), so kao does not write one.
     if (!film.part.empty()) header.insert("kao/partIds", Imf::StringAttribute(part_id_legend()));
-    for (const auto& [name, value] : meta.strings) {
+    auto add = [&](const std::string& name, const Imf::Attribute& value) {
         if (header.find(name) != header.end())
             throw RenderError("cannot write EXR " + path + ": metadata \"" + name +
                               "\" would replace a header attribute kao writes itself");
-        header.insert(name, Imf::StringAttribute(value));
-    }
+        header.insert(name, value);
+    };
+    for (const auto& [name, value] : meta.strings) add(name, Imf::StringAttribute(value));
+    for (const auto& [name, value] : meta.numbers) add(name, Imf::FloatAttribute(float(value)));
     return header;
 }
 

@@ -38,7 +38,8 @@ struct ExrMetadata {
     Mat4d world_to_ndc;                          // worldToNDC (written as M44f)
     double pixel_aspect = 1;                     // pixelAspectRatio: pixel width / pixel height
     std::string software;                        // "software" string attribute (not an OpenEXR standard one)
-    std::map<std::string, std::string> strings;  // more string attributes, e.g. "kao/shot"
+    std::map<std::string, std::string> strings;  // more string attributes, e.g. "kao/shotFile"
+    std::map<std::string, double> numbers;       // more attributes written as floats, e.g. "kao/samples"
     // The working space whose primaries and white go into `chromaticities` ("Linear Rec.709",
     // "ACES2065-1" or "CIE-XYZ-D65"); another space's are not known, and are not written.
     std::string working_space = "Linear Rec.709";

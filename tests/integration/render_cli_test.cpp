@@ -69,6 +69,18 @@ TEST(RenderCli, WritesExrFramesWithChannelsHeaderAlphaAndDepth) {
     EXPECT_EQ(std::string(spec.get_string_attribute("software")).substr(0, 4), "kao ");
     EXPECT_EQ(spec.get_string_attribute("kao/shotHash").size(), 16u);
     EXPECT_EQ(spec.get_string_attribute("kao/frame"), "2");
+    // Where and how it was made: the shot by its absolute path, the host, the pixels' colour
+    // space, the lens (the shot's 50 mm on the default 36 x 24 mm filmback), samples and seconds.
+    const std::string shot_file = spec.get_string_attribute("kao/shotFile");
+    EXPECT_TRUE(fs::path(shot_file).is_absolute()) << shot_file;
+    EXPECT_EQ(fs::path(shot_file), fs::absolute(dir / "shot.json").lexically_normal());
+    EXPECT_FALSE(std::string(spec.get_string_attribute("kao/host")).empty());
+    EXPECT_EQ(spec.get_string_attribute("kao/colorSpace"), "Linear Rec.709");
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("kao/focalLengthMm"), 50.0f);
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("kao/filmbackWidthMm"), 36.0f);
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("kao/filmbackHeightMm"), 24.0f);
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("kao/samples"), 4.0f);
+    EXPECT_GT(spec.get_float_attribute("kao/renderSeconds"), 0.0f);
 
     std::vector<float> px(size_t(64) * 48 * 5);
     ASSERT_TRUE(in->read_image(0, 0, 0, 5, OIIO::TypeDesc::FLOAT, px.data()));
