@@ -63,18 +63,10 @@ function(kao_layer name)
   endif()
 endfunction()
 
-# CHOLMOD (libsuitesparse-dev): the head net's sparse Cholesky, supernodal (face/head_net). No CMake
-# config on Debian 12: its header and library by name.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-add_library(kao_cholmod INTERFACE)
-target_include_directories(kao_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(kao_cholmod INTERFACE ${CHOLMOD_LIBRARY})
-
 kao_layer(base       USES Imath::Imath TBB::tbb)
 kao_layer(surface    USES kao_base Eigen3::Eigen)
 kao_layer(tessellate USES kao_surface TBB::tbb)
-kao_layer(face       USES kao_surface kao_cholmod)
+kao_layer(face       USES kao_surface)
 kao_layer(expression USES kao_face kao_surface Eigen3::Eigen)
 kao_layer(scene      USES kao_expression kao_face kao_surface)
 kao_layer(render     USES kao_tessellate kao_scene embree TBB::tbb)
