@@ -1,11 +1,14 @@
 // Batch log lines and their JSON twins (nlohmann-json).
 #include "batch/batch_log.h"
 #include "base/error.h"
+#include "batch/host_name.h"
 #include <nlohmann/json.hpp>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <ostream>
 
 namespace kao {
@@ -47,16 +50,32 @@ BatchLog::BatchLog(std::ostream& text, const std::string& json_path) : text_(tex
     if (!*json_) throw InputError("--log-json", "", "cannot write the JSON log \"" + json_path + "\": " + std::strerror(errno));
 }
 
+std::string utc_time_text() {
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+    const long ms = long(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
+    std::tm utc{};
+    gmtime_r(&seconds, &utc);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", utc.tm_year + 1900, utc.tm_mon + 1,
+                  utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, ms);
+    return buf;
+}
+
 template <class Json>
 void BatchLog::json(const Json& j) {
-    if (json_) *json_ << j.dump() << std::endl;  // endl: a manager tailing the file sees each line at once
+    if (!json_) return;
+    nlohmann::json stamped = j;
+    stamped["time"] = utc_time_text();  // a farm's logs are read across machines and days
+    *json_ << stamped.dump() << std::endl;  // endl: a manager tailing the file sees each line at once
 }
 
 void BatchLog::started(size_t frames, int threads, double startup_seconds, const std::string& shot) {
+    const std::string host = host_name();
     text_ << "START " << frames << " frames, " << threads << " threads, startup " << seconds_text(startup_seconds) << " "
-          << shot << std::endl;
+          << shot << " on " << host << " at " << utc_time_text() << std::endl;
     json(nlohmann::json{{"event", "start"}, {"shot", shot}, {"frames", frames}, {"threads", threads},
-                        {"startup_seconds", rounded(startup_seconds, 4)}});
+                        {"startup_seconds", rounded(startup_seconds, 4)}, {"host", host}});
 }
 
 void BatchLog::frame_done(int frame, const std::string& path, const FrameSeconds& s, double rss_mb, double peak_rss_mb) {
@@ -104,7 +123,7 @@ void BatchLog::summary(const BatchTotals& t) {
         text_ << " failed frames:";
         for (int f : t.failed) text_ << " " << f;
     }
-    text_ << std::endl;
+    text_ << " at " << utc_time_text() << std::endl;
     json(nlohmann::json{{"event", "summary"}, {"done", t.done}, {"skipped", t.skipped}, {"failed", t.failed},
                         {"wall_seconds", rounded(t.wall_seconds, 3)}, {"stopped_by", t.stopped_by}});
 }

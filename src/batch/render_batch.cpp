@@ -2,12 +2,12 @@
 #include "batch/render_batch.h"
 #include "base/error.h"
 #include "batch/atomic_output.h"
+#include "batch/host_name.h"
 #include "batch/process_memory.h"
 #include "io/exr_frame_check.h"
 #include "io/exr_writer.h"
 #include "render/frame_prefetch.h"
 #include "io/frame_pattern.h"
-#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -19,11 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string host_name() {
-    char name[256] = {};
-    return gethostname(name, sizeof(name) - 1) == 0 ? std::string(name) : std::string("unknown");
-}
 
 ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int frame) {
     const Shot& shot = loaded.shot();

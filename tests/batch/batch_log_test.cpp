@@ -50,7 +50,7 @@ TEST(BatchLog, TextLinesAndJsonLinesSayTheSameEvents) {
     EXPECT_NE(out.find("FRAME 14 FAILED out/f.0014.exr: File too large\n"), std::string::npos) << out;
     EXPECT_NE(out.find("PROGRESS 66% ETA 0:03:12\n"), std::string::npos) << out;
     EXPECT_NE(out.find("STOPPED by SIGTERM"), std::string::npos) << out;
-    EXPECT_NE(out.find("SUMMARY done 1 skipped 1 failed 1 wall 9.50s failed frames: 14\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("SUMMARY done 1 skipped 1 failed 1 wall 9.50s failed frames: 14 at "), std::string::npos) << out;
 
     const std::vector<nlohmann::json> j = json_lines(json);
     ASSERT_EQ(j.size(), 7u);
@@ -77,6 +77,20 @@ TEST(BatchLog, TextLinesAndJsonLinesSayTheSameEvents) {
     EXPECT_EQ(j[6]["event"], "summary");
     EXPECT_EQ(j[6]["failed"], nlohmann::json::array({14}));
     EXPECT_EQ(j[6]["stopped_by"], SIGTERM);
+    // A farm's logs are read across machines and days: the start names its host, and every
+    // event carries its UTC time (ISO 8601, milliseconds), in order.
+    EXPECT_FALSE(j[0]["host"].get<std::string>().empty());
+    EXPECT_NE(out.find("shot.json on " + j[0]["host"].get<std::string>() + " at 20"), std::string::npos) << out;
+    std::string previous;
+    for (const nlohmann::json& e : j) {
+        const std::string time = e.at("time").get<std::string>();
+        ASSERT_EQ(time.size(), 24u) << time;
+        EXPECT_EQ(time[10], 'T') << time;
+        EXPECT_EQ(time.back(), 'Z') << time;
+        EXPECT_GE(time, previous);
+        previous = time;
+    }
+    EXPECT_NE(out.find("failed frames: 14 at 20"), std::string::npos) << out;
 }
 
 TEST(BatchLog, AJsonLogThatCannotBeCreatedIsAnInputError) {
