@@ -16,13 +16,6 @@ namespace kao {
 
 namespace {
 
-// The face as photographed: the surface the shot already carries, else its neutral build.
-std::shared_ptr<const FaceSurface> photographed_face(const FaceInstance& f) {
-    if (f.built) return f.built;
-    if (f.neutral) return f.neutral;
-    return std::make_shared<const FaceSurface>(build_face_surface(neutral_input(f)));
-}
-
 std::unique_ptr<SurfaceShader> prop_shader(const SurfaceMaterial& m, std::shared_ptr<const PropTexture> base_color = nullptr) {
     if (m.shadow_catcher) return std::make_unique<ShadowCatcherShader>();
     return std::make_unique<PropShader>(to_float(m.albedo), SpecularLobe{float(m.specular), float(m.roughness)},
@@ -39,14 +32,14 @@ BoundShaders bind_shaders(const Shot& shot, const ColorConfig& color, DecodedPho
         first_patch += s.patches.size();
     }
     for (const FaceInstance& f : shot.faces) {
-        const FacePhotos& ph = f.description.photos;
+        const FacePhotos& ph = f.description().photos;
         ProjectedPhoto front{photos.image(ph.front, color), *photos.silhouette(ph.front, color)};
         ProjectedPhoto side{photos.image(ph.side, color), *photos.silhouette(ph.side, color)};
-        const std::shared_ptr<const FaceSurface> photographed = photographed_face(f);
+        const std::shared_ptr<const FaceSurface> photographed = f.photographed();
         std::shared_ptr<const PhotoChoice> choice = f.photo_choice;
         if (!choice)
-            choice = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(*photographed), f.description.params.texture));
-        auto photo = std::make_shared<PhotoProjection>(std::move(front), std::move(side), f.reconstruction.mapping, f.transform.inverse(),
+            choice = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(*photographed), f.description().params.texture));
+        auto photo = std::make_shared<PhotoProjection>(std::move(front), std::move(side), f.reconstruction().mapping, f.transform.inverse(),
                                                        std::move(choice), uint32_t(first_patch));
         first_patch += photographed->patch_count();
         // In slot order (face_slot): skin, cavity, teeth.

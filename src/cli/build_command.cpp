@@ -36,20 +36,20 @@ nlohmann::json vec(const Vec3d& v) { return {v.x, v.y, v.z}; }
 
 // The --report contract (README: kao build).
 nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double width) {
-    const ContinuityMeasure cont = measure_continuity(net, width, g1_corner_edges(b.surface.openings, b.surface.fine));
-    const SeamBorders seams = seam_borders(b.surface, net);
+    const ContinuityMeasure cont = measure_continuity(net, width, g1_corner_edges(b.surface().openings, b.surface().fine));
+    const SeamBorders seams = seam_borders(b.surface(), net);
     double max_residual = 0;
     nlohmann::json points = nlohmann::json::object();
-    for (const FeatureFit& f : b.surface.fits) {
+    for (const FeatureFit& f : b.surface().fits) {
         max_residual = std::max(max_residual, f.residual / width);
         points[f.name] = {{"target", vec(f.target)}, {"surface", vec(f.on_surface)}, {"known_axes", f.known},
                           {"residual", f.residual / width}};
     }
-    const Eyeball* e = b.surface.eyes;
+    const Eyeball* e = b.surface().eyes;
     return {
-        {"face", b.face.path},
-        {"face_width", b.surface.face_width},
-        {"feature_points", b.surface.fits.size()},
+        {"face", b.face().description.path},
+        {"face_width", b.surface().face_width},
+        {"feature_points", b.surface().fits.size()},
         {"patches", net.size()},
         {"max_feature_residual", max_residual},
         {"c2_borders", cont.shared_borders},
@@ -60,13 +60,13 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
         {"max_curvature_gap", cont.max_curvature_gap},
         {"open_borders", seams.open},
         {"seam_borders", seams.seams},
-        {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples + b.surface.eye_interference_samples},
-        {"mouth_interference_samples", b.surface.mouth.interference_samples},
-        {"teeth_interference_samples", b.surface.mouth.teeth_interference_samples},
+        {"eye_interference_samples", e[0].interference_samples + e[1].interference_samples + b.surface().eye_interference_samples},
+        {"mouth_interference_samples", b.surface().mouth.interference_samples},
+        {"teeth_interference_samples", b.surface().mouth.teeth_interference_samples},
         {"eyes", {{"l", {{"center", vec(e[0].center)}, {"radius", e[0].radius}}},
                   {"r", {{"center", vec(e[1].center)}, {"radius", e[1].radius}}}}},
         {"build_seconds", b.seconds},
-        {"photo_fit", {{"a", b.rec.a}, {"b", b.rec.b}}},
+        {"photo_fit", {{"a", b.face().reconstruction.a}, {"b", b.face().reconstruction.b}}},
         {"points", points},
     };
 }
@@ -76,43 +76,43 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 int build_command(const BuildRequest& r) {
     DecodedPhotos photos;  // each photo decoded once: the build's silhouettes, the inspection's images
     const BuiltFace b = build_face(r.face_path, photos, r.snap_outline, !r.analytic_shape);
-    for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
-    const FacePatches fp = b.surface.patches();
+    for (const std::string& w : b.face().warnings) std::cerr << "kao: warning: " << b.face().description.path << ": " << w << std::endl;
+    const FacePatches fp = b.surface().patches();
     const PatchNetwork net(fp.patches);
-    const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;
+    const double width = b.surface().face_width > 0 ? b.surface().face_width : 1.0;
     nlohmann::json report = build_report(b, net, width);
-    const OutlineFigures outline = outline_figures(b);
+    const OutlineFigures outline = outline_figures(b, photos);
     report["front_outline_p95"] = outline.front.p95;
     report["side_outline_p95"] = outline.side.p95;
     if (!r.reference_mesh.empty()) {
-        const size_t skin = b.surface.skin_patch_count();
+        const size_t skin = b.surface().skin_patch_count();
         // The skin as the photos show it (before the face file's lids and lips pose it): what
         // the photographed head, and so the reference, is.
         const PatchNetwork skin_net(std::vector<BiquarticPatch>(fp.reference.begin(), fp.reference.begin() + long(skin)));
         const TexturedMesh ref = load_gltf_mesh(r.reference_mesh);
-        const ReferenceFigures rf = reference_figures(ref.positions, ref.normals, ref.indices, b.surface.fine, skin_net, width);
+        const ReferenceFigures rf = reference_figures(ref.positions, ref.normals, ref.indices, b.surface().fine, skin_net, width);
         report["reference_mean_distance"] = rf.mean;
         report["reference_p95_distance"] = rf.p95;
         report["reference_points"] = rf.points;
         std::cout << "against " << r.reference_mesh << ": mean distance " << rf.mean << ", p95 " << rf.p95
                   << " of the face width over " << rf.points << " points" << std::endl;
     }
-    std::cout << b.face.path << ": " << b.face.name << ": " << b.surface.fits.size() << " feature points, " << net.size()
-              << " patches, face width " << b.surface.face_width << ", max residual "
+    std::cout << b.face().description.path << ": " << b.face().description.name << ": " << b.surface().fits.size() << " feature points, " << net.size()
+              << " patches, face width " << b.surface().face_width << ", max residual "
               << report["max_feature_residual"].get<double>() << " of the face width, built in " << b.seconds << " s"
               << std::endl;
     std::cout << "outline against the photos' silhouettes: front p95 " << outline.front.p95 << ", side p95 "
               << outline.side.p95 << " of the face width" << std::endl;
     if (!r.report_path.empty()) write_json(r.report_path, report);
     if (!r.inspect_dir.empty()) {
-        const std::shared_ptr<const HeadModel> model = b.head_fit.vertices.empty() ? nullptr : shared_head_model();
-        const FittedHeadMesh head{&b.head_fit.vertices, model ? &model->triangles : nullptr};
-        write_face_inspection(r.inspect_dir, face_instance(b), b.surface, photos, head);
-        if (!r.reference_mesh.empty()) write_reference_heat(r.inspect_dir, face_instance(b), b.surface, r.reference_mesh);
+        const std::shared_ptr<const HeadModel> model = b.record.fit.vertices.empty() ? nullptr : shared_head_model();
+        const FittedHeadMesh head{&b.record.fit.vertices, model ? &model->triangles : nullptr};
+        write_face_inspection(r.inspect_dir, b.instance, b.surface(), photos, head);
+        if (!r.reference_mesh.empty()) write_reference_heat(r.inspect_dir, b.instance, b.surface(), r.reference_mesh);
         std::cout << "inspection images in " << r.inspect_dir << std::endl;
     }
     if (!r.patches_out.empty())
-        write_json(r.patches_out, patches_json(net, fp.part, g1_corner_edges(b.surface.openings, b.surface.fine)));
+        write_json(r.patches_out, patches_json(net, fp.part, g1_corner_edges(b.surface().openings, b.surface().fine)));
     return 0;
 }
 

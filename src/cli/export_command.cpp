@@ -56,7 +56,7 @@ Shot face_shot(const ExportRequest& r, DecodedPhotos& photos) {
         std::vector<std::string> warnings;
         library->expressions = load_expression_folder(r.expressions_dir, &warnings);
         for (const std::string& w : warnings) std::cerr << "kao: warning: " << r.expressions_dir << ": " << w << std::endl;
-        animate_face(face, std::move(library));
+        face.animation = std::move(library);
     }
     shot.faces = {std::move(face)};
     CameraKey key;

@@ -50,7 +50,7 @@ int expression_encode_command(const ExpressionRequest& r) {
     DecodedPhotos photos;
     const BuiltFace face = build_face(r.face_path, photos);
     const std::string name = posed.name.empty() ? std::filesystem::path(r.output_path).stem().string() : posed.name;
-    const Expression e = encode_expression(name, face.surface, posed.points, posed.pose, posed.controls);
+    const Expression e = encode_expression(name, face.surface(), posed.points, posed.pose, posed.controls);
     write_json(r.output_path, expression_json(e));
     std::cout << r.output_path << ": expression \"" << e.name << "\", " << e.points.size() << " moving points, "
               << e.controls.size() << " control points" << std::endl;
@@ -65,17 +65,17 @@ int expression_apply_command(const ExpressionRequest& r) {
     DecodedPhotos photos;  // the build's silhouettes, the renders' photos
     const BuiltFace face = build_face(r.face_path, photos);
     const auto t0 = std::chrono::steady_clock::now();
-    const FaceSurface posed = build_face_surface(posed_input(face.input, face.surface, {{&e, r.weight}}));
+    const FaceSurface posed = build_face_surface(posed_input(face.face().input, face.surface(), {{&e, r.weight}}));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << face.face.path << ": " << e.name << " at weight " << r.weight << ", rebuilt in " << seconds << " s" << std::endl;
+    std::cout << face.face().description.path << ": " << e.name << " at weight " << r.weight << ", rebuilt in " << seconds << " s" << std::endl;
     if (!r.report_path.empty()) {
         nlohmann::json points = nlohmann::json::object();
         for (size_t k = 0; k < posed.fits.size(); ++k)
-            points[posed.fits[k].name] = {{"neutral", vec(face.surface.landmark_point(posed.fits[k].name))},
+            points[posed.fits[k].name] = {{"neutral", vec(face.surface().landmark_point(posed.fits[k].name))},
                                           {"posed", vec(posed.landmark_point(posed.fits[k].name))},
                                           {"solved", vec(posed.fits[k].on_surface)}};
-        const nlohmann::json report = {{"face", face.face.path}, {"expression", e.name}, {"weight", r.weight},
-                                       {"face_width", face.surface.face_width}, {"rebuild_seconds", seconds},
+        const nlohmann::json report = {{"face", face.face().description.path}, {"expression", e.name}, {"weight", r.weight},
+                                       {"face_width", face.surface().face_width}, {"rebuild_seconds", seconds},
                                        {"eye_interference_samples", posed.eyes[0].interference_samples +
                                                                         posed.eyes[1].interference_samples +
                                                                         posed.eye_interference_samples},
@@ -83,7 +83,7 @@ int expression_apply_command(const ExpressionRequest& r) {
         write_json(r.report_path, report);
     }
     if (!r.inspect_dir.empty()) {
-        write_face_renders(r.inspect_dir, face_instance(face), posed, photos);
+        write_face_renders(r.inspect_dir, face.instance, posed, photos);
         std::cout << "posed face renders in " << r.inspect_dir << std::endl;
     }
     return 0;

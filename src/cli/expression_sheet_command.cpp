@@ -59,8 +59,8 @@ int expression_sheet_command(const ExpressionRequest& r) {
     std::vector<SheetExpression> tiles;
     for (const NamedExpression& e : library) tiles.push_back({e.name, &e.expression});
     const ExpressionSheetTimes t =
-        write_expression_sheets(r.inspect_dir, face_instance(face), face.input, face.surface, tiles, r.weight, photos);
-    std::cout << face.face.path << ": " << t.tiles << " tiles at weight " << r.weight << " (posed builds "
+        write_expression_sheets(r.inspect_dir, face.instance, face.face().input, face.surface(), tiles, r.weight, photos);
+    std::cout << face.face().description.path << ": " << t.tiles << " tiles at weight " << r.weight << " (posed builds "
               << t.build_seconds << " s, renders " << t.render_seconds << " s): contact-sheet.png and "
               << "contact-sheet-three-quarter.png in " << r.inspect_dir << std::endl;
     return 0;

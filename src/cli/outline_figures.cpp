@@ -3,10 +3,11 @@
 
 namespace kao {
 
-OutlineFigures outline_figures(const BuiltFace& b) {
-    const PhotoMapping& m = b.rec.mapping;
-    return {outline_fit(b.surface, m, PhotoPlane::Front, *b.front_silhouette),
-            outline_fit(b.surface, m, PhotoPlane::Side, *b.side_silhouette)};
+OutlineFigures outline_figures(const BuiltFace& b, DecodedPhotos& photos) {
+    const PhotoMapping& m = b.face().reconstruction.mapping;
+    const FacePhotos& ph = b.face().description.photos;
+    return {outline_fit(b.surface(), m, PhotoPlane::Front, *photos.silhouette(ph.front)),
+            outline_fit(b.surface(), m, PhotoPlane::Side, *photos.silhouette(ph.side))};
 }
 
 }  // namespace kao

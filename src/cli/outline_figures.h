@@ -11,6 +11,6 @@ struct OutlineFigures {
     OutlineFit front, side;
 };
 
-OutlineFigures outline_figures(const BuiltFace& b);
+OutlineFigures outline_figures(const BuiltFace& b, DecodedPhotos& photos);
 
 }  // namespace kao

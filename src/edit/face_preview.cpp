@@ -5,6 +5,7 @@
 #include "face/neutral_input.h"
 #include "inspection/inspection_views.h"
 #include "io/face_file.h"
+#include "io/face_from_file.h"
 #include "io/head_model_file.h"
 #include "render/preview_fast.h"
 #include "surface/silhouette.h"
@@ -23,17 +24,6 @@ Vec3d photo_view(const PhotoMapping& m, bool front) { return front ? Vec3d(0, 0,
 Vec3d view_direction(double yaw_deg, double pitch_deg) {
     const double yaw = yaw_deg * kPi / 180, pitch = std::clamp(pitch_deg, -85.0, 85.0) * kPi / 180;
     return Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
-}
-
-FaceInstance preview_instance(const FaceDescription& face, const PhotoReconstruction& rec, const FaceBuildInput& input,
-                              std::shared_ptr<const PhotoChoice> choice) {
-    FaceInstance f;
-    f.id = face.name;
-    f.description = face;
-    f.reconstruction = rec;
-    f.head = input.head;
-    f.photo_choice = std::move(choice);
-    return f;
 }
 
 // A photo's silhouette segments in its pixels.
@@ -81,36 +71,26 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
         }
     } else {
         try {
-            rec_ = reconstruct_points(face_.photos, face_.path);
+            const bool keep = head_model && keep_head_of && keep_head_of->built() && keep_head_of->made_->head;
+            FaceFileChoices choices;
+            choices.head_model = head_model;
+            if (keep) choices.head = keep_head_of->made_->head;
+            FaceMakingRecord record;
+            made_ = face_from_description(face_, photos, choices, &record);
+            rec_ = made_->reconstruction;
+            head_fitted_ = record.head_fitted || !head_model;
+            head_warnings_ = keep ? keep_head_of->head_warnings_ : record.fit.warnings;
             warnings_ = rec_.warnings;
-            FittedHead fit;
-            std::shared_ptr<const FaceHead> head;
-            auto t = std::chrono::steady_clock::now();
-            const auto lap = [&t](double& total) {
-                const auto now = std::chrono::steady_clock::now();
-                total += std::chrono::duration<double>(now - t).count();
-                t = now;
-            };
-            const bool keep = head_model && keep_head_of && keep_head_of->built() && keep_head_of->input_.head;
-            if (keep) {
-                head = keep_head_of->input_.head;
-                head_warnings_ = keep_head_of->head_warnings_;
-            } else if (head_model) {
-                head = face_head(face_, rec_, &fit, photos.silhouette(face_.photos.front).get(),
-                                 photos.silhouette(face_.photos.side).get());
-                head_warnings_ = fit.warnings;
-                head_fitted_ = true;
-            }
             warnings_.insert(warnings_.end(), head_warnings_.begin(), head_warnings_.end());
-            lap(stages_["head_fit"]);
-            input_ = neutral_input(face_, rec_, std::move(head));
-            surface_ = std::make_shared<const FaceSurface>(build_face_surface(input_));
-            lap(stages_["surface"]);
-            framing_ = keep ? keep_head_of->framing_ : ViewFraming{points_centre(*surface_), head_height(*surface_)};
+            stages_["head_fit"] = record.head_fit_seconds;
+            stages_["surface"] = record.surface_seconds;
+            const FaceSurface& surface = *made_->neutral;
+            framing_ = keep ? keep_head_of->framing_ : ViewFraming{points_centre(surface), head_height(surface)};
             if (keep) choice_ = keep_head_of->choice_;
             if (!choice_) {
-                choice_ = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(*surface_), face_.params.texture));
-                lap(stages_["photo_choice"]);
+                const auto t = std::chrono::steady_clock::now();
+                choice_ = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(surface), face_.params.texture));
+                stages_["photo_choice"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
             }
         } catch (const InputError& e) {
             error_ = {{e.what(), e.where()}};
@@ -135,11 +115,11 @@ void FacePreview::predict_unplaced(const FittedHead& fit, const HeadModel& model
 
 const std::vector<PhotoSegment>& FacePreview::outline(bool front) const {
     std::call_once(outlined_, [this] {
-        if (!surface_) return;
+        if (!made_) return;
         const auto t0 = std::chrono::steady_clock::now();
         // The skin as photographed, seen by both photos' cameras.
         const PhotoMapping& m = rec_.mapping;
-        const auto segments = silhouette_segments(surface_->skin_patches(true), {photo_view(m, true), photo_view(m, false)}, 4);
+        const auto segments = silhouette_segments(made_->neutral->skin_patches(true), {photo_view(m, true), photo_view(m, false)}, 4);
         outline_[0] = photo_pixels(segments[0], m, true);
         outline_[1] = photo_pixels(segments[1], m, false);
         outline_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -149,14 +129,15 @@ const std::vector<PhotoSegment>& FacePreview::outline(bool front) const {
 
 Image FacePreview::render(const ViewRequest& view, int size, const std::map<std::string, Expression>& library,
                           DecodedPhotos& photos, ViewRenderer* kept) const {
-    if (!surface_) throw InputError(face_.path, "", "the face is not built yet");
-    std::shared_ptr<const FaceSurface> shown = surface_;
+    if (!made_) throw InputError(face_.path, "", "the face is not built yet");
+    std::shared_ptr<const FaceSurface> shown = made_->neutral;
     if (!view.expression.empty() && view.weight != 0) {
         const auto e = library.find(view.expression);
         if (e == library.end()) throw InputError("view", "expression", "no expression \"" + view.expression + "\" in the library");
-        shown = std::make_shared<const FaceSurface>(build_face_surface(posed_input(input_, *surface_, {{&e->second, view.weight}})));
+        shown = std::make_shared<const FaceSurface>(build_face_surface(posed_input(made_->input, *made_->neutral, {{&e->second, view.weight}})));
     }
-    const FaceInstance face = preview_instance(face_, rec_, input_, choice_);
+    FaceInstance face(face_.name, made_);
+    face.photo_choice = choice_;
     const Vec3d dir = view_direction(view.yaw_deg, view.pitch_deg);
     if (view.kind == ViewKind::Zebra) return render_zebra(face, *shown, dir, size);
     Shot view_of_face = view_shot(face, framing_.head_height, framing_.centre, dir, 1.6);  // framed on the neutral face

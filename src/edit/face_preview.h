@@ -8,6 +8,7 @@
 #include "face/face_description.h"
 #include "face/face_surface.h"
 #include "face/head_fit.h"
+#include "face/made_face.h"
 #include "face/photo_choice.h"
 #include "face/photo_reconstruction.h"
 #include "io/decoded_photos.h"
@@ -61,7 +62,7 @@ public:
     FacePreview(const FaceDescription& face, DecodedPhotos& photos, bool head_model = true,
                 const FacePreview* keep_head_of = nullptr);
 
-    bool built() const { return surface_ != nullptr; }
+    bool built() const { return made_ != nullptr; }
     // Whether the head was fitted to these very points (not kept from an earlier preview).
     bool head_fitted() const { return head_fitted_; }
     // The build's error when it failed: its message and the JSON pointer it names ("" if none).
@@ -92,8 +93,7 @@ private:
 
     FaceDescription face_;
     PhotoReconstruction rec_;
-    FaceBuildInput input_;
-    std::shared_ptr<const FaceSurface> surface_;
+    std::shared_ptr<const MadeFace> made_;  // null until every point is placed and the build succeeds
     // The photo choice [S4.8] the view's skin reads: made with the head's fit and kept with the
     // head (a move shifts it little; the refit makes it again).
     std::shared_ptr<const PhotoChoice> choice_;

@@ -63,7 +63,7 @@ FaceExportGeometry face_export_geometry(const Shot& shot, const FaceExportOption
     g.mesh = dice(*g.neutral.network, camera.dicing_camera(), rate);
     std::set<std::string> names;
     for (const FaceInstance& f : shot.faces)
-        if (f.animation && !f.built)
+        if (f.animation && !f.shown)
             for (const auto& [name, e] : f.animation->expressions) names.insert(name);
     g.targets.assign(names.begin(), names.end());
     for (const std::string& name : g.targets)
@@ -413,7 +413,7 @@ void add_channel(tg::Animation& a, int node, const std::string& path, int input,
 std::vector<double> target_weights(const Shot& shot, const std::vector<std::string>& targets, int frame) {
     std::map<std::string, double> w;
     for (const FaceInstance& face : shot.faces)
-        if (face.animation && !face.built)
+        if (face.animation && !face.shown)
             for (const auto& [name, value] : face.animation->weights_at(frame)) w[name] = std::max(w[name], value);
     std::vector<double> out;
     for (const std::string& name : targets) out.push_back(w.count(name) ? w[name] : 0.0);

@@ -35,14 +35,14 @@ Vec2d photo_pixel(const PhotoMapping& m, bool front, const Vec3d& p) { return fr
 Vec3d photo_view(const PhotoMapping& m, bool front) { return front ? Vec3d(0, 0, 1) : Vec3d(m.side_sign < 0 ? 1 : -1, 0, 0); }
 
 void draw_points(Image& img, const FaceInstance& face, bool front) {
-    const auto& points = front ? face.description.photos.front.points : face.description.photos.side.points;
+    const auto& points = front ? face.description().photos.front.points : face.description().photos.side.points;
     for (const auto& [name, p] : points) draw_disc(img, p, 3.0, kPointColour);
 }
 
 // [S4.2, Fig. 16] The surface's outline as the photo's camera sees it: where the normal is
 // perpendicular to the view, drawn over the photo to compare with the photographed outline.
 void draw_outline(Image& img, const FaceSurface& s, const FaceInstance& face, bool front) {
-    const PhotoMapping& m = face.reconstruction.mapping;
+    const PhotoMapping& m = face.reconstruction().mapping;
     for (const SilhouetteSegment& seg : silhouette_segments(skin_patches(s, true), photo_view(m, front)))
         draw_line(img, photo_pixel(m, front, seg.a), photo_pixel(m, front, seg.b), 2.0, kOutlineColour);
 }
@@ -51,7 +51,7 @@ void draw_outline(Image& img, const FaceSurface& s, const FaceInstance& face, bo
 // triangle facing the camera and one facing away.
 void draw_head_outline(Image& img, const FittedHeadMesh& head, const FaceInstance& face, bool front) {
     if (!head.vertices || !head.triangles || head.vertices->empty()) return;
-    const PhotoMapping& m = face.reconstruction.mapping;
+    const PhotoMapping& m = face.reconstruction().mapping;
     const Vec3d view = photo_view(m, front);
     const std::vector<Vec3d>& v = *head.vertices;
     std::map<std::pair<int, int>, bool> first_facing;  // edge -> whether its first triangle faces the camera
@@ -70,7 +70,7 @@ void draw_head_outline(Image& img, const FittedHeadMesh& head, const FaceInstanc
 // [Fig. 6/9] The patch borders of the part of the surface that faces the front photo's camera
 // (u = 0.5 is the front midline; a border is drawn where u is within about 87 degrees of it).
 void draw_patch_layout(Image& img, const FaceSurface& s, const FaceInstance& face) {
-    const PhotoMapping& m = face.reconstruction.mapping;
+    const PhotoMapping& m = face.reconstruction().mapping;
     const auto& bu = s.fine.u().breaks();
     const auto& bw = s.fine.w().breaks();
     for (int pass = 0; pass < 2; ++pass) {
@@ -90,7 +90,7 @@ void draw_patch_layout(Image& img, const FaceSurface& s, const FaceInstance& fac
 
 // A copy of the photo to draw into.
 Image photo_of(const FaceInstance& face, bool front, DecodedPhotos& photos) {
-    return *photos.image(front ? face.description.photos.front : face.description.photos.side);
+    return *photos.image(front ? face.description().photos.front : face.description().photos.side);
 }
 
 // [Fig. 11/19] The face with its photos projected back, as a shot renders it; with `skin`, the
@@ -110,9 +110,9 @@ std::shared_ptr<const PhotoProjection> photo_choice_colours(const FaceInstance& 
         img->rgb = {c.x, c.y, c.z};
         return ProjectedPhoto{img, {}};
     };
-    auto choice = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(s), face.description.params.texture));
+    auto choice = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(s), face.description().params.texture));
     return std::make_shared<const PhotoProjection>(solid(Vec3f(0.8f, 0.05f, 0.02f)), solid(Vec3f(0.05f, 0.6f, 0.1f)),
-                                                   face.reconstruction.mapping, face.transform.inverse(), choice);
+                                                   face.reconstruction().mapping, face.transform.inverse(), choice);
 }
 
 // The fitted head's triangles in the world, with area-weighted vertex normals.
@@ -167,7 +167,7 @@ void write_face_inspection(const std::string& dir, const FaceInstance& face, con
     draw_points(layout, face, true);
     write_png(out("front_patches.png"), layout);
 
-    const double side = face.reconstruction.mapping.side_sign;
+    const double side = face.reconstruction().mapping.side_sign;
     render_view(out("model_front.png"), face, s, Vec3d(0, 0, 1), photos);
     render_view(out("model_side.png"), face, s, Vec3d(side > 0 ? -1 : 1, 0, 0.0001), photos);
     render_view(out("model_three_quarter.png"), face, s, kThreeQuarterView, photos);

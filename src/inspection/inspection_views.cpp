@@ -27,7 +27,7 @@ Shot view_shot(const FaceInstance& face, const FaceSurface& s, const Vec3d& cent
 
 Shot view_shot(const FaceInstance& face, double head, const Vec3d& centre, const Vec3d& dir, double height) {
     Shot shot;
-    shot.path = face.description.path;
+    shot.path = face.description().path;
     shot.format = Format{640, 640, 1.0};
     shot.settings.samples = 4;
     const double size = head * height;
@@ -53,7 +53,7 @@ Image film_image(const Film& frame, const Vec3f& bg) {
 
 Shot face_view_shot(Shot view, const FaceInstance& face, std::shared_ptr<const FaceSurface> s, SkinShading skin) {
     view.faces = {face};
-    view.faces[0].built = std::move(s);  // the very surface inspected
+    view.faces[0].shown = std::move(s);  // the very surface inspected
     view.faces[0].skin = skin;
     return view;
 }

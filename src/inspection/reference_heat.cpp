@@ -55,7 +55,7 @@ void write_reference_heat(const std::string& dir, const FaceInstance& face, cons
     const RayDevice device;
     const TexturedMesh mesh = load_gltf_mesh(reference_mesh);
     const RayScene reference(device, traced_triangles(mesh.positions, mesh.normals, mesh.indices), {0});
-    const double side = face.reconstruction.mapping.side_sign;
+    const double side = face.reconstruction().mapping.side_sign;
     render_heat((fs::path(dir) / "reference_heat_front.png").string(), face, s, reference, Vec3d(0, 0, 1));
     render_heat((fs::path(dir) / "reference_heat_side.png").string(), face, s, reference,
                 Vec3d(side > 0 ? -1 : 1, 0, 0.0001));

@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "face/head_net.h"
 #include "face/head_openings.h"
+#include "face/made_face.h"
 #include "io/gltf_model.h"
 #include "io/json_document.h"
 #include "io/photo_silhouette.h"
@@ -134,35 +135,16 @@ std::shared_ptr<const HeadModel> shared_head_model() {
     return model;
 }
 
-namespace {
-
-// A photo's silhouette (made here unless given), with the rows that reach the image's border
-// dropped: there the background is not plain (or the head is cut), so the row is no outline.
-PhotoSilhouette outline_of(const FacePhoto& photo, const PhotoSilhouette* given) {
-    PhotoSilhouette s = given ? *given : photo_silhouette(photo);
-    for (size_t r = 0; r < s.first.size(); ++r)
-        if (s.first[r] <= 0 || s.last[r] >= photo.width - 1) s.first[r] = s.last[r] = -1;
-    return s;
-}
-
-}  // namespace
-
 std::shared_ptr<const FaceHead> face_head(const FaceDescription& face, const PhotoReconstruction& rec,
                                           FittedHead* fit, const PhotoSilhouette* front,
                                           const PhotoSilhouette* side) {
     const std::shared_ptr<const HeadModel> model = shared_head_model();
-    std::vector<OutlineSample> outline;
-    const FeaturePoint *v = rec.find("v"), *me = rec.find("me");
-    if (face.params.head_outline && v && me) {
-        const double spacing = std::abs(v->position.y - me->position.y) / 30;
-        outline = outline_samples(outline_of(face.photos.front, front), outline_of(face.photos.side, side),
-                                  rec.mapping, spacing);
+    PhotoSilhouette decoded[2];
+    if (face.params.head_outline) {  // the silhouettes not given are made from the photos
+        if (!front) front = &(decoded[0] = photo_silhouette(face.photos.front));
+        if (!side) side = &(decoded[1] = photo_silhouette(face.photos.side));
     }
-    try {
-        return fit_face_head(*model, rec.points, face.params, outline, fit);
-    } catch (const InputError& e) {
-        throw InputError(face.path, "/photos", e.what());
-    }
+    return fit_face_head(*model, face, rec, front, side, fit);
 }
 
 void write_head_chart(const std::string& path, const std::vector<Vec2d>& uw, const std::vector<char>& charted) {

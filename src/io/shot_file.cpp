@@ -6,8 +6,7 @@
 #include "io/face_animation_file.h"
 #include "io/face_file.h"
 #include "io/file_hash.h"
-#include "io/head_model_file.h"
-#include <filesystem>
+#include "io/face_from_file.h"
 #include "base/error.h"
 #include "io/aov_channels.h"
 #include "io/exr_writer.h"
@@ -363,7 +362,7 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const Shot& shot, Decod
             if (mode != "lit" && mode != "photo") k.expected("\"lit\" (the photo as albedo under the lights) or \"photo\" (as photographed, unlit)");
             fi.skin = mode == "photo" ? SkinShading::Photo : SkinShading::Lit;
         }
-        animate_face(fi, read_face_animation(e, shot));
+        fi.animation = read_face_animation(e, shot);
         faces.push_back(std::move(fi));
     }
     return faces;
@@ -410,25 +409,7 @@ Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& ph
 }  // namespace
 
 FaceInstance load_face_instance(const std::string& face_path, const std::string& id, DecodedPhotos& photos) {
-    FaceInstance face;
-    face.id = id;
-    face.description = load_face_file(face_path);
-    face.reconstruction = reconstruct_points(face.description.photos, face_path);
-    const FacePhotos& ph = face.description.photos;
-    const bool outline = face.description.params.head_outline;  // the fit reads the silhouettes
-    face.head = face_head(face.description, face.reconstruction, nullptr,
-                          outline ? photos.silhouette(ph.front).get() : nullptr,
-                          outline ? photos.silhouette(ph.side).get() : nullptr);
-    return face;
-}
-
-void animate_face(FaceInstance& face, std::shared_ptr<const FaceAnimation> animation) {
-    face.animation = std::move(animation);
-    if (!face.animation) return;
-    face.neutral = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(face)));
-    face.neutral_reference = std::make_shared<const std::vector<BiquarticPatch>>(face.neutral->patches().reference);
-    face.neck_pivot = Vec3d(0.0);
-    for (const char* nk : {"nk_f", "nk_b", "nk_l", "nk_r"}) face.neck_pivot += face.neutral->landmark_point(nk) / 4.0;
+    return FaceInstance(id, face_from_file(face_path, photos));
 }
 
 Shot load_shot(const std::string& path, DecodedPhotos& photos) {

@@ -32,12 +32,9 @@ constexpr int kShotFileVersion = 1;  // the "kao_shot" value this reader underst
 Shot load_shot(const std::string& path, DecodedPhotos& photos);
 Shot load_shot(const std::string& path);
 
-// A face file as a shot places it: read, its points reconstructed [S4.3] and the head model
-// fitted (the silhouettes from `photos`), at the origin, unanimated. The shot file's faces and
-// kao export's one-face shot of a face file are made by it.
+// A face file as a shot places it (io/face_from_file: read, reconstructed [S4.3], the head
+// model fitted with the silhouettes from `photos`, built neutral), at the origin, still. The shot
+// file's faces and kao export's one-face shot of a face file are made by it.
 FaceInstance load_face_instance(const std::string& face_path, const std::string& id, DecodedPhotos& photos);
-// Gives the face its animation (may be null) and, with one, the neutral build every frame's
-// rebuild starts from and its texture reference.
-void animate_face(FaceInstance& face, std::shared_ptr<const FaceAnimation> animation);
 
 }  // namespace kao

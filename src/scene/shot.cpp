@@ -34,8 +34,9 @@ FramePart part_of_slot(const Shot& shot, uint32_t slot) {
     return FramePart::None;
 }
 
-FaceBuildInput neutral_input(const FaceInstance& face) {
-    return neutral_input(face.description, face.reconstruction, face.head);
+FaceInstance::FaceInstance(std::string id_, std::shared_ptr<const MadeFace> face_)
+    : id(std::move(id_)), face(std::move(face_)) {
+    if (!face) throw std::logic_error("FaceInstance: no face");
 }
 
 namespace {
@@ -66,14 +67,15 @@ Mat4d head_turn(const CaptureAngles& a, const Vec3d& pivot) {
 Mat4d face_transform_at(const FaceInstance& face, double frame) {
     const auto angles = face.animation ? face.animation->take_angles(frame) : std::nullopt;
     if (!angles) return face.transform;
-    return head_turn(*angles, face.neck_pivot) * face.transform;
+    return head_turn(*angles, face.face->neck_pivot) * face.transform;
 }
 
-FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame) {
-    if (!face.animation) return build_face_surface(neutral_input(face));
-    const FaceSurface neutral = face.neutral ? *face.neutral : build_face_surface(neutral_input(face));
+std::shared_ptr<const FaceSurface> face_at(const FaceInstance& face, const CameraPath& camera, double frame) {
+    if (face.shown) return face.shown;
+    if (!face.animation) return face.face->neutral;
+    const FaceSurface& neutral = *face.face->neutral;
     const FaceAnimation& a = *face.animation;
-    FaceBuildInput in = posed_input(neutral_input(face), neutral, a.blend_at(frame));
+    FaceBuildInput in = posed_input(face.face->input, neutral, a.blend_at(frame));
     const Vec3d eye_world = transform_point(camera.at(frame).camera_to_world, Vec3d(0.0));
     if (const auto target = a.gaze_target(frame, eye_world))
         look_at(in.pose, neutral.eyes, transform_point(face_transform_at(face, frame).inverse(), *target));
@@ -83,12 +85,12 @@ FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double f
             in.pose.eye_pitch_deg[k] += turns->eye_pitch_deg[k];
         }
     }
-    return build_face_surface(in);
+    return std::make_shared<const FaceSurface>(build_face_surface(in));
 }
 
 bool has_animation(const Shot& shot) {
     for (const FaceInstance& f : shot.faces)
-        if (f.animation && !f.built) return true;
+        if (f.animation && !f.shown) return true;
     return false;
 }
 
@@ -99,7 +101,7 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
     auto owner = std::make_shared<std::vector<uint32_t>>();
     size_t count = 0;
     for (const Surface& s : shot.surfaces) count += s.patches.size();
-    for (const FaceInstance& face : shot.faces) count += face.built ? face.built->patch_count() : 0;
+    for (const FaceInstance& face : shot.faces) count += face.photographed()->patch_count();
     patches.reserve(count);
     reference->reserve(count);
     owner->reserve(count);
@@ -112,14 +114,13 @@ WorldSurfaces build_world_surfaces(const Shot& shot, double frame) {
     }
     for (size_t f = 0; f < shot.faces.size(); ++f) {
         const FaceInstance& face = shot.faces[f];
-        std::shared_ptr<const FaceSurface> own;
-        if (!face.built) own = std::make_shared<const FaceSurface>(face_at(face, shot.camera, frame));
-        const FaceSurface& built = face.built ? *face.built : *own;
-        const bool animated = face.animation && face.neutral_reference && !face.built;
+        const std::shared_ptr<const FaceSurface> surface = face_at(face, shot.camera, frame);
+        const FaceSurface& built = *surface;
+        const bool animated = face.animation && !face.shown;
         FacePatches fp = built.patches(!animated);
-        if (animated) fp.reference = *face.neutral_reference;
+        if (animated) fp.reference = face.face->reference;
         // The head turns; the texture reference (Pref) stays where the photos saw the face.
-        const Mat4d place = face.built ? face.transform : face_transform_at(face, frame);
+        const Mat4d place = face.shown ? face.transform : face_transform_at(face, frame);
         for (size_t k = 0; k < fp.patches.size(); ++k) {
             patches.push_back(fp.patches[k].transformed(place));
             reference->push_back(fp.reference[k].transformed(face.transform));

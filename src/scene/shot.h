@@ -4,6 +4,7 @@
 #include "scene/camera_path.h"
 #include "scene/exr_compression.h"
 #include "scene/face_animation.h"
+#include "scene/face_instance.h"
 #include "scene/lights.h"
 #include "face/face_description.h"
 #include "face/face_surface.h"
@@ -59,49 +60,6 @@ struct Prop {
     PropMesh mesh;     // triangle_material indexes `materials`
     std::vector<PropMaterial> materials;
 };
-
-// How a face's skin is shaded: `photo` shows the projected photo as it is (the paper's look,
-// unlit); `lit` uses it as the albedo under the shot's lights. The photo's own baked shading
-// stays in the albedo either way.
-enum class SkinShading { Lit, Photo };
-
-// A face placed in the shot: its face file's photos and points, reconstructed [S4.3]; the surface
-// is built from them for every frame [S3].
-struct FaceInstance {
-    std::string id;
-    FaceDescription description;
-    PhotoReconstruction reconstruction;
-    Mat4d transform;  // face to world
-    // A surface already built (a posed face, or one built with options the shot cannot
-    // express): rendered as it is instead of being built from the description.
-    std::shared_ptr<const FaceSurface> built;
-    // Expressions, speech and gaze over the shot [S5.3]; with them, `neutral` is the neutral
-    // build every frame's rebuild starts from.
-    std::shared_ptr<const FaceAnimation> animation;
-    std::shared_ptr<const FaceSurface> neutral;
-    // The fitted head (face/face_head: its net, eyeballs and dental arch): fitted once when the
-    // face is loaded, shared by every build of the face (neutral, posed, every frame).
-    std::shared_ptr<const FaceHead> head;
-    SkinShading skin = SkinShading::Lit;
-    // The neutral build's patches as photographed: every frame's texture reference (Pref), so
-    // the photos stay on the skin however the expressions move it.
-    std::shared_ptr<const std::vector<BiquarticPatch>> neutral_reference;
-    // The photo choice [S4.8] when the caller has one for this face (kao edit keeps its fitted
-    // head's while points move); else the binding makes it from the skin as photographed.
-    std::shared_ptr<const PhotoChoice> photo_choice;
-    // The point a capture take's head turn rotates the face about (face frame): the centre of
-    // the neutral build's neck landmarks nk_f, nk_b, nk_l, nk_r.
-    Vec3d neck_pivot{0, 0, 0};
-};
-
-// The neutral build input of a face (face/neutral_input): its reconstructed points, its face
-// file's parameters and its fitted head.
-FaceBuildInput neutral_input(const FaceInstance& face);
-// The face's place at a frame: its transform after the take's head turn about the neck (the
-// face, its eyeballs and teeth turn together), or the transform alone.
-Mat4d face_transform_at(const FaceInstance& face, double frame);
-// The face's surface at a frame: as built, as animated, or neutral.
-FaceSurface face_at(const FaceInstance& face, const CameraPath& camera, double frame);
 
 // The AOVs written beside R, G, B, A (docs/ARCHITECTURE.md has the channel names): Z is on by
 // default, the rest when the shot asks for them.

@@ -22,17 +22,17 @@ TEST(AnimatedShot, TheDemoBlinksLooksAtTheCameraAndSpeaks) {
     ASSERT_EQ(shot.faces.size(), 1u);
     const FaceInstance& face = shot.faces[0];
     ASSERT_TRUE(face.animation);
-    const FaceSurface open = face_at(face, shot.camera, 20), shut = face_at(face, shot.camera, 13);
+    const FaceSurface open = *face_at(face, shot.camera, 20), shut = *face_at(face, shot.camera, 13);
     for (const std::string s : {"l", "r"}) EXPECT_LT(lid_gap(shut, s), 0.1 * lid_gap(open, s)) << s;
     // The gaze: each eyeball's axis points at the camera (face at the origin, unscaled).
     const double frame = 30;
-    const FaceSurface f = face_at(face, shot.camera, frame);
+    const FaceSurface f = *face_at(face, shot.camera, frame);
     const Vec3d cam = transform_point(shot.camera.at(frame).camera_to_world, Vec3d(0.0));
     for (const Eyeball& e : f.eyes) EXPECT_GT(e.forward.dot((cam - e.center).normalized()), 0.9999) << e.side;
     // Speaking: the "a" at frame 45 opens the mouth; the closure at 34 shuts it.
     const Vec2d sto = face_layout().node.at("sto");
     auto mouth = [&](double fr) {
-        const FaceSurface m = face_at(face, shot.camera, fr);
+        const FaceSurface m = *face_at(face, shot.camera, fr);
         return m.evaluate(sto.x, sto.y, false).y - m.evaluate(sto.x, sto.y, true).y;
     };
     EXPECT_GT(mouth(45), 10 * std::max(mouth(34), 1e-6));

@@ -6,6 +6,7 @@
 // of the neck.
 #include "face/photo_reconstruction.h"
 #include "io/face_file.h"
+#include "io/face_from_file.h"
 #include "io/image_input.h"
 #include "io/png_output.h"
 #include "batch/shot_binding.h"
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace kao {
 namespace {
@@ -22,13 +24,14 @@ const std::string kLee = std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/";
 // The demo face, its photos replaced by `front` and `side` when given (solid images of the real
 // photos' sizes, so every point stays inside).
 FaceInstance demo_face(const std::string& front = "", const std::string& side = "") {
-    FaceInstance f;
-    f.description = load_face_file(kLee + "face.json");
-    if (!front.empty()) f.description.photos.front.image = front;
-    if (!side.empty()) f.description.photos.side.image = side;
-    f.reconstruction = reconstruct_points(f.description.photos, f.description.path);
+    FaceDescription d = load_face_file(kLee + "face.json");
+    if (!front.empty()) d.photos.front.image = front;
+    if (!side.empty()) d.photos.side.image = side;
+    DecodedPhotos photos;
+    FaceFileChoices analytic;  // S3.1's profiles: the photo choice alone is under test
+    analytic.head_model = false;
+    FaceInstance f("lee", face_from_description(std::move(d), photos, analytic));
     f.skin = SkinShading::Photo;  // the photos as they are: the beauty is the projected colour
-    f.built = std::make_shared<const FaceSurface>(build_face_surface(neutral_input(f)));
     return f;
 }
 
@@ -43,7 +46,7 @@ void write_solid(const std::string& path, int width, int height, const Vec3f& co
 // units wide, with world positions and parts per pixel.
 Film render_face(const FaceInstance& face, const Vec3d& target, const Vec3d& dir, double size, int px = 160) {
     Shot shot;
-    shot.path = face.description.path;
+    shot.path = face.description().path;
     shot.format = Format{px, px, 1.0};
     shot.settings.samples = 1;
     shot.settings.aovs.position = shot.settings.aovs.part = true;
@@ -74,23 +77,23 @@ Vec3f skin_mean(const Film& film, const Where& where, int& count) {
 
 struct ColouredPhotos : ::testing::Test {
     test::ScratchDir dir{"photo_choice_render"};
-    FaceInstance face;
+    std::optional<FaceInstance> face;
     void SetUp() override {
         const FaceDescription real = load_face_file(kLee + "face.json");
         write_solid((dir / "red.png").string(), real.photos.front.width, real.photos.front.height, Vec3f(1, 0, 0));
         write_solid((dir / "green.png").string(), real.photos.side.width, real.photos.side.height, Vec3f(0, 1, 0));
         face = demo_face((dir / "red.png").string(), (dir / "green.png").string());
     }
-    Vec3d point(const char* landmark) const { return face.built->fit(landmark)->on_surface; }
+    Vec3d point(const char* landmark) const { return face->face->neutral->fit(landmark)->on_surface; }
 };
 
 // The share of green (the side photo) in a mean colour.
 float side_share(const Vec3f& c) { return c.y / std::max(1e-6f, c.x + c.y); }
 
 TEST_F(ColouredPhotos, TheNeckReadsTheSidePhotoTheForeheadTheFront) {
-    const double width = face.built->face_width;
+    const double width = face->face->neutral->face_width;
     const Vec3d me = point("me"), nk = point("nk_f"), g = point("g"), tr = point("tr");
-    const Film film = render_face(face, 0.5 * (me + g), Vec3d(0.7, -0.2, 0.7), 2.0 * width);
+    const Film film = render_face(*face, 0.5 * (me + g), Vec3d(0.7, -0.2, 0.7), 2.0 * width);
     // The neck's left side (toward the camera): below the chin, left of it by a third of the
     // face's width.
     int neck_pixels = 0, forehead_pixels = 0;
@@ -114,9 +117,9 @@ TEST_F(ColouredPhotos, TheNeckReadsTheSidePhotoTheForeheadTheFront) {
 }
 
 TEST_F(ColouredPhotos, TheBackOfTheHeadAndNeckReadTheSidePhotoOnBothSides) {
-    const double width = face.built->face_width;
+    const double width = face->face->neutral->face_width;
     const Vec3d op = point("op"), nk = point("nk_b");
-    const Film film = render_face(face, 0.5 * (op + nk), Vec3d(0, 0.1, -1), 2.0 * width);
+    const Film film = render_face(*face, 0.5 * (op + nk), Vec3d(0, 0.1, -1), 2.0 * width);
     for (const double side : {-1.0, 1.0}) {  // the subject's right (shown) and left (mirrored) halves
         int n = 0;
         const Vec3f back = skin_mean(film, [&](const Vec3d& p) { return (p.x - op.x) * side > 0.05 * width && p.z < op.z + 0.5 * width; }, n);
@@ -129,10 +132,10 @@ TEST_F(ColouredPhotos, TheBackOfTheHeadAndNeckReadTheSidePhotoOnBothSides) {
 // the side view, where the surface's neck reaches past the photographed neck's outline.
 TEST(PhotoChoiceRender, NoBackgroundSmearedOntoTheSideView) {
     const FaceInstance face = demo_face();
-    const double width = face.built->face_width;
-    const Vec3d t = face.built->fit("t_r")->on_surface;
+    const double width = face.face->neutral->face_width;
+    const Vec3d t = face.face->neutral->fit("t_r")->on_surface;
     const Film film = render_face(face, t + Vec3d(0, -0.3 * width, -0.1 * width), Vec3d(-1, 0, 0.0001), 2.2 * width, 400);
-    const FacePhoto& side = face.description.photos.side;
+    const FacePhoto& side = face.description().photos.side;
     const Vec3f bg = load_image(side.image, side.color_space).texel(0, 0);
     int skin = 0, grey = 0;
     skin_mean(film, [](const Vec3d&) { return true; }, skin);

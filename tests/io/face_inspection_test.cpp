@@ -18,7 +18,7 @@ TEST(FaceInspection, EachPhotoIsDecodedOnceForTheWholeInspection) {
     DecodedPhotos photos;
     const FaceInstance face =
         load_face_instance(std::string(KAO_SOURCE_DIR) + "/scenes/faces/lee/face.json", "lee", photos);
-    const FaceSurface surface = build_face_surface(neutral_input(face));
+    const FaceSurface& surface = *face.face->neutral;
     EXPECT_EQ(images_decoded() - before, 2u);  // the head fit's silhouettes
     write_face_inspection(dir.path.string(), face, surface, photos);
     EXPECT_EQ(images_decoded() - before, 2u);

@@ -92,10 +92,10 @@ TEST(TakeShot, WeightsAtFractionalFramesKeysOnTopHeadAndEyesTurn) {
 
     // The head: 18 degrees toward the subject's left about the neck; the eyeballs go with it.
     const double frame = 2;
-    const FaceSurface posed = face_at(face, s.camera, frame);
+    const FaceSurface posed = *face_at(face, s.camera, frame);
     const WorldSurfaces world = build_world_surfaces(s, frame);
     ASSERT_EQ(world.spheres.size(), 2u);
-    const Vec3d neck = face.neck_pivot;
+    const Vec3d neck = face.face->neck_pivot;
     EXPECT_LT(neck.y, posed.eyes[0].center.y - 0.1);  // well below the eyes
     for (int k = 0; k < 2; ++k) {
         const Vec3d c = posed.eyes[k].center;
@@ -109,8 +109,8 @@ TEST(TakeShot, WeightsAtFractionalFramesKeysOnTopHeadAndEyesTurn) {
     // still moves the skin (the lids following the eye).
     ASSERT_NE(face.animation->expressions.at("arkit/eyeLookOutLeft").pose.eye_yaw_deg[0], 0.0);
     EXPECT_NEAR(face.animation->weights_at(frame).at("arkit/eyeLookOutLeft"), kLookOutLeft, 1e-9);
-    EXPECT_NEAR(yaw_deg(posed.eyes[0].forward) - yaw_deg(face.neutral->eyes[0].forward), 3.6, 0.05);
-    EXPECT_NEAR(yaw_deg(posed.eyes[1].forward) - yaw_deg(face.neutral->eyes[1].forward), 0.0, 0.05);
+    EXPECT_NEAR(yaw_deg(posed.eyes[0].forward) - yaw_deg(face.face->neutral->eyes[0].forward), 3.6, 0.05);
+    EXPECT_NEAR(yaw_deg(posed.eyes[1].forward) - yaw_deg(face.face->neutral->eyes[1].forward), 0.0, 0.05);
 }
 
 TEST(TakeShot, CoverageIncludesTheShutterUnlessHeld) {

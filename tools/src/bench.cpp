@@ -23,6 +23,7 @@
 #include "io/head_model_file.h"
 #include "io/exr_writer.h"
 #include "io/face_file.h"
+#include "io/face_from_file.h"
 #include "batch/shot_binding.h"
 #include "io/shot_file.h"
 #include "render/film_difference.h"
@@ -48,18 +49,20 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // posed_input and build_face_surface: scene/shot.cpp) [S5.3].
 int bench_face(const std::string& face_path, int rebuilds) {
 
-    // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
+    // The face made as every command makes it (io/face_from_file), then the S3 build as every
+    // animated frame will run it.
     using clock = Clock;
     const auto t0 = clock::now();
-    const kao::FaceDescription face = kao::load_face_file(face_path);
-    const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
-    const auto t1 = clock::now();
     kao::shared_head_model();  // loaded once per process: timed apart from the fit
-    const auto t1m = clock::now();
-    const kao::FaceBuildInput first = kao::neutral_input(face, rec, kao::face_head(face, rec));
-    const auto t1f = clock::now();
-    const kao::FaceSurface neutral = kao::build_face_surface(first);
-    const auto t2 = clock::now();
+    const auto t1 = clock::now();
+    kao::DecodedPhotos photos;
+    kao::FaceMakingRecord record;
+    const std::shared_ptr<const kao::MadeFace> made = kao::face_from_file(face_path, photos, {}, &record);
+    const double making = std::chrono::duration<double>(clock::now() - t1).count();
+    const kao::FaceDescription& face = made->description;
+    const kao::PhotoReconstruction& rec = made->reconstruction;
+    const kao::FaceBuildInput& first = made->input;
+    const kao::FaceSurface& neutral = *made->neutral;
     kao::FaceSurface s = neutral;
     std::vector<kao::Expression> arkit;  // the ARKit library, each file loaded once
     for (auto& [name, e] : kao::load_expression_folder("scenes/expressions/arkit")) arkit.push_back(std::move(e));
@@ -86,11 +89,12 @@ int bench_face(const std::string& face_path, int rebuilds) {
     std::sort(all_weights_decode.begin(), all_weights_decode.end());
     const double neutral_median = times[times.size() / 2], all_median = all_weights[all_weights.size() / 2];
     nlohmann::json j = {{"face", face_path},
-                {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                {"head_model_load_seconds", std::chrono::duration<double>(t1m - t1).count()},
-                {"head_fit_seconds", std::chrono::duration<double>(t1f - t1m).count()},
-                {"first_build_seconds", std::chrono::duration<double>(t2 - t1f).count()},
-                {"fit_and_build_seconds", std::chrono::duration<double>(t2 - t1m).count()},
+                // The face file, its photos' silhouettes and S4.3: the making less the fit and build.
+                {"load_and_reconstruct_seconds", making - record.head_fit_seconds - record.surface_seconds},
+                {"head_model_load_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                {"head_fit_seconds", record.head_fit_seconds},
+                {"first_build_seconds", record.surface_seconds},
+                {"fit_and_build_seconds", record.head_fit_seconds + record.surface_seconds},
                 {"rebuild_seconds_median", neutral_median},
                 {"rebuild_seconds_max", times.back()},
                 {"rebuild_all_weights_expressions", arkit.size()},
@@ -132,7 +136,7 @@ int bench_animated(const std::string& shot_path) {
         const kao::FaceAnimation& a = *face.animation;
         for (int frame = shot.frame_start; frame <= shot.frame_end; ++frame) {
             const auto t0 = Clock::now();
-            const kao::FaceBuildInput in = kao::posed_input(kao::neutral_input(face), *face.neutral, a.blend_at(frame));
+            const kao::FaceBuildInput in = kao::posed_input(face.face->input, *face.face->neutral, a.blend_at(frame));
             decode.push_back(seconds_since(t0));
             const auto t1 = Clock::now();
             const kao::FaceSurface posed = kao::build_face_surface(in);

@@ -10,6 +10,7 @@
 #include "face/neutral_input.h"
 #include "inspection/inspection_views.h"
 #include "io/face_file.h"
+#include "io/face_from_file.h"
 #include "io/gltf_mesh.h"
 #include "face/head_fit.h"
 #include "face/head_model.h"
@@ -201,17 +202,15 @@ Prop mesh_prop(const std::string& file, std::vector<Vec3f> positions, std::vecto
 }
 
 LikenessScene likeness_scene(const LikenessOptions& o) {
-    LikenessScene scene;
+    DecodedPhotos photos;
+    FaceMakingRecord record;
+    const std::shared_ptr<const MadeFace> made = face_from_file(o.face, photos, {}, &record);
+    const FittedHead& fitted = record.fit;
+    LikenessScene scene{FaceInstance(made->description.name, made), as_photographed(*made->neutral)};
     FaceInstance& f = scene.face;
-    f.description = load_face_file(o.face);
-    f.id = f.description.name;
-    f.reconstruction = reconstruct_points(f.description.photos, f.description.path);
-    FittedHead fitted;
-    f.head = face_head(f.description, f.reconstruction, &fitted);
-    scene.surface = as_photographed(build_face_surface(neutral_input(f.description, f.reconstruction, f.head)));
-    f.built = std::make_shared<const FaceSurface>(scene.surface);
+    f.shown = std::make_shared<const FaceSurface>(scene.surface);
     if (o.surface == "net") {
-        scene.stand_in = {Surface{"net", f.head->net.patches(), f.transform, {}}};
+        scene.stand_in = {Surface{"net", made->head->net.patches(), f.transform, {}}};
     } else if (o.surface == "fitted-head") {
         const std::shared_ptr<const HeadModel> model = shared_head_model();
         std::vector<Vec3f> positions;
