@@ -69,7 +69,9 @@ kao_layer(tessellate USES kao_surface TBB::tbb)
 kao_layer(face       USES kao_surface)
 kao_layer(expression USES kao_face kao_surface Eigen3::Eigen)
 kao_layer(scene      USES kao_expression kao_face kao_surface)
-kao_layer(render     USES kao_tessellate kao_scene embree TBB::tbb)
+# image: the pixel buffers (photos, textures, finished frames) that render fills and io reads and writes.
+kao_layer(image      USES kao_base)
+kao_layer(render     USES kao_image kao_tessellate kao_scene embree TBB::tbb)
 # shaders/ implement render's shader interface; one model per file.
 file(GLOB kao_shader_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.cpp)
 add_library(kao_shaders STATIC ${kao_shader_srcs})
@@ -77,7 +79,7 @@ target_include_directories(kao_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${
 target_compile_options(kao_shaders PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao_shaders PUBLIC kao_render)
 # io holds file formats only: the shot and face files, glTF and EXR, images and colour.
-kao_layer(io         USES kao_render kao_expression kao_face OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::OIIO PkgConfig::OCIO
+kao_layer(io         USES kao_image kao_scene kao_expression kao_face OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::OIIO PkgConfig::OCIO
                           nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 # batch: a shot loaded and bound (its shaders and lights) and the frame loop around it.
 kao_layer(batch      USES kao_io kao_shaders)
@@ -175,8 +177,11 @@ if(KAO_BUILD_TESTS)
            COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/tests/edit/edit_browser_test.js $<TARGET_FILE:kao>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/node ${CMAKE_CURRENT_BINARY_DIR}/edit-browser-test)
   set_tests_properties(Edit.BrowserDragSaveAndError PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
-  # tools/bench --vs-cycles' equal-error arithmetic on made-up curves (tools/equal_error.py).
+  # Every include of kao's own code follows the layers of the kao_layer lines above (tools/check-layers).
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Architecture.IncludesFollowTheLayers
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/layers_test.py ${CMAKE_CURRENT_SOURCE_DIR})
+  # tools/bench --vs-cycles' equal-error arithmetic on made-up curves (tools/equal_error.py).
   add_test(NAME Tools.EqualErrorArithmetic
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/equal_error_test.py)
   # The exported Cycles scene renders like kao's frame (lights' units, camera, textures); needs

@@ -22,7 +22,7 @@
 #include "face/outline.h"
 #include "face/photo_choice.h"
 #include "face/photo_reconstruction.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "render/shader.h"
 #include <memory>
 

@@ -26,6 +26,7 @@
 #include <limits>
 #include <thread>
 #include <memory>
+#include <optional>
 
 namespace kao {
 
@@ -67,24 +68,28 @@ void add_request_options(CLI::App& cmd, RenderRequest& r) {
     cmd.add_option("--log-json", r.log_json, "Also write the batch log as JSON lines to this file");
 }
 
-// Loads the shot and applies the command line; every problem is an InputError, found before
-// any frame renders.
+// A shot ready to render: loaded, with the command line applied and its binding made, and the
+// batch's options.
 struct Prepared {
     std::unique_ptr<LoadedShot> loaded;
     BatchOptions batch;
 };
 
-// The shot with the command line's overrides applied.
+// The shot with the command line's overrides applied. The overrides are read first: a mistake
+// on the command line is named before the shot's faces are made (a head fit each).
 Shot overridden_shot(const RenderRequest& r, DecodedPhotos& photos) {
-    if (r.preview_fast && r.samples > 1)  // before the shot's faces are built
+    if (r.preview_fast && r.samples > 1)
         throw InputError("--preview-fast", "", "renders 1 sample per pixel; --samples " + std::to_string(r.samples) +
                                                    " asks for more (leave --samples out)");
+    if (!r.resolution.empty()) parse_resolution(r.resolution);
+    std::optional<ExrCompression> compression;
+    if (!r.compression.empty()) compression = parse_exr_compression(r.compression, "--compression");
     Shot shot = load_shot(r.shot_path, photos);
     if (r.preview_fast) make_preview_fast(shot.settings);
     if (r.samples > 0) shot.settings.samples = r.samples;
     if (r.dicing_rate > 0) shot.settings.dicing_rate_px = r.dicing_rate;
     if (!r.resolution.empty()) apply_resolution(r.resolution, shot.settings.overscan_percent, shot.format);
-    if (!r.compression.empty()) shot.settings.compression = parse_exr_compression(r.compression, "--compression");
+    if (compression) shot.settings.compression = *compression;
     return shot;
 }
 
@@ -103,6 +108,8 @@ void check_frames_in_shot(const std::vector<int>& frames, const Shot& shot) {
                                          std::to_string(shot.frame_end) + " (" + shot.path + ": /frames)");
 }
 
+// Loads the shot and applies the command line; every problem is an InputError, found before
+// any frame renders.
 Prepared prepare(const RenderRequest& r) {
     Prepared p;
     DecodedPhotos photos;  // the faces' photos, decoded once for the head fit and the skin

@@ -5,8 +5,11 @@
 
 namespace kao {
 
-// InputError naming --resolution for anything but WIDTHxHEIGHT with both sides 1..kMaxImageSide
-// and the frame, with the shot's overscan, within kMaxFramePixels (io/shot_limits.h).
+// The size --resolution asks for: InputError naming it for anything but WIDTHxHEIGHT with both
+// sides 1..kMaxImageSide. Read before the shot is loaded, so a typo is found at once.
+Format parse_resolution(const std::string& text);
+// The format resized, with the frame (and the shot's overscan) within kMaxFramePixels
+// (io/shot_limits.h); InputError naming --resolution if not.
 void apply_resolution(const std::string& text, double overscan_percent, Format& format);
 
 }  // namespace kao

@@ -12,7 +12,7 @@
 #include "face/photo_choice.h"
 #include "face/photo_reconstruction.h"
 #include "io/decoded_photos.h"
-#include "render/image.h"
+#include "image/image.h"
 #include <map>
 #include <memory>
 #include <mutex>

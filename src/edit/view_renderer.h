@@ -8,7 +8,7 @@
 // change with nearly every move, and with them the mesh's vertices and triangles.
 #pragma once
 #include "io/decoded_photos.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "render/ray_scene.h"
 #include "scene/shot.h"
 #include "tessellate/dicing_plan.h"

@@ -3,7 +3,7 @@
 // Tile k is at column k % columns of row k / columns; a last row may be short (the rest of it
 // is the band's colour).
 #pragma once
-#include "render/image.h"
+#include "image/image.h"
 #include <string>
 
 namespace kao {

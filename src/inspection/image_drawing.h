@@ -1,7 +1,7 @@
 // Drawing into an Image for the inspection pictures: filled discs and lines of them, in pixel
 // coordinates (origin at the top-left corner), clipped to the image; no blending.
 #pragma once
-#include "render/image.h"
+#include "image/image.h"
 
 namespace kao {
 

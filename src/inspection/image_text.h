@@ -2,7 +2,7 @@
 // OpenImageIO's render_text in DejaVu Sans (Debian's fonts-dejavu-core, installed by tools/setup),
 // antialiased over what is there, in pixel coordinates (origin at the top-left corner).
 #pragma once
-#include "render/image.h"
+#include "image/image.h"
 #include <string>
 
 namespace kao {

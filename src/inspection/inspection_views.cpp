@@ -2,7 +2,7 @@
 // and rendered through the shot binding.
 #include "inspection/inspection_views.h"
 #include "batch/shot_binding.h"
-#include "render/film_crop.h"
+#include "image/film_crop.h"
 #include "render/frame_renderer.h"
 #include "shaders/skin.h"
 #include "shaders/zebra.h"

@@ -6,8 +6,8 @@
 #pragma once
 #include "face/face_surface.h"
 #include "io/decoded_photos.h"
-#include "render/film.h"
-#include "render/image.h"
+#include "image/film.h"
+#include "image/image.h"
 #include "scene/shot.h"
 #include "shaders/photo_projection.h"
 #include <memory>

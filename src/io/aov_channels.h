@@ -2,7 +2,7 @@
 // EXR layer), its EXR channels, its flag in AovSelection and its buffer in the Film. The shot file
 // reads the names from here and the EXR writer the channels, so the two cannot drift apart.
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 #include "scene/shot.h"
 #include <string>
 #include <utility>

@@ -4,7 +4,7 @@
 // another, or a shot does. Photos are converted to the working space (the `scene_linear` role) by
 // their declared colour space; frames are shown through a display and view for previews.
 #pragma once
-#include "render/image.h"
+#include "image/image.h"
 #include <memory>
 #include <string>
 #include <vector>

@@ -8,7 +8,7 @@
 #include "face/face_photos.h"
 #include "face/outline.h"
 #include "io/color_config.h"
-#include "render/image.h"
+#include "image/image.h"
 #include <map>
 #include <memory>
 #include <mutex>

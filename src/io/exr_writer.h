@@ -5,7 +5,7 @@
 // (see exr_writer.cpp for why).
 #pragma once
 #include "base/math.h"
-#include "render/film.h"
+#include "image/film.h"
 #include "scene/exr_compression.h"
 #include "scene/frame_rate.h"
 #include "scene/timecode.h"

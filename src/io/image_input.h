@@ -3,7 +3,7 @@
 // space of the config).
 #pragma once
 #include "io/color_config.h"
-#include "render/image.h"
+#include "image/image.h"
 #include <string>
 #include <vector>
 

@@ -3,7 +3,7 @@
 #pragma once
 #include "face/face_photos.h"
 #include "face/outline.h"
-#include "render/image.h"
+#include "image/image.h"
 
 namespace kao {
 

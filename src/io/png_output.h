@@ -1,8 +1,8 @@
 // PNG output for inspection images and previews: an sRGB 8-bit file from scene-linear pixels
 // (the sRGB curve; OCIO display views come with the colour issue).
 #pragma once
-#include "render/film.h"
-#include "render/image.h"
+#include "image/film.h"
+#include "image/image.h"
 #include <string>
 #include <vector>
 

@@ -3,7 +3,7 @@
 #include "io/preview_output.h"
 #include "io/image_input.h"
 #include "base/error.h"
-#include "render/film_crop.h"
+#include "image/film_crop.h"
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>

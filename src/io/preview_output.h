@@ -3,7 +3,7 @@
 // the EXR. The EXR stays the master: scene-linear, untouched by the view.
 #pragma once
 #include "io/color_config.h"
-#include "render/film.h"
+#include "image/film.h"
 #include <string>
 
 namespace kao {

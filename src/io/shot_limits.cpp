@@ -1,7 +1,7 @@
 // The render limits' checks (io/shot_limits.h).
 #include "io/shot_limits.h"
 #include "base/error.h"
-#include "render/integrator.h"
+#include "image/overscan.h"
 #include <cmath>
 #include <sstream>
 

@@ -16,7 +16,7 @@
 // pdf(s, t) / (2 pi^2 sin(theta)) at that direction's theta.
 #pragma once
 #include "render/emitter.h"
-#include "render/image.h"
+#include "image/image.h"
 #include "render/piecewise_distribution.h"
 
 namespace kao {

@@ -1,7 +1,7 @@
 // How far one film's beauty is from another's: the relative RMSE of the display window's RGB
 // (tools/bench --preview: a fast preview frame against the same frame at 16 samples).
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 
 namespace kao {
 

@@ -10,7 +10,7 @@
 // the next. Whatever does not move (a shot without animated faces; a still camera) gets no time
 // steps, so a still shot renders exactly as without blur. glTF props never get time steps.
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 #include "render/emitter.h"
 #include "render/film_camera.h"
 #include "render/integrator.h"

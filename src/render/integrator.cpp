@@ -6,6 +6,7 @@
 #include "render/integrator.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
+#include "image/overscan.h"
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
@@ -500,8 +501,6 @@ std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const FilmCamera
     const double grow = double(radius) + 1.0;
     return Imath::Box2d(r.min - Vec2d(grow), r.max + Vec2d(grow));
 }
-
-int overscan_pixels(int side, double overscan_percent) { return int(std::lround(side * overscan_percent / 100.0)); }
 
 Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs) {
     const int ox = overscan_pixels(format.width, overscan_percent);

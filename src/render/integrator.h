@@ -8,7 +8,7 @@
 // the scene can reach (camera_reach); every sample from the counter-based PixelSampler.
 #pragma once
 #include "render/emitter.h"
-#include "render/film.h"
+#include "image/film.h"
 #include "render/film_camera.h"
 #include "render/irradiance_sh.h"
 #include "render/motion_span.h"
@@ -27,7 +27,7 @@ struct IntegratorSettings {
     double filter_width_px = 2.0;
     int64_t frame_key = 0;                // the frame number: seeds the sampler
     std::vector<FramePart> slot_part;     // per shading slot, for the partId AOV
-    float frame_time = 0;                 // the frame's own ray time in the shutter: the pixel-centre rays'
+    float frame_time = 0;                 // the frame's own time in the shutter, the pixel-centre rays' time
     const StopRequest* stop = nullptr;    // polled per tile: render_image throws Stopped once it is set
     // The fast preview's shortcuts (RenderSettings::preview_fast): every camera sample through its
     // pixel's centre at the frame's time, its hit giving the data AOVs too (no second ray); and
@@ -75,8 +75,6 @@ std::optional<Imath::Box2d> camera_reach(const RayScene& scene, const FilmCamera
 
 // A blank film for the format: the display window grown by `overscan_percent` of its width and
 // height on every side, with the buffers of the chosen AOVs.
-// The pixels the overscan adds on each end of a display dimension of `side` pixels.
-int overscan_pixels(int side, double overscan_percent);
 Film make_film(const Format& format, double overscan_percent, const AovSelection& aovs);
 
 // Fills `film` (from make_film). Shaders: one per shading slot (index = slot); emitters: the

@@ -87,7 +87,7 @@ struct RenderSettings {
     double dicing_rate_px = 1.0;  // target tessellation edge length in pixels
     double offscreen_dicing_scale = 4.0;
     ExrCompression compression = ExrCompression::Zip;
-    double filter_width_px = 2.0;  // pixel filter support (tent/Blackman-Harris width)
+    double filter_width_px = 2.0;  // the tent pixel filter's support, pixels (twice its radius)
     AovSelection aovs;
     double overscan_percent = 0.0;  // data window larger than the display window, per side
     MotionBlur motion_blur;

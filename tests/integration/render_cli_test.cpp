@@ -208,6 +208,25 @@ TEST(RenderCli, OverridesThatWouldExhaustTheMachineAreExitTwoNamingTheOption) {
     EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));
 }
 
+// The command line is read before the shot's faces are made (a head fit each): with a face file
+// that is not there, a mistaken override is what the message names.
+TEST(RenderCli, AMistakenOverrideIsNamedBeforeTheFacesAreMade) {
+    const kao::test::ScratchDir dir("override_first");
+    write(dir / "shot.json", square_shot("out.####.exr", R"("faces": [{"id": "a", "face": "missing/face.json"}],)"));
+    const std::string shot = (dir / "shot.json").string();
+    kao::test::ToolRun r = run_kao("render " + shot + " --frames 1", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("missing/face.json"), std::string::npos) << r.err;  // the face is read without them
+    r = run_kao("render " + shot + " --frames 1 --compression zipp", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--compression"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("missing/face.json"), std::string::npos) << r.err;
+    r = run_kao("render " + shot + " --frames 1 --resolution 0x0", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--resolution"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.0001.exr"));
+}
+
 TEST(RenderCli, VersionAndHelp) {
     const kao::test::ScratchDir dir("version");
     kao::test::ToolRun r = run_kao("--version", dir);

@@ -3,7 +3,7 @@
 // rendered with its motion AOV, and a shot whose camera slides sideways over the origin (shared
 // by the motion blur and prop geometry tests).
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 #include "render/film_camera.h"
 #include "render/motion_span.h"
 #include "render/ray_scene.h"

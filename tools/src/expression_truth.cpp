@@ -5,7 +5,7 @@
 #include "base/error.h"
 #include "expression/expression.h"
 #include "face/face_surface.h"
-#include "face/neutral_input.h"
+#include "io/face_from_file.h"
 #include "face/openings.h"
 #include "io/expression_file.h"
 #include "io/face_file.h"
@@ -176,12 +176,12 @@ struct HeadResult {
 HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std::string& face_path,
                         const std::vector<LibraryExpression>& library, const std::vector<int>& vertices) {
     HeadResult r;
-    // As kao build does (cli/built_face, the bench's --face): the build reads the photos alone.
+    // As every command makes a face (io/face_from_file): the build reads the photos alone.
     const auto t0 = Clock::now();
-    const FaceDescription face = load_face_file(face_path);
-    const PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
-    const FaceBuildInput neutral_in = neutral_input(face, rec, face_head(face, rec));
-    const FaceSurface neutral = build_face_surface(neutral_in);
+    DecodedPhotos photos;
+    const std::shared_ptr<const MadeFace> made = face_from_file(face_path, photos);
+    const FaceBuildInput& neutral_in = made->input;
+    const FaceSurface& neutral = *made->neutral;
     r.build_seconds = seconds_since(t0);
     r.face_width = neutral.face_width;
     const std::vector<SkinSample> samples = skin_samples(m, vertices, neutral, r.seam_side_corrections);

@@ -16,7 +16,7 @@
 #include "face/head_model.h"
 #include "io/head_model_file.h"
 #include "io/png_output.h"
-#include "render/film_crop.h"
+#include "image/film_crop.h"
 #include "render/reference_head.h"
 #include <nlohmann/json.hpp>
 #include <algorithm>

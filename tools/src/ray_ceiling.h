@@ -7,7 +7,7 @@
 // the surface's normal, as shadow and environment rays do, traced as occlusion rays. Rates are
 // rays per second of tracing on all threads (each block's trace timed, summed over threads).
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 #include "render/film_camera.h"
 #include "render/integrator.h"
 #include "render/ray_scene.h"

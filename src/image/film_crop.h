@@ -1,8 +1,8 @@
 // The display window of a film: what a preview or a picture to look at shows. The film covers the
-// display window plus the overscan (render/film.h); cropping keeps the display window's pixels of
+// display window plus the overscan (image/film.h); cropping keeps the display window's pixels of
 // every buffer, so display pixel (0, 0) is the film's pixel (-x0, -y0).
 #pragma once
-#include "render/film.h"
+#include "image/film.h"
 
 namespace kao {
 

@@ -1,7 +1,7 @@
 // crop_to_display: a film with overscan cropped to its display window keeps exactly the display
 // pixels of every buffer (display (0, 0) is film (-x0, -y0)); a film without overscan is unchanged;
 // a display window outside the data window is an error.
-#include "render/film_crop.h"
+#include "image/film_crop.h"
 #include "base/error.h"
 #include "render/integrator.h"
 #include <gtest/gtest.h>

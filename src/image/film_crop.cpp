@@ -1,5 +1,5 @@
 // Cropping a film to its display window, buffer by buffer (each with its own values per pixel).
-#include "render/film_crop.h"
+#include "image/film_crop.h"
 #include "base/error.h"
 #include <algorithm>
 #include <string>
