@@ -101,12 +101,26 @@ target_sources(kao_edit PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/edit/page_files.cpp)
 target_link_libraries(kao_edit PUBLIC Threads::Threads)
 kao_layer(cli        USES kao_edit kao_export kao_inspection kao_batch CLI11::CLI11)
 target_compile_definitions(kao_base INTERFACE KAO_VERSION_STRING="${PROJECT_VERSION}")
-target_compile_definitions(kao_io PRIVATE KAO_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/scenes/ocio/config.ocio"
-                                          KAO_DEFAULT_HEAD_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/scenes/head-model")
+# kao finds its run-time data (the OCIO config, the head model) relative to its own executable,
+# no path compiled in (src/base/data_paths.h): installed, PREFIX/bin/kao reads PREFIX/share/kao;
+# in the build tree, build/kao (and the tools and tests beside it) read build/share/kao, a link to
+# the source tree's scenes/, which share/kao mirrors.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/share)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/share/kao SYMBOLIC)
 
 add_executable(kao src/main.cpp)
 target_compile_options(kao PRIVATE ${KAO_WARNINGS})
 target_link_libraries(kao PRIVATE kao_cli)
+
+# --- Install: `cmake --install build --prefix P` gives P/bin/kao and its data in P/share/kao ------
+# The data kao reads on its own (the OCIO config, the head model with its MIT notice) and the
+# demo shots with what they name (the lee face from the CC BY 3.0 head scan, with its notices in
+# faces/lee; the expression library; the environment; the props), in scenes/' layout so the
+# shots' relative paths hold.
+install(TARGETS kao RUNTIME DESTINATION bin)
+install(DIRECTORY scenes/ocio scenes/head-model scenes/demo scenes/expressions scenes/environments scenes/props
+        DESTINATION share/kao)
+install(DIRECTORY scenes/faces/lee DESTINATION share/kao/faces)
 
 # --- Tools --------------------------------------------------------------------------------------
 add_executable(kao_bench tools/src/bench.cpp tools/src/cycles_scene.cpp tools/src/cycles_meshes.cpp
@@ -169,6 +183,12 @@ if(KAO_BUILD_TESTS)
   add_test(NAME Farm.SlurmJobArrayMatchesLocalRender
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/slurm_farm_test.sh $<TARGET_FILE:kao>)
   set_tests_properties(Farm.SlurmJobArrayMatchesLocalRender PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # The installed tree, moved, renders the demo from another folder with the source tree hidden
+  # and no KAO_* variables; its binary names no source path.
+  add_test(NAME Install.MovedTreeRendersTheDemo
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_COMMAND}
+                   ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(Install.MovedTreeRendersTheDemo PROPERTIES TIMEOUT 600)
   # kao edit in a real browser: headless chromium driven by puppeteer-core (tools/setup installs
   # both); skipped (exit 77) with a message when either is missing. Screenshots in the folder.
   add_test(NAME Edit.BrowserDragSaveAndError

@@ -8,6 +8,7 @@
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
 #include "render/preview_fast.h"
+#include "base/cpu_count.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "batch/atomic_output.h"
@@ -24,7 +25,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
-#include <thread>
 #include <memory>
 
 namespace kao {
@@ -127,7 +127,8 @@ Prepared prepare(const RenderRequest& r) {
     return p;
 }
 
-// --threads, else the farm's SLURM_CPUS_PER_TASK, else every core.
+// --threads, else the farm's SLURM_CPUS_PER_TASK, else the CPUs of the process's CPU set (a
+// container's or farm slot's, taskset's), which TBB's arena is also sized by.
 int thread_count(const RenderRequest& r) {
     if (r.threads > 0) return r.threads;
     if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
@@ -136,7 +137,7 @@ int thread_count(const RenderRequest& r) {
         if (end != slurm && *end == '\0' && n >= 1 && n <= 1024) return int(n);
         throw InputError("SLURM_CPUS_PER_TASK", "", "expected a whole number of threads, got \"" + std::string(slurm) + "\"");
     }
-    return int(std::thread::hardware_concurrency());
+    return usable_cpu_count();
 }
 
 // Start-up is measured from the program's start (static initialisation, before main).

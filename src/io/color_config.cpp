@@ -1,5 +1,6 @@
 // ColorConfig: OpenColorIO processors, applied with the CPU path over packed RGB.
 #include "io/color_config.h"
+#include "base/data_paths.h"
 #include "base/error.h"
 #include "io/json_document.h"
 #include "scene/shot.h"
@@ -45,7 +46,7 @@ ColorConfig::ColorConfig(const std::string& path, const std::string& working_spa
 std::string ColorConfig::default_path() {
     for (const char* var : {"KAO_OCIO", "OCIO"})
         if (const char* v = std::getenv(var); v && *v) return v;
-    return KAO_DEFAULT_OCIO_CONFIG;
+    return data_path("ocio/config.ocio");
 }
 
 std::shared_ptr<const ColorConfig> ColorConfig::shared(const std::string& path, const std::string& working_space) {

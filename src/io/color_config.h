@@ -19,7 +19,7 @@ public:
     // The config of `path` and `working_space`, built once per process and shared: a shot's
     // readers, its binding and its previews use one (configs do not change while kao runs).
     static std::shared_ptr<const ColorConfig> shared(const std::string& path, const std::string& working_space = "");
-    // kao's default: $KAO_OCIO, else $OCIO, else scenes/ocio/config.ocio of this build.
+    // kao's default: $KAO_OCIO, else $OCIO, else ocio/config.ocio in kao's data folder (base/data_paths).
     static const ColorConfig& default_config();
     static std::string default_path();
 

@@ -1,5 +1,6 @@
 // Reading the head model's GLB, landmark table and chart.
 #include "io/head_model_file.h"
+#include "base/data_paths.h"
 #include "base/error.h"
 #include "face/head_net.h"
 #include "face/head_openings.h"
@@ -9,10 +10,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
-
-#ifndef KAO_DEFAULT_HEAD_MODEL
-#define KAO_DEFAULT_HEAD_MODEL "scenes/head-model"
-#endif
 
 namespace kao {
 
@@ -107,7 +104,7 @@ void read_chart(const std::string& path, HeadModel& h) {
 
 std::string default_head_model_dir() {
     const char* env = std::getenv("KAO_HEAD_MODEL");
-    return env && *env ? env : KAO_DEFAULT_HEAD_MODEL;
+    return env && *env ? env : data_path("head-model");
 }
 
 HeadModel load_head_model(const std::string& dir, bool with_chart) {

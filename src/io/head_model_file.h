@@ -17,8 +17,8 @@
 
 namespace kao {
 
-// The folder of the model kao builds faces with: $KAO_HEAD_MODEL when set, else the project's own
-// scenes/head-model.
+// The folder of the model kao builds faces with: $KAO_HEAD_MODEL when set, else head-model in
+// kao's data folder (base/data_paths).
 std::string default_head_model_dir();
 
 // Loads the model from `dir`; without `with_chart` the chart is left empty (for the tool that

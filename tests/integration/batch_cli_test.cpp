@@ -1,10 +1,11 @@
 // Overnight batches through the kao binary [issue 6]: --resume after a kill -9 and after a
 // truncated frame, SIGTERM, bad output folders, a full disk, broken photos, threads from the
-// farm (determinism: determinism_test.cpp).
+// farm and the CPU set (determinism: determinism_test.cpp).
 #include "io/exr_frame_check.h"
 #include "support/run_tool.h"
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 #include <cstring>
@@ -232,6 +233,25 @@ TEST(BatchCli, ThreadsComeFromTheOptionElseSlurmElseTheMachine) {
     const ToolRun bad = kao::test::run_tool("SLURM_CPUS_PER_TASK=lots " + std::string(KAO_BINARY), render, dir);
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("SLURM_CPUS_PER_TASK"), std::string::npos) << bad.err;
+}
+
+TEST(BatchCli, WithoutTheOptionOrSlurmThreadsAreTheCpuSetsCpus) {
+    const kao::test::ScratchDir dir("batch_cpu_set");
+    write(dir / "shot.json", square_shot(dir / "f.####.exr", 32, 1));
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+    int first = 0;
+    while (!CPU_ISSET(first, &allowed)) ++first;
+    const std::string render = "render " + (dir / "shot.json").string() + " --frames 1 --log-json " + (dir / "log.jsonl").string();
+    const ToolRun one = kao::test::run_tool("env -u SLURM_CPUS_PER_TASK taskset -c " + std::to_string(first) + " " + KAO_BINARY,
+                                            render, dir);
+    ASSERT_EQ(one.code, 0) << one.out << one.err;
+    EXPECT_NE(one.out.find("START 1 frames, 1 threads"), std::string::npos) << one.out;
+    const std::string log = kao::test::slurp(dir / "log.jsonl");
+    EXPECT_EQ(nlohmann::json::parse(log.substr(0, log.find('\n')))["threads"], 1) << log;
+    const ToolRun all = kao::test::run_tool("env -u SLURM_CPUS_PER_TASK " + std::string(KAO_BINARY), render, dir);
+    EXPECT_NE(all.out.find("START 1 frames, " + std::to_string(CPU_COUNT(&allowed)) + " threads"), std::string::npos) << all.out;
 }
 
 }  // namespace
