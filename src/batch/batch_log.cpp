@@ -66,7 +66,8 @@ template <class Json>
 void BatchLog::json(const Json& j) {
     if (!json_) return;
     nlohmann::json stamped = j;
-    stamped["time"] = utc_time_text();  // a farm's logs are read across machines and days
+    if (!stamped.contains("time")) stamped["time"] = utc_time_text();  // a farm's logs are read across machines and days
+    const std::lock_guard<std::mutex> lock(json_mutex_);
     *json_ << stamped.dump() << std::endl;  // endl: a manager tailing the file sees each line at once
 }
 
@@ -126,6 +127,30 @@ void BatchLog::summary(const BatchTotals& t) {
     text_ << " at " << utc_time_text() << std::endl;
     json(nlohmann::json{{"event", "summary"}, {"done", t.done}, {"skipped", t.skipped}, {"failed", t.failed},
                         {"wall_seconds", rounded(t.wall_seconds, 3)}, {"stopped_by", t.stopped_by}});
+}
+
+void BatchLog::warning(const Warning& w, const std::string& time) {
+    nlohmann::json j{{"event", "warning"}, {"message", w.text()}};
+    if (!w.file.empty()) j["file"] = w.file;
+    if (!w.where.empty()) j["where"] = w.where;
+    if (!w.face.empty()) j["face"] = w.face;
+    if (w.frame) j["frame"] = *w.frame;
+    if (!time.empty()) j["time"] = time;
+    json(j);
+}
+
+WarningsToLog::WarningsToLog()
+    : listener_([this](const Warning& w) {
+          const std::lock_guard<std::mutex> lock(mutex_);
+          if (log_) log_->warning(w);
+          else early_.emplace_back(w, utc_time_text());
+      }) {}
+
+void WarningsToLog::attach(BatchLog& log) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    log_ = &log;
+    for (const auto& [w, time] : early_) log.warning(w, time);
+    early_.clear();
 }
 
 }  // namespace kao

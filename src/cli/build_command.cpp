@@ -1,5 +1,6 @@
 // `kao build`: face file -> S4.3 reconstruction -> S3 build -> measurements -> report.
 #include "cli/build_command.h"
+#include "base/warnings.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
 #include "cli/outline_figures.h"
@@ -76,7 +77,7 @@ nlohmann::json build_report(const BuiltFace& b, const PatchNetwork& net, double 
 int build_command(const BuildRequest& r) {
     DecodedPhotos photos;  // each photo decoded once: the build's silhouettes, the inspection's images
     const BuiltFace b = build_face(r.face_path, photos, r.snap_outline, !r.analytic_shape);
-    for (const std::string& w : b.rec.warnings) std::cerr << "kao: warning: " << b.face.path << ": " << w << std::endl;
+    for (const std::string& w : b.rec.warnings) warn({b.face.path, "", w});
     const FacePatches fp = b.surface.patches();
     const PatchNetwork net(fp.patches);
     const double width = b.surface.face_width > 0 ? b.surface.face_width : 1.0;

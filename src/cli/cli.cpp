@@ -26,6 +26,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace kao {
 
@@ -151,12 +152,15 @@ int render_command(const RenderRequest& r) {
     const int threads = thread_count(r);
     const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
     set_exr_threads(threads);
+    std::optional<BatchLog> log;  // opened once the shot is known good; outlives the warnings' listener
+    WarningsToLog warnings;       // the shot's loading warns before the log opens
     Prepared p = prepare(r);
-    BatchLog log(std::cout, r.log_json);
+    log.emplace(std::cout, r.log_json);
     p.batch.stop = &stop;
-    log.started(p.batch.frames.size(), threads, seconds_since_start(), p.loaded->shot().path);
-    const BatchTotals t = render_batch(*p.loaded, p.batch, log);
-    log.summary(t);
+    log->started(p.batch.frames.size(), threads, seconds_since_start(), p.loaded->shot().path);
+    warnings.attach(*log);
+    const BatchTotals t = render_batch(*p.loaded, p.batch, *log);
+    log->summary(t);
     if (t.stopped_by) return 128 + t.stopped_by;
     return t.failed.empty() ? 0 : 1;
 }

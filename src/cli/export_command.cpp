@@ -3,6 +3,7 @@
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "batch/atomic_output.h"
 #include "export/face_export.h"
 #include "io/expression_file.h"
@@ -55,7 +56,7 @@ Shot face_shot(const ExportRequest& r, DecodedPhotos& photos) {
         auto library = std::make_shared<FaceAnimation>();
         std::vector<std::string> warnings;
         library->expressions = load_expression_folder(r.expressions_dir, &warnings);
-        for (const std::string& w : warnings) std::cerr << "kao: warning: " << r.expressions_dir << ": " << w << std::endl;
+        for (const std::string& w : warnings) warn({r.expressions_dir, "", w});
         animate_face(face, std::move(library));
     }
     shot.faces = {std::move(face)};

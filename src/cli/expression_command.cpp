@@ -2,6 +2,7 @@
 #include "cli/expression_command.h"
 #include "cli/expression_sheet_command.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
 #include "expression/expression.h"
@@ -36,7 +37,7 @@ ExpressionCommands add_expression_commands(CLI::App& app, ExpressionRequest& r) 
 namespace {
 
 void print_warnings(const std::string& path, const std::vector<std::string>& warnings) {
-    for (const std::string& w : warnings) std::cerr << "kao: warning: " << path << ": " << w << std::endl;
+    for (const std::string& w : warnings) warn({path, "", w});
 }
 
 nlohmann::json vec(const Vec3d& v) { return {v.x, v.y, v.z}; }

@@ -2,6 +2,7 @@
 // the sheets written by inspection/expression_sheet.
 #include "cli/expression_sheet_command.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "cli/built_face.h"
 #include "inspection/expression_sheet.h"
 #include "io/expression_file.h"
@@ -43,7 +44,7 @@ std::vector<NamedExpression> expressions_of(const std::string& path) {
         if (!fs::is_regular_file(path)) throw InputError(path, "", "no expression file or library folder here");
         found.push_back({fs::path(path).stem().string(), load_expression_file(path, &warnings)});
     }
-    for (const std::string& w : warnings) std::cerr << "kao: warning: " << path << ": " << w << std::endl;
+    for (const std::string& w : warnings) warn({path, "", w});
     return found;
 }
 

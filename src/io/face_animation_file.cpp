@@ -1,10 +1,10 @@
 // Reading a shot face's animation; the expressions it names are loaded from the folder.
 #include "io/face_animation_file.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "io/expression_file.h"
 #include "io/shot_limits.h"
 #include "io/shot_take.h"
-#include <iostream>
 
 namespace kao {
 
@@ -97,7 +97,7 @@ void need_expression(FaceAnimation& a, const std::string& name, const std::files
     if (!std::filesystem::exists(p)) at.fail("unknown expression \"" + name + "\": no " + p.string());
     std::vector<std::string> warnings;
     a.expressions.emplace(name, load_expression_file(p.string(), &warnings));
-    for (const std::string& w : warnings) std::cerr << "kao: warning: " << p.string() << ": " << w << std::endl;
+    for (const std::string& w : warnings) warn({p.string(), "", w});
 }
 
 std::shared_ptr<const FaceAnimation> read_face_animation(const JsonField& face, const Shot& shot) {

@@ -1,6 +1,7 @@
 // Image input: OIIO reads RGB(A) as float; OpenColorIO converts it to the working space.
 #include "io/image_input.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "io/color_config.h"
 #include "io/exr_core_file.h"
 #include <OpenImageIO/filesystem.h>
@@ -11,7 +12,6 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <string>
 
 namespace kao {
@@ -126,8 +126,7 @@ Image read_rgb(std::unique_ptr<OIIO::ImageInput> in, const std::string& color_sp
         const std::string what = "the image's data is damaged (the decoder reported: " + damaged + ")";
         if (!damaged_images_accepted())
             throw InputError(file, where, what + "; set KAO_ACCEPT_DAMAGED_IMAGES=1 to render it anyway");
-        std::cerr << "kao: warning: " << file << (where.empty() ? "" : ": " + where) << ": " << what
-                  << ", rendered anyway (KAO_ACCEPT_DAMAGED_IMAGES=1)" << std::endl;
+        warn({file, where, what + ", rendered anyway (KAO_ACCEPT_DAMAGED_IMAGES=1)"});
     }
     Image img;
     img.width = spec.width;

@@ -9,6 +9,7 @@
 #include "io/head_model_file.h"
 #include <filesystem>
 #include "base/error.h"
+#include "base/warnings.h"
 #include "io/aov_channels.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
@@ -355,6 +356,7 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const Shot& shot, Decod
         const std::filesystem::path p = std::filesystem::path(rel).is_absolute()
                                             ? std::filesystem::path(rel)
                                             : std::filesystem::path(shot_path).parent_path() / rel;
+        const WarningFaceScope about(id);
         FaceInstance fi = load_face_instance(p.string(), id, photos);
         if (e.has("transform")) fi.transform = read_shot_transform(e.at("transform"));
         if (e.has("skin")) {
@@ -416,9 +418,12 @@ FaceInstance load_face_instance(const std::string& face_path, const std::string&
     face.reconstruction = reconstruct_points(face.description.photos, face_path);
     const FacePhotos& ph = face.description.photos;
     const bool outline = face.description.params.head_outline;  // the fit reads the silhouettes
-    face.head = face_head(face.description, face.reconstruction, nullptr,
+    FittedHead fit;
+    face.head = face_head(face.description, face.reconstruction, &fit,
                           outline ? photos.silhouette(ph.front).get() : nullptr,
                           outline ? photos.silhouette(ph.side).get() : nullptr);
+    for (const std::vector<std::string>* said : {&face.reconstruction.warnings, &fit.warnings})  // as kao build says them
+        for (const std::string& w : *said) warn({face_path, "", w, id});
     return face;
 }
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace kao {
@@ -91,6 +92,41 @@ TEST(BatchLog, TextLinesAndJsonLinesSayTheSameEvents) {
         previous = time;
     }
     EXPECT_NE(out.find("failed frames: 14 at 20"), std::string::npos) << out;
+}
+
+TEST(BatchLog, WarningsAreJsonEventsAndThoseBeforeTheLogKeepTheirTime) {
+    const fs::path json = fs::path(::testing::TempDir()) / "kao_batch_log_warnings.jsonl";
+    std::ostringstream text;
+    {
+        std::optional<BatchLog> log;
+        WarningsToLog warnings;
+        warn({"face.json", "/points/en_r", "3.2 cm from the fitted head", "lee"});  // the shot loading
+        const std::string before_log = utc_time_text();
+        log.emplace(text, json.string());
+        log->started(1, 1, 0.1, "shot.json");
+        warnings.attach(*log);
+        Warning w{"", "", "a frame's doubt"};
+        w.frame = 7;
+        warn(w);
+        EXPECT_LE(json_lines(json).at(1).at("time").get<std::string>(), before_log);
+    }
+    warn({"after.json", "", "no log listens any more"});
+    EXPECT_EQ(text.str().find("warning"), std::string::npos) << "a warning has no text line (stderr has it): " << text.str();
+    const std::vector<nlohmann::json> j = json_lines(json);
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_EQ(j[0]["event"], "start");
+    EXPECT_EQ(j[1]["event"], "warning");
+    EXPECT_EQ(j[1]["message"], "face.json: /points/en_r: 3.2 cm from the fitted head");
+    EXPECT_EQ(j[1]["file"], "face.json");
+    EXPECT_EQ(j[1]["where"], "/points/en_r");
+    EXPECT_EQ(j[1]["face"], "lee");
+    EXPECT_FALSE(j[1].contains("frame"));
+    EXPECT_EQ(j[2]["event"], "warning");
+    EXPECT_EQ(j[2]["message"], "a frame's doubt");
+    EXPECT_EQ(j[2]["frame"], 7);
+    EXPECT_FALSE(j[2].contains("file"));
+    EXPECT_FALSE(j[2].contains("face"));
+    EXPECT_EQ(j[2].at("time").get<std::string>().size(), 24u);
 }
 
 TEST(BatchLog, AJsonLogThatCannotBeCreatedIsAnInputError) {

@@ -1,8 +1,9 @@
 // Overnight batches through the kao binary [issue 6]: --resume after a kill -9 and after a
 // truncated frame, SIGTERM, bad output folders, a full disk, broken photos, threads from the
-// farm and the CPU set (determinism: determinism_test.cpp).
+// farm and the CPU set, warnings as log events (determinism: determinism_test.cpp).
 #include "io/exr_frame_check.h"
 #include "support/run_tool.h"
+#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -14,6 +15,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -252,6 +254,72 @@ TEST(BatchCli, WithoutTheOptionOrSlurmThreadsAreTheCpuSetsCpus) {
     EXPECT_EQ(nlohmann::json::parse(log.substr(0, log.find('\n')))["threads"], 1) << log;
     const ToolRun all = kao::test::run_tool("env -u SLURM_CPUS_PER_TASK " + std::string(KAO_BINARY), render, dir);
     EXPECT_NE(all.out.find("START 1 frames, " + std::to_string(CPU_COUNT(&allowed)) + " threads"), std::string::npos) << all.out;
+}
+
+TEST(BatchCli, AWarningDuringARenderIsAJsonEvent) {
+    const kao::test::ScratchDir dir("batch_warning_event");
+    // An environment JPEG with damaged data: accepted with a warning under KAO_ACCEPT_DAMAGED_IMAGES=1.
+    std::vector<unsigned char> px(256 * 256 * 3);
+    unsigned state = 12345;
+    for (unsigned char& v : px) v = (unsigned char)((state = state * 1103515245u + 12345u) >> 24);
+    const std::string good = (dir / "good.jpg").string(), bad = (dir / "env.jpg").string();
+    {
+        auto out = OIIO::ImageOutput::create(good);
+        ASSERT_TRUE(out && out->open(good, OIIO::ImageSpec(256, 256, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+        out->close();
+    }
+    std::string bytes = kao::test::slurp(good);
+    for (size_t k = bytes.size() / 2; k < bytes.size() / 2 + 300; ++k) bytes[k] = char(bytes[k] ^ 0x5a);
+    kao::test::write_file(bad, bytes);
+    nlohmann::json shot = nlohmann::json::parse(square_shot(dir / "f.####.exr", 32, 1));
+    shot["lights"] = nlohmann::json::array({{{"type", "environment"}, {"image", bad}, {"color_space", "sRGB"}}});
+    write(dir / "shot.json", shot.dump());
+    const fs::path log = dir / "log.jsonl";
+    const ToolRun r = kao::test::run_tool("KAO_ACCEPT_DAMAGED_IMAGES=1 " + std::string(KAO_BINARY),
+                                          "render " + (dir / "shot.json").string() + " --frames 1 --log-json " + log.string(), dir);
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.err.find("kao: warning: " + bad + ": "), std::string::npos) << r.err;
+    std::vector<nlohmann::json> events;
+    std::istringstream lines(kao::test::slurp(log));
+    for (std::string line; std::getline(lines, line);) events.push_back(nlohmann::json::parse(line));
+    std::vector<nlohmann::json> warnings;
+    for (const nlohmann::json& e : events)
+        if (e["event"] == "warning") warnings.push_back(e);
+    ASSERT_EQ(warnings.size(), 1u) << kao::test::slurp(log);
+    EXPECT_EQ(events.front()["event"], "start");
+    EXPECT_EQ(warnings[0]["file"], bad);
+    EXPECT_NE(warnings[0]["message"].get<std::string>().find("damaged"), std::string::npos) << warnings[0];
+    EXPECT_NE(r.err.find("kao: warning: " + warnings[0]["message"].get<std::string>() + "\n"), std::string::npos)
+        << "the stderr line's text: " << r.err;
+    EXPECT_EQ(warnings[0]["time"].get<std::string>().size(), 24u);
+}
+
+TEST(BatchCli, AFaceBuildWarningDuringARenderIsAJsonEventNamingTheFace) {
+    const kao::test::ScratchDir dir("batch_face_warning_event");
+    const fs::path lee = fs::path(KAO_SOURCE_DIR) / "scenes/faces/lee";
+    nlohmann::json face = nlohmann::json::parse(std::ifstream(lee / "face.json"));
+    for (const char* photo : {"front", "side"})
+        face["photos"][photo]["image"] = (lee / face["photos"][photo]["image"].get<std::string>()).string();
+    face["photos"]["front"]["points"]["prn"][1] = face["photos"]["front"]["points"]["prn"][1].get<double>() + 60;
+    write(dir / "face.json", face.dump(1));
+    write(dir / "shot.json", face_shot(dir / "f.####.exr", (dir / "face.json").string()));
+    const fs::path log = dir / "log.jsonl";
+    const ToolRun r = run_kao("render " + (dir / "shot.json").string() + " --frames 1 --resolution 32x18 --samples 1 --log-json " +
+                                  log.string(), dir);
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    const std::string prn = (dir / "face.json").string() + ": prn: the side photo puts it ";
+    EXPECT_NE(r.err.find("kao: warning: " + prn), std::string::npos) << r.err;
+    bool logged = false;
+    std::istringstream lines(kao::test::slurp(log));
+    for (std::string line; std::getline(lines, line);) {
+        const nlohmann::json e = nlohmann::json::parse(line);
+        if (e["event"] != "warning" || e["message"].get<std::string>().rfind(prn, 0) != 0) continue;
+        logged = true;
+        EXPECT_EQ(e["face"], "lee") << e;
+        EXPECT_EQ(e["file"], (dir / "face.json").string()) << e;
+    }
+    EXPECT_TRUE(logged) << kao::test::slurp(log);
 }
 
 }  // namespace
