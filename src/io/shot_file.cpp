@@ -8,6 +8,7 @@
 #include "io/file_hash.h"
 #include "io/face_from_file.h"
 #include "base/error.h"
+#include "base/warnings.h"
 #include "io/aov_channels.h"
 #include "io/exr_writer.h"
 #include "io/frame_pattern.h"
@@ -354,6 +355,7 @@ std::vector<FaceInstance> read_faces(const JsonField& f, const Shot& shot, Decod
         const std::filesystem::path p = std::filesystem::path(rel).is_absolute()
                                             ? std::filesystem::path(rel)
                                             : std::filesystem::path(shot_path).parent_path() / rel;
+        const WarningFaceScope about(id);
         FaceInstance fi = load_face_instance(p.string(), id, photos);
         if (e.has("transform")) fi.transform = read_shot_transform(e.at("transform"));
         if (e.has("skin")) {
@@ -409,7 +411,9 @@ Shot read_shot(const JsonField& root, const std::string& path, DecodedPhotos& ph
 }  // namespace
 
 FaceInstance load_face_instance(const std::string& face_path, const std::string& id, DecodedPhotos& photos) {
-    return FaceInstance(id, face_from_file(face_path, photos));
+    FaceInstance face(id, face_from_file(face_path, photos));
+    for (const std::string& w : face.face->warnings) warn({face_path, "", w, id});  // as kao build says them
+    return face;
 }
 
 Shot load_shot(const std::string& path, DecodedPhotos& photos) {
