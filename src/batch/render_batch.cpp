@@ -1,6 +1,7 @@
 // Render batch: the frame loop around FrameRenderer and the EXR writer.
 #include "batch/render_batch.h"
 #include "base/error.h"
+#include "base/stopwatch.h"
 #include "batch/atomic_output.h"
 #include "batch/host_name.h"
 #include "batch/process_memory.h"
@@ -8,7 +9,6 @@
 #include "io/exr_writer.h"
 #include "render/frame_prefetch.h"
 #include "io/frame_pattern.h"
-#include <chrono>
 #include <filesystem>
 #include <future>
 #include <memory>
@@ -16,9 +16,6 @@
 namespace kao {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 ExrMetadata metadata_of(const LoadedShot& loaded, const FrameResult& r, int frame) {
     const Shot& shot = loaded.shot();
@@ -64,7 +61,7 @@ std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& opti
                               FrameResult r, double& write_seconds) {
     return std::async(std::launch::async, [&loaded, &options, frame, path, &write_seconds,
                                            r = std::move(r)] {
-        const auto t = Clock::now();
+        const Stopwatch clock;
         const ExrMetadata meta = metadata_of(loaded, r, frame);
         remove_stale_temp_files(path);
         write_atomically(path, [&](const std::string& temp) { write_exr(temp, r.film, meta, options.compression); });
@@ -72,14 +69,14 @@ std::future<void> start_write(const LoadedShot& loaded, const BatchOptions& opti
             write_atomically(preview_path(path, options.preview), [&](const std::string& temp) {
                 write_preview(temp, r.film, options.preview, loaded.color());
             });
-        write_seconds = since(t);
+        write_seconds = clock.seconds();
     });
 }
 
 }  // namespace
 
 BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, BatchLog& log) {
-    const auto start = Clock::now();
+    const Stopwatch batch_clock;
     const Shot& shot = loaded.shot();
     const ExpectedFrame expected = expected_frame(shot.format, shot.settings.aovs);
     const size_t total = options.frames.size();
@@ -125,11 +122,11 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
         if (options.stop && options.stop->requested()) break;
         const int frame = options.frames[i];
         const std::string path = expand_frame_pattern(options.output_pattern, frame);
-        auto t = Clock::now();
         FrameSeconds s;
         if (options.resume) {
+            const Stopwatch check_clock;
             const FrameCheck check = check_exr_frame(path, expected);
-            s.check = since(t);
+            s.check = check_clock.seconds();
             if (check.complete) {
                 finish_write();
                 ++totals.skipped;
@@ -139,7 +136,7 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
             }
             if (check.problem != "missing") log.frame_redone(frame, path, check.problem);
         }
-        t = Clock::now();
+        const Stopwatch render_clock;
         FrameResult r;
         try {
             r = loaded.renderer().trace(ahead.take(frame, next_to_render(i)), options.stop);
@@ -149,13 +146,13 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
             finish_write();
             totals.failed.push_back(frame);
             log.frame_failed(frame, e.what());
-            frame_ended(i, s.check + since(t));
+            frame_ended(i, s.check + render_clock.seconds());
             continue;
         }
         // The integrator always traces the pixel-centre ray and fills depth; the shot decides
         // whether Z is delivered.
         if (!shot.settings.aovs.z) r.film.depth.clear();
-        s.render = since(t);
+        s.render = render_clock.seconds();
         finish_write();
         writing = std::make_unique<FrameWrite>();
         *writing = FrameWrite{frame, path, s, i, {}};
@@ -166,7 +163,7 @@ BatchTotals render_batch(const LoadedShot& loaded, const BatchOptions& options, 
         totals.stopped_by = options.stop->signal();
         log.stopped(totals.stopped_by);
     }
-    totals.wall_seconds = since(start);
+    totals.wall_seconds = batch_clock.seconds();
     return totals;
 }
 

@@ -10,6 +10,7 @@
 #include "render/preview_fast.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
+#include "base/stopwatch.h"
 #include "batch/atomic_output.h"
 #include "batch/render_batch.h"
 #include "batch/stop_signals.h"
@@ -20,7 +21,6 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -140,10 +140,7 @@ int thread_count(const RenderRequest& r) {
 }
 
 // Start-up is measured from the program's start (static initialisation, before main).
-const auto g_process_start = std::chrono::steady_clock::now();
-double seconds_since_start() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - g_process_start).count();
-}
+const Stopwatch g_process_clock;
 
 int render_command(const RenderRequest& r) {
     StopRequest& stop = install_stop_signals();
@@ -153,7 +150,7 @@ int render_command(const RenderRequest& r) {
     Prepared p = prepare(r);
     BatchLog log(std::cout, r.log_json);
     p.batch.stop = &stop;
-    log.started(p.batch.frames.size(), threads, seconds_since_start(), p.loaded->shot().path);
+    log.started(p.batch.frames.size(), threads, g_process_clock.seconds(), p.loaded->shot().path);
     const BatchTotals t = render_batch(*p.loaded, p.batch, log);
     log.summary(t);
     if (t.stopped_by) return 128 + t.stopped_by;

@@ -2,13 +2,13 @@
 #include "cli/expression_command.h"
 #include "cli/expression_sheet_command.h"
 #include "base/error.h"
+#include "base/stopwatch.h"
 #include "cli/built_face.h"
 #include "cli/json_output.h"
 #include "expression/expression.h"
 #include "io/expression_file.h"
 #include "inspection/face_inspection.h"
 #include <nlohmann/json.hpp>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -64,9 +64,9 @@ int expression_apply_command(const ExpressionRequest& r) {
     print_warnings(r.input_path, warnings);
     DecodedPhotos photos;  // the build's silhouettes, the renders' photos
     const BuiltFace face = build_face(r.face_path, photos);
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     const FaceSurface posed = build_face_surface(posed_input(face.input, face.surface, {{&e, r.weight}}));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = clock.seconds();
     std::cout << face.face.path << ": " << e.name << " at weight " << r.weight << ", rebuilt in " << seconds << " s" << std::endl;
     if (!r.report_path.empty()) {
         nlohmann::json points = nlohmann::json::object();

@@ -1,9 +1,9 @@
 // Expression sheet: one posed rebuild per expression, each rendered from the two sheets' cameras.
 #include "inspection/expression_sheet.h"
+#include "base/stopwatch.h"
 #include "inspection/inspection_views.h"
 #include "io/png_output.h"
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 
 namespace kao {
@@ -13,10 +13,6 @@ namespace {
 // The tiles' tessellation edge on screen: twice a shot's (a tile is small, its silhouettes stay
 // smooth) for a quarter of the triangles: the sheet's time is mostly dicing and tracing.
 constexpr double kTileDicingPixels = 2.0;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -65,15 +61,15 @@ ExpressionSheetTimes write_expression_sheets(const std::string& dir, const FaceI
                          {"contact-sheet-three-quarter.png", face_tile_shot(face, neutral, kThreeQuarterView, layout),
                           {times.tiles, layout}}};
     auto place = [&](size_t index, const FaceSurface& s, const std::string& label) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch clock;
         for (SheetView& v : views) v.sheet.place(index, render_face_view(v.shot, face, s, SkinShading::Photo, photos), label);
-        times.render_seconds += seconds_since(t0);
+        times.render_seconds += clock.seconds();
     };
     place(0, neutral, kNeutralTileLabel);
     for (size_t k = 0; k < expressions.size(); ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch clock;
         const FaceSurface posed = build_face_surface(posed_input(neutral_input, neutral, {{expressions[k].expression, weight}}));
-        times.build_seconds += seconds_since(t0);
+        times.build_seconds += clock.seconds();
         place(k + 1, posed, expressions[k].label);
     }
     fs::create_directories(dir);

@@ -3,6 +3,7 @@
 #include "render/frame_renderer.h"
 #include "render/frame_prefetch.h"
 #include "base/error.h"
+#include "base/stopwatch.h"
 #include "render/motion_span.h"
 #include "render/preview_fast.h"
 #include "render/shutter.h"
@@ -11,15 +12,10 @@
 #include "tessellate/mesh_vertices.h"
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 
 namespace kao {
 
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::vector<RaySphere> ray_spheres(const FrameState& state) {
     std::vector<RaySphere> spheres;
@@ -200,9 +196,9 @@ FrameRenderer::FrameMesh FrameRenderer::frame_mesh(const FrameState& state, cons
         if (same_patches(m.reference.get(), state.reference.get())) f.reference_vertices = m.reference_vertices;
         return f;
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     const std::vector<PatchDicing> plan = plan_dicing(net, camera.dicing_camera(), frame_dicing_rate(shot_.settings));
-    seconds.dicing_plan = since(t0);
+    seconds.dicing_plan = clock.seconds();
     return {dice(net, plan), nullptr};
 }
 
@@ -229,7 +225,7 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     PreparedFramePtr p(new PreparedFrame);
     p->frame = frame;
     FrameResult& r = p->result;
-    auto t0 = std::chrono::steady_clock::now();
+    Stopwatch clock;
     const FrameState state = state_at(frame);
     const FilmCamera& camera = p->camera.emplace(state.camera, shot_.format);
     r.world_to_camera = camera.exr_world_to_camera();
@@ -238,7 +234,7 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
     p->motion = evaluate_motion(motion_times(p->shutter, shot_.settings.aovs.motion, frame), frame, state, shot_.format,
                                 animated_, [this](double t) { return state_at(t); });
     p->blur = p->shutter.blurs() && p->motion.any();
-    r.seconds.evaluate = since(t0);
+    r.seconds.evaluate = clock.seconds();
     throw_if_stopped(stop);
 
     if (still_scene_) {
@@ -247,7 +243,7 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
         r.triangles = p->scene->mesh().triangle_count();
         return p;
     }
-    t0 = std::chrono::steady_clock::now();
+    clock.restart();
     FrameMesh diced = frame_mesh(state, camera, r.seconds);
     TriangleMesh& mesh = diced.mesh;
     r.triangles = mesh.triangle_count();
@@ -260,16 +256,15 @@ PreparedFramePtr FrameRenderer::prepare(int frame, const StopRequest* stop) cons
         steps.spheres = std::move(p->moved.spheres);
         p->moved = {};
     }
-    r.seconds.tessellate = since(t0);
+    r.seconds.tessellate = clock.lap();
 
-    t0 = std::chrono::steady_clock::now();
     auto scene =
         std::make_shared<RayScene>(device_, std::move(mesh), *state.patch_surface, ray_spheres(state), std::move(steps), props_);
     scene->set_reference(state.reference);
     scene->set_reference_vertices(std::move(diced.reference_vertices));
     r.time_steps = scene->mesh_steps();
     p->scene = std::move(scene);
-    r.seconds.bvh = since(t0);
+    r.seconds.bvh = clock.seconds();
     throw_if_stopped(stop);
     return p;
 }
@@ -280,7 +275,7 @@ FrameResult FrameRenderer::trace(PreparedFramePtr prepared, const StopRequest* s
     const RayScene& scene = *p.scene;
     const FilmCamera& camera = *p.camera;
     const MotionStates& motion = p.motion;
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     const ShutterCamera cameras = p.blur && motion.camera_moves ? ShutterCamera(camera, motion.cameras) : ShutterCamera(camera);
     r.camera_steps = cameras.steps();
     const MotionSpan span = motion.any() ? span_of(motion, scene, p.moved, p.blur ? p.shutter.length() : 1.0) : MotionSpan{};
@@ -299,7 +294,7 @@ FrameResult FrameRenderer::trace(PreparedFramePtr prepared, const StopRequest* s
     for (uint32_t slot = 0; slot < shaders_.size(); ++slot) is.slot_part.push_back(part_of_slot(shot_, slot));
     r.film = make_film(shot_.format, shot_.settings.overscan_percent, shot_.settings.aovs);
     render_image(scene, cameras, shaders_, emitters_, is, r.film, &r.stats, motion.any() ? &span : nullptr);
-    r.seconds.trace = since(t0);
+    r.seconds.trace = clock.seconds();
     if (measuring_.keep_scene) {
         r.scene = p.scene;
         r.camera = camera;

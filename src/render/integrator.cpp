@@ -4,6 +4,7 @@
 // run's shadow rays wait in a LightBatch and are traced together, and every sample's light is
 // summed in the order it would have been had each ray been traced alone.
 #include "render/integrator.h"
+#include "base/stopwatch.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
 #include <tbb/blocked_range2d.h>
@@ -529,7 +530,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
                       blur, tile_reach(scene, camera, radius, settings.cull_outside_scene)};
     RayTally frame;
     std::mutex frame_mutex;
-    const auto clock0 = std::chrono::steady_clock::now();
+    const Stopwatch wall_clock;
     const uint64_t ticks0 = ticks();
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
@@ -547,7 +548,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
         });
     throw_if_stopped(settings.stop);
     if (!stats) return;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    const double wall = wall_clock.seconds();
     const uint64_t wall_ticks = ticks() - ticks0;
     const double seconds_per_tick = wall_ticks > 0 ? wall / double(wall_ticks) : 0.0;
     RayKindStats* kinds[kRayKinds] = {&stats->camera, &stats->pixel_centre, &stats->shadow, &stats->environment,

@@ -16,6 +16,7 @@
 #include "ray_ceiling.h"
 #include "image_error.h"
 #include "base/exit_codes.h"
+#include "base/stopwatch.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
 #include "expression/expression.h"
@@ -32,7 +33,6 @@
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <tbb/task_arena.h>
-#include <chrono>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -40,26 +40,22 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 // --face: kao build's stages, repeated rebuilds after moving one point, and as many rebuilds with
 // every expression of the ARKit library at weight 0.3, timed as an animated frame's (the blend,
 // posed_input and build_face_surface: scene/shot.cpp) [S5.3].
 int bench_face(const std::string& face_path, int rebuilds) {
 
     // The face build: load + S4.3 once, then the S3 build as every animated frame will run it.
-    using clock = Clock;
-    const auto t0 = clock::now();
+    kao::Stopwatch stage;
     const kao::FaceDescription face = kao::load_face_file(face_path);
     const kao::PhotoReconstruction rec = kao::reconstruct_points(face.photos, face.path);
-    const auto t1 = clock::now();
+    const double load_seconds = stage.lap();
     kao::shared_head_model();  // loaded once per process: timed apart from the fit
-    const auto t1m = clock::now();
+    const double model_seconds = stage.lap();
     const kao::FaceBuildInput first = kao::neutral_input(face, rec, kao::face_head(face, rec));
-    const auto t1f = clock::now();
+    const double fit_seconds = stage.lap();
     const kao::FaceSurface neutral = kao::build_face_surface(first);
-    const auto t2 = clock::now();
+    const double build_seconds = stage.lap();
     kao::FaceSurface s = neutral;
     std::vector<kao::Expression> arkit;  // the ARKit library, each file loaded once
     for (auto& [name, e] : kao::load_expression_folder("scenes/expressions/arkit")) arkit.push_back(std::move(e));
@@ -70,27 +66,26 @@ int bench_face(const std::string& face_path, int rebuilds) {
         // The head is fitted once per face: a moved point does not refit it.
         kao::FaceBuildInput in = kao::neutral_input(face, rec, first.head);
         in.points[size_t(k) % in.points.size()].position.y += 1e-3 * neutral.face_width;  // a moved point
-        const auto a = clock::now();
+        kao::Stopwatch rebuild;
         s = kao::build_face_surface(in);
-        times.push_back(std::chrono::duration<double>(clock::now() - a).count());
-        const auto b = clock::now();
+        times.push_back(rebuild.lap());
         std::vector<kao::WeightedExpression> blend;
         for (const kao::Expression& e : arkit) blend.push_back({&e, 0.3});
         const kao::FaceBuildInput posed = kao::posed_input(kao::neutral_input(face, rec, first.head), neutral, blend);
-        all_weights_decode.push_back(std::chrono::duration<double>(clock::now() - b).count());
+        all_weights_decode.push_back(rebuild.seconds());
         s = kao::build_face_surface(posed);
-        all_weights.push_back(std::chrono::duration<double>(clock::now() - b).count());
+        all_weights.push_back(rebuild.seconds());
     }
     std::sort(times.begin(), times.end());
     std::sort(all_weights.begin(), all_weights.end());
     std::sort(all_weights_decode.begin(), all_weights_decode.end());
     const double neutral_median = times[times.size() / 2], all_median = all_weights[all_weights.size() / 2];
     nlohmann::json j = {{"face", face_path},
-                {"load_and_reconstruct_seconds", std::chrono::duration<double>(t1 - t0).count()},
-                {"head_model_load_seconds", std::chrono::duration<double>(t1m - t1).count()},
-                {"head_fit_seconds", std::chrono::duration<double>(t1f - t1m).count()},
-                {"first_build_seconds", std::chrono::duration<double>(t2 - t1f).count()},
-                {"fit_and_build_seconds", std::chrono::duration<double>(t2 - t1m).count()},
+                {"load_and_reconstruct_seconds", load_seconds},
+                {"head_model_load_seconds", model_seconds},
+                {"head_fit_seconds", fit_seconds},
+                {"first_build_seconds", build_seconds},
+                {"fit_and_build_seconds", fit_seconds + build_seconds},
                 {"rebuild_seconds_median", neutral_median},
                 {"rebuild_seconds_max", times.back()},
                 {"rebuild_all_weights_expressions", arkit.size()},
@@ -131,16 +126,15 @@ int bench_animated(const std::string& shot_path) {
         if (!face.animation) continue;
         const kao::FaceAnimation& a = *face.animation;
         for (int frame = shot.frame_start; frame <= shot.frame_end; ++frame) {
-            const auto t0 = Clock::now();
+            const kao::Stopwatch whole;
+            kao::Stopwatch stage;
             const kao::FaceBuildInput in = kao::posed_input(kao::neutral_input(face), *face.neutral, a.blend_at(frame));
-            decode.push_back(seconds_since(t0));
-            const auto t1 = Clock::now();
+            decode.push_back(stage.lap());
             const kao::FaceSurface posed = kao::build_face_surface(in);
-            rebuild.push_back(seconds_since(t1));
-            const auto t2 = Clock::now();
+            rebuild.push_back(stage.lap());
             const kao::FacePatches patches = posed.patches(false);  // the reference is the neutral's
-            assemble.push_back(seconds_since(t2));
-            total.push_back(seconds_since(t0));
+            assemble.push_back(stage.lap());
+            total.push_back(whole.seconds());
             if (total.back() > slowest_seconds) slowest_seconds = total.back(), slowest = frame;
         }
     }
@@ -184,25 +178,24 @@ int bench_preview(const std::string& shot_path, int first, int frames, int width
     for (int f = first; f < first + frames; ++f) run.push_back(f);
     // The baseline in the same run: frame after frame, each prepared only once the one before it
     // is traced.
-    const auto t_alone = Clock::now();
+    const kao::Stopwatch alone;
     for (int f : run) renderer->render(f);
-    const double wall_alone = seconds_since(t_alone);
+    const double wall_alone = alone.seconds();
     // The preview as kao renders a run: each frame prepared while the one before it is traced.
     std::vector<double> evaluate, tessellate, bvh, trace, frame_seconds;
     std::optional<kao::Film> preview;
     size_t triangles = 0;
-    const auto t0 = Clock::now();
-    auto t = t0;
+    const kao::Stopwatch whole;
+    kao::Stopwatch frame_clock;
     renderer->render_run(run, [&](int, kao::FrameResult&& r) {
-        frame_seconds.push_back(seconds_since(t));
-        t = Clock::now();
+        frame_seconds.push_back(frame_clock.lap());
         evaluate.push_back(r.seconds.evaluate);
         tessellate.push_back(r.seconds.tessellate);
         bvh.push_back(r.seconds.bvh);
         trace.push_back(r.seconds.trace);
         if (!preview) preview = std::move(r.film), triangles = r.triangles;
     });
-    const double wall = seconds_since(t0);
+    const double wall = whole.seconds();
     const kao::ShotBinding full_bound = kao::bind_shot(full_shot, photos);
     const kao::FrameResult full = full_bound.renderer()->render(first);
     if (!out.empty()) {  // the two frames compared, to look at
@@ -293,13 +286,13 @@ nlohmann::json bench_frame(const kao::Shot& shot, kao::DecodedPhotos& photos, co
     measuring.camera_packing = rays.camera_rays == "single" ? kao::RayPacking::Single : kao::RayPacking::Packets8;
     renderer->set_measuring(measuring);
     const kao::FrameResult r = renderer->render(frame);
-    const auto t0 = std::chrono::steady_clock::now();
+    const kao::Stopwatch write_clock;
     kao::ExrMetadata meta;
     meta.rate = shot.rate;
     meta.world_to_camera = r.world_to_camera;
     meta.world_to_ndc = r.world_to_ndc;
     kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
-    const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double write = write_clock.seconds();
 
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
@@ -416,7 +409,7 @@ int main(int argc, char** argv) {
             return 0;
         });
     try {
-        auto t0 = std::chrono::steady_clock::now();
+        const kao::Stopwatch load_clock;
         kao::DecodedPhotos photos;
         kao::Shot shot = kao::load_shot(shot_path, photos);
         shot.format.width = width;
@@ -424,7 +417,7 @@ int main(int argc, char** argv) {
         if (preview_fast) kao::make_preview_fast(shot.settings);
         shot.settings.sample_seed = seed;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
-        const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double load = load_clock.seconds();
         if (sample_counts.empty()) sample_counts = {preview_fast ? shot.settings.samples : samples};  // the preview: 1
         for (size_t k = 0; k < sample_counts.size(); ++k) {
             // One JSON line per count; each its own binding, as kao render's start-up makes it.

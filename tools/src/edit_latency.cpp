@@ -1,6 +1,7 @@
 // tools/bench --edit: moves and views through kao edit's own server, timed from the client.
 #include "edit_latency.h"
 #include "base/exit_codes.h"
+#include "base/stopwatch.h"
 #include "edit/edit_server.h"
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -8,7 +9,6 @@
 #include <tbb/task_arena.h>
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <iostream>
 #include <stdexcept>
 #include <thread>
@@ -16,8 +16,6 @@
 namespace kao {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // Landmarks the series moves, on the front and the side photo: nose, mouth, chin, eyes, cheeks.
 const std::pair<const char*, const char*> kMoved[] = {{"front", "prn"}, {"front", "ch_l"}, {"front", "sn"},
@@ -75,17 +73,17 @@ struct Page {
         const nlohmann::json at = state["photos"][photo]["points"][name];
         const double dx = (k / int(std::size(kMoved))) % 2 == 0 ? 3.0 : -3.0;
         const nlohmann::json move = {{"photo", photo}, {"name", name}, {"x", at[0].get<double>() + dx}, {"y", at[1]}};
-        const auto t0 = Clock::now();
+        Stopwatch clock;
         state = nlohmann::json::parse(answer(client.Post("/api/move", move.dump(), "application/json")));
-        const auto t1 = Clock::now();
+        const double move_seconds = clock.lap();
         if (!state["built"].get<bool>()) throw std::runtime_error(std::string("the face did not build after moving ") + name);
         answer(client.Get("/api/view.png?yaw=0.0&pitch=0.0&view=textured&expression=&weight=0&g=" +
                           std::to_string(state["generation"].get<long>())));
-        const auto t2 = Clock::now();
+        const double view_seconds = clock.lap();
         if (!timed) return;
-        timed->move.push_back(std::chrono::duration<double>(t1 - t0).count());
-        timed->view.push_back(std::chrono::duration<double>(t2 - t1).count());
-        timed->total.push_back(std::chrono::duration<double>(t2 - t0).count());
+        timed->move.push_back(move_seconds);
+        timed->view.push_back(view_seconds);
+        timed->total.push_back(move_seconds + view_seconds);
     }
 };
 

@@ -3,6 +3,7 @@
 #include "expression_truth.h"
 #include "arkit_shapes.h"
 #include "base/error.h"
+#include "base/stopwatch.h"
 #include "expression/expression.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
@@ -15,7 +16,6 @@
 #include <nlohmann/json.hpp>
 #include <stdlib.h>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,8 +28,6 @@ namespace kao {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 constexpr double kTarget = 0.10;  // issue 13: the mean error within 10% of the largest displacement
 
@@ -177,12 +175,12 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
                         const std::vector<LibraryExpression>& library, const std::vector<int>& vertices) {
     HeadResult r;
     // As kao build does (cli/built_face, the bench's --face): the build reads the photos alone.
-    const auto t0 = Clock::now();
+    const Stopwatch build_clock;
     const FaceDescription face = load_face_file(face_path);
     const PhotoReconstruction rec = reconstruct_points(face.photos, face.path);
     const FaceBuildInput neutral_in = neutral_input(face, rec, face_head(face, rec));
     const FaceSurface neutral = build_face_surface(neutral_in);
-    r.build_seconds = seconds_since(t0);
+    r.build_seconds = build_clock.seconds();
     r.face_width = neutral.face_width;
     const std::vector<SkinSample> samples = skin_samples(m, vertices, neutral, r.seam_side_corrections);
     const std::vector<Vec3d> neutral_skin = skin_at(neutral, samples);
@@ -191,9 +189,9 @@ HeadResult measure_head(const HeadModel& m, const Eigen::VectorXd& c, const std:
         r.neutral_distance += (neutral_skin[k] - m.vertex(model_neutral, vertices[k])).length() / double(vertices.size());
     for (const LibraryExpression& e : library) {
         // As kao expression apply does, at weight 1.
-        const auto t1 = Clock::now();
+        const Stopwatch posed_clock;
         const FaceSurface posed = build_face_surface(posed_input(neutral_in, neutral, {{&e.expression, 1.0}}));
-        r.posed_seconds += seconds_since(t1);
+        r.posed_seconds += posed_clock.seconds();
         const std::vector<Vec3d> posed_skin = skin_at(posed, samples);
         const Eigen::VectorXd model_posed = m.shape(c, arkit_weights(m, e.shape));
         std::vector<Vec3d> kao_motion, model_motion;
@@ -329,7 +327,7 @@ struct WorkFolder {
 
 int run_expression_truth(const ExpressionTruthOptions& o) {
     if (o.heads < 1) throw InputError("", "--heads", "at least one head");
-    const auto t0 = Clock::now();
+    const Stopwatch run_clock;
     const std::shared_ptr<const HeadModel> model = shared_head_model();
     const HeadModel& m = *model;
     const std::vector<LibraryExpression> library = load_library(m, o);
@@ -347,7 +345,7 @@ int run_expression_truth(const ExpressionTruthOptions& o) {
                   << " s, " << library.size() << " posed builds in " << r.posed_seconds << " s" << std::endl;
     }
     print_table(library, heads);
-    std::cout << report(o, m, vertices, library, heads, seconds_since(t0)).dump(1) << std::endl;
+    std::cout << report(o, m, vertices, library, heads, run_clock.seconds()).dump(1) << std::endl;
     return 0;
 }
 

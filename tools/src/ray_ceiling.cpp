@@ -2,12 +2,12 @@
 // incoherent occlusion rays from the mesh (see ray_ceiling.h).
 #include "ray_ceiling.h"
 #include "render/sampling.h"
+#include "base/stopwatch.h"
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <random>
 #include <vector>
 
@@ -78,9 +78,9 @@ std::pair<double, double> throughput(const std::vector<Ray>& rays, int threads, 
     tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t b = r.begin(); b < r.end(); ++b) {
             const size_t first = b * kBlock, count = std::min(kBlock, rays.size() - first);
-            const auto t0 = std::chrono::steady_clock::now();
+            const Stopwatch clock;
             const size_t m = trace(rays.data() + first, count);
-            nanoseconds += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+            nanoseconds += clock.nanoseconds();
             met += m;
         }
     });
