@@ -17,6 +17,11 @@ using Box3d = Imath::Box3d;
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Degrees to radians and back, always in this order of operations (deg * kPi / 180, which can
+// differ in the last bit from deg * (kPi / 180)), so that a conversion gives the same bits everywhere.
+constexpr double radians(double deg) { return deg * kPi / 180; }
+constexpr double degrees(double rad) { return rad * 180 / kPi; }
+
 inline Vec3f to_float(const Vec3d& v) { return Vec3f(float(v.x), float(v.y), float(v.z)); }
 
 // Imath multiplies row vectors (p * M); these say which kind of thing is transformed.

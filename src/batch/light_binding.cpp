@@ -12,12 +12,11 @@
 namespace kao {
 
 namespace {
-float radians(double deg) { return float(deg * kPi / 180.0); }
 
 std::unique_ptr<Emitter> environment_emitter(const EnvironmentLight& e, const ColorConfig& color) {
     const std::string space = e.color_space.empty() ? color.working_space() : e.color_space;
     return std::make_unique<EnvironmentEmitter>(load_image(e.image, space, color), float(e.intensity),
-                                                radians(e.rotation_deg), e.visible, e.samples);
+                                                float(radians(e.rotation_deg)), e.visible, e.samples);
 }
 }  // namespace
 
@@ -26,7 +25,7 @@ BoundLights bind_lights(const Shot& shot, const ColorConfig& color) {
     const ShotLights& l = shot.lights;
     for (const DistantLight& d : l.distant)
         b.owned.push_back(std::make_unique<DistantEmitter>(to_float(d.direction.normalized()), to_float(d.color * d.intensity),
-                                                           radians(d.angle_deg), d.samples));
+                                                           float(radians(d.angle_deg)), d.samples));
     for (const SphereLight& s : l.spheres)
         b.owned.push_back(std::make_unique<SphereEmitter>(to_float(s.position), float(s.radius),
                                                           to_float(s.color * s.intensity), s.samples));

@@ -253,9 +253,9 @@ int add_eye_mesh(GltfBuilder& b, const WorldSphere& s, int rings, int material, 
     const int segments = 2 * rings;
     PartMesh m;
     for (int i = 0; i <= rings; ++i) {
-        const double theta = M_PI * i / rings;
+        const double theta = kPi * i / rings;
         for (int j = 0; j <= segments; ++j) {
-            const double phi = 2 * M_PI * j / segments - M_PI;
+            const double phi = 2 * kPi * j / segments - kPi;
             const Vec3f n = e.forward * float(std::cos(theta)) +
                             (e.side * float(std::cos(phi)) + e.up * float(std::sin(phi))) * float(std::sin(theta));
             m.positions.push_back(n * float(s.radius));  // about the eye's node, at its centre
@@ -282,7 +282,7 @@ std::vector<float> bake_eye(const WorldSphere& s, const SurfaceShader& shader, i
     std::vector<float> rgb(size_t(width) * size_t(height) * 3);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
-            const double theta = M_PI * (y + 0.5) / height, phi = 2 * M_PI * (x + 0.5) / width - M_PI;
+            const double theta = kPi * (y + 0.5) / height, phi = 2 * kPi * (x + 0.5) / width - kPi;
             ShadingPoint sp;
             sp.n = sp.ng = sp.nref = e.forward * float(std::cos(theta)) +
                                      (e.side * float(std::cos(phi)) + e.up * float(std::sin(phi))) * float(std::sin(theta));
@@ -367,7 +367,7 @@ void add_lights(GltfBuilder& b, const ShotLights& lights, std::vector<int>& root
     for (size_t i = 0; i < lights.spheres.size(); ++i) {
         const SphereLight& s = lights.spheres[i];
         // Radiance over the disc it shows: the intensity of a point.
-        const tg::Light l = punctual("sphere " + std::to_string(i), "point", s.color, s.intensity * M_PI * s.radius * s.radius);
+        const tg::Light l = punctual("sphere " + std::to_string(i), "point", s.color, s.intensity * kPi * s.radius * s.radius);
         tg::Node n;
         n.name = l.name;
         n.translation = {s.position.x, s.position.y, s.position.z};

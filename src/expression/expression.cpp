@@ -51,7 +51,7 @@ Expression encode_expression(const std::string& name, const FaceSurface& neutral
     Expression e;
     e.name = name;
     e.pose = pose;
-    const double jaw = pose.jaw_deg * kPi / 180;
+    const double jaw = radians(pose.jaw_deg);
     for (const auto& [landmark, target] : posed) {
         // The jaw turns the rebuilt surface after the solve: the displacement is what is left
         // once the target is turned back.

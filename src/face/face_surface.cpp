@@ -449,8 +449,8 @@ void pose_openings(FaceSurface& f, const FaceParameters& params, const FacePose&
             // jaw's turn that the jaw weight leaves it (so its middle follows the jaw in full).
             pose.center = f.jaw.point;
             pose.axis = f.jaw.direction;
-            pose.lower_angle = params.mouth.lips_part_deg * kPi / 180;
-            const double jaw = fp.jaw_deg * kPi / 180;
+            pose.lower_angle = radians(params.mouth.lips_part_deg);
+            const double jaw = radians(fp.jaw_deg);
             const double u_mid = 0.5 * (o.region->seam_u0 + o.region->seam_u1);
             pose.lower_rigid = [jaw, u_mid](double w) { return jaw * (1 - jaw_weight(u_mid, w)); };
             pose.tuck = params.mouth.tuck * tuck_share(params.mouth.lips_part_deg + fp.jaw_deg);
@@ -459,8 +459,8 @@ void pose_openings(FaceSurface& f, const FaceParameters& params, const FacePose&
             const Eyeball& e = f.eyes[k];
             const double up = params.lids.upper_deg + fp.upper_lid_deg[k], down = params.lids.lower_deg + fp.lower_lid_deg[k];
             pose.center = e.center;
-            pose.upper_angle = up * kPi / 180;
-            pose.lower_angle = down * kPi / 180;
+            pose.upper_angle = radians(up);
+            pose.lower_angle = radians(down);
             pose.tuck = params.lids.tuck * tuck_share(up + down);
             // Lid skin a little thicker than the clearance, so the sag between control points
             // stays clear.
@@ -475,7 +475,7 @@ void pose_openings(FaceSurface& f, const FaceParameters& params, const FacePose&
 // The gaze [S5.1]: each eyeball's axis turned by the pose's yaw (about +Y) and pitch.
 void turn_eyes(FaceSurface& f, const FacePose& fp) {
     for (int k = 0; k < 2; ++k) {
-        const double yaw = fp.eye_yaw_deg[k] * kPi / 180, pitch = fp.eye_pitch_deg[k] * kPi / 180;
+        const double yaw = radians(fp.eye_yaw_deg[k]), pitch = radians(fp.eye_pitch_deg[k]);
         f.eyes[k].forward = Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
     }
 }
@@ -540,7 +540,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
     // The pose [S5.1]: the jaw turns the lower face, then the openings' own poses.
     f.fine = f.fine_photographed;
     f.openings = f.photographed;
-    const double jaw = in.pose.jaw_deg * kPi / 180;
+    const double jaw = radians(in.pose.jaw_deg);
     turn_jaw(f.fine, f.jaw, jaw);
     for (OpeningSides& o : f.openings) {
         turn_jaw(o.upper, f.jaw, jaw);
@@ -556,7 +556,7 @@ FaceSurface build_face_surface(const FaceBuildInput& in) {
                                 ? in.head->interior->dental_arch
                                 : arch_from_corners(f.fit("ch_l")->on_surface, f.fit("ch_r")->on_surface,
                                                     f.fit("sto")->on_surface, in.params.teeth);
-    f.mouth = build_mouth_interior(arch, f.jaw, (in.params.mouth.lips_part_deg + in.pose.jaw_deg) * kPi / 180,
+    f.mouth = build_mouth_interior(arch, f.jaw, radians(in.params.mouth.lips_part_deg + in.pose.jaw_deg),
                                    in.params.teeth, posed);
     return f;
 }

@@ -171,7 +171,7 @@ struct JawBand {
         neck = l.node.at("me").y;
     }
     double down(double w) const { return smoothstep(seam, chin, w) * (1 - smoothstep(neck + 0.03, neck + 0.15, w)); }
-    static double around(double u) { return 1 - smoothstep(75, 110, std::abs(face_angle(u)) * 180 / kPi); }
+    static double around(double u) { return 1 - smoothstep(75, 110, degrees(std::abs(face_angle(u)))); }
 };
 
 const JawBand& jaw_band() {

@@ -30,7 +30,7 @@ Vec3d mean_normal(const BiquarticPatch& p) {
 double front_weight_by_normal(const Vec3d& n) {
     const double across = std::abs(n.x), horizontal = std::hypot(n.x, n.z);
     if (horizontal < kUpOrDown * std::max(n.length(), 1e-300)) return 0.0;
-    const double deg = std::atan2(across, n.z) * 180.0 / kPi;  // 0 the front, 90 a side, 180 the back
+    const double deg = degrees(std::atan2(across, n.z));  // 0 the front, 90 a side, 180 the back
     return std::clamp((kSideBeyondDeg - deg) / (kSideBeyondDeg - kFrontWithinDeg), 0.0, 1.0);
 }
 

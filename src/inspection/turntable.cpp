@@ -10,7 +10,7 @@ namespace kao {
 namespace {
 
 Image render_turn(const FaceInstance& face, const FaceSurface& s, double degrees, DecodedPhotos& photos) {
-    const double a = degrees * kPi / 180.0;
+    const double a = radians(degrees);
     const Shot view = view_shot(face, s, points_centre(s), Vec3d(std::sin(a), 0.0, std::cos(a)), 1.6);
     return render_face_view(view, face, s, SkinShading::Lit, photos);  // as a shot renders it
 }

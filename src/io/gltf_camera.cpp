@@ -96,7 +96,7 @@ void read_lens(const GltfFile& file, size_t node, GltfCamera& out) {
     const double yfov = camera.perspective.yfov;
     if (!(yfov > 0 && yfov < kPi))
         file.fail(out.lens_pointer + "/perspective/yfov", "expected a vertical field of view between 0 and pi radians");
-    out.yfov_deg = yfov * 180.0 / kPi;
+    out.yfov_deg = degrees(yfov);
     out.aspect_ratio = camera.perspective.aspectRatio;
 }
 

@@ -28,7 +28,7 @@ T hermite(const std::vector<CameraKey>& k, double f, Get get) {
 }
 
 Mat4d axis_rotation(const Vec3d& axis, double deg) {
-    return Imath::Quatd().setAxisAngle(axis, deg * kPi / 180.0).toMatrix44();
+    return Imath::Quatd().setAxisAngle(axis, radians(deg)).toMatrix44();
 }
 
 Mat4d rotation_matrix(const Vec3d& deg, EulerOrder order) {
@@ -65,7 +65,7 @@ CameraPath::CameraPath(NodeCamera camera, double fw, double fh)
       filmback_h_(fh) {}
 
 double focal_for_fov(double fov_deg, double filmback_mm) {
-    return filmback_mm / (2 * std::tan(fov_deg * kPi / 360.0));
+    return filmback_mm / (2 * std::tan(radians(fov_deg) / 2));
 }
 
 Mat4d look_at_matrix(const Vec3d& eye, const Vec3d& target, double roll_deg) {
@@ -75,7 +75,7 @@ Mat4d look_at_matrix(const Vec3d& eye, const Vec3d& target, double roll_deg) {
     if (std::abs(back.dot(up)) > 0.999999) up = Vec3d(0, 0, -1);
     Vec3d right = up.cross(back).normalized();
     up = back.cross(right);
-    const double r = roll_deg * kPi / 180.0, c = std::cos(r), s = std::sin(r);
+    const double r = radians(roll_deg), c = std::cos(r), s = std::sin(r);
     const Vec3d x = right * c + up * s, y = up * c - right * s;
     return Mat4d(x.x, x.y, x.z, 0, y.x, y.y, y.z, 0, back.x, back.y, back.z, 0, eye.x, eye.y, eye.z, 1);
 }

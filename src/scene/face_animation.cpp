@@ -115,8 +115,8 @@ std::optional<CaptureAngles> FaceAnimation::take_eye_turns(double frame) const {
 void look_at(FacePose& pose, const Eyeball eyes[2], const Vec3d& target) {
     for (int k = 0; k < 2; ++k) {
         const Vec3d d = (target - eyes[k].center).normalized();
-        pose.eye_yaw_deg[k] = std::clamp(std::atan2(d.x, d.z) * 180 / kPi, -45.0, 45.0);
-        pose.eye_pitch_deg[k] = std::clamp(std::asin(std::clamp(d.y, -1.0, 1.0)) * 180 / kPi, -35.0, 35.0);
+        pose.eye_yaw_deg[k] = std::clamp(degrees(std::atan2(d.x, d.z)), -45.0, 45.0);
+        pose.eye_pitch_deg[k] = std::clamp(degrees(std::asin(std::clamp(d.y, -1.0, 1.0))), -35.0, 35.0);
     }
 }
 

@@ -181,7 +181,7 @@ void eye_meshes(const Shot& shot, const FrameState& state, const std::vector<con
         PlyMesh m;
         for (int i = 0; i <= kRings; ++i)
             for (int j = 0; j <= kSegments; ++j) {
-                const double theta = M_PI * i / kRings, phi = 2 * M_PI * j / kSegments - M_PI;
+                const double theta = kPi * i / kRings, phi = 2 * kPi * j / kSegments - kPi;
                 const Vec3f n = direction(theta, phi);
                 m.positions.push_back(to_float(s.center) + n * float(s.radius));
                 m.normals.push_back(n);
@@ -196,7 +196,7 @@ void eye_meshes(const Shot& shot, const FrameState& state, const std::vector<con
         std::vector<float> rgb(size_t(kTexW) * kTexH * 3);
         for (int y = 0; y < kTexH; ++y)
             for (int x = 0; x < kTexW; ++x) {
-                const double theta = M_PI * (y + 0.5) / kTexH, phi = 2 * M_PI * (x + 0.5) / kTexW - M_PI;
+                const double theta = kPi * (y + 0.5) / kTexH, phi = 2 * kPi * (x + 0.5) / kTexW - kPi;
                 ShadingPoint sp;
                 sp.n = sp.ng = sp.nref = direction(theta, phi);
                 sp.p = sp.pref = sp.shadow_origin = to_float(s.center) + sp.n * float(s.radius);

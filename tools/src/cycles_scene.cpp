@@ -50,7 +50,7 @@ nlohmann::json lights_json(const ShotLights& l) {
     for (const SphereLight& s : l.spheres)
         j["spheres"].push_back({{"position", vec(to_blender(s.position))}, {"radius", s.radius}, {"color", vec(s.color)},
                                 {"intensity", s.intensity}, {"samples", s.samples},
-                                {"blender_power_w", 4.0 * M_PI * M_PI * s.radius * s.radius * s.intensity}});
+                                {"blender_power_w", 4.0 * kPi * kPi * s.radius * s.radius * s.intensity}});
     for (const RectLight& r : l.rects) {
         const Vec3d u = to_blender(r.edge_u), v = to_blender(r.edge_v);
         const Vec3d x = u.normalized(), z = -u.cross(v).normalized(), y = z.cross(x);

@@ -139,7 +139,7 @@ ViewComparison compare_view(const ViewFilm& face, const ViewFilm& ref, const Nec
             if (ref.part[i] != float(FramePart::None)) set_pixel(c.picture, w + x, y, normal_colour(nr) * (in_ref ? 1.0f : 0.45f));
             if (!in_face || !in_ref || (skin_only && face.part[i] != float(FramePart::Skin))) continue;
             const double dot = std::clamp(double(nf[0] * nr[0] + nf[1] * nr[1] + nf[2] * nr[2]), -1.0, 1.0);
-            const double deg = std::acos(dot) * 180.0 / kPi;
+            const double deg = degrees(std::acos(dot));
             c.angles.push_back(deg);
             c.at.push_back(Vec3d(face.position[3 * i], face.position[3 * i + 1], face.position[3 * i + 2]));
             set_pixel(c.picture, 2 * w + x, y, angle_colour(deg));
@@ -258,7 +258,7 @@ LikenessFigures measure_likeness(const LikenessOptions& o) {
     size_t both = 0, either = 0;
     if (!o.out.empty()) std::filesystem::create_directories(o.out);
     for (const LikenessCamera& cam : likeness_cameras()) {
-        const double a = cam.azimuth_deg * kPi / 180, e = cam.elevation_deg * kPi / 180;
+        const double a = radians(cam.azimuth_deg), e = radians(cam.elevation_deg);
         const Vec3d dir(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e));
         Shot view = view_shot(scene.face, s, centre, dir, kFrameHeight);
         view.format = Format{o.size, o.size, 1.0};

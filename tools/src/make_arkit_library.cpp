@@ -91,7 +91,7 @@ ShapePose shape_pose(const Authoring& a, const ArkitShape& s, const Eigen::Vecto
         const double t = turn_angle(from, to, f.jaw.point, f.jaw.direction);
         // JawAxis::turn's positive angle carries the chin down; take whichever sign lands on `to`.
         const double jaw = (f.jaw.turn(from, t) - to).length() <= (f.jaw.turn(from, -t) - to).length() ? t : -t;
-        p.pose.jaw_deg = jaw * 180 / kPi;
+        p.pose.jaw_deg = degrees(jaw);
     }
     for (int k = 0; k < 2; ++k) {
         const std::string side = k == 0 ? "Left" : "Right", l = k == 0 ? "_l" : "_r";
@@ -102,8 +102,8 @@ ShapePose shape_pose(const Authoring& a, const ArkitShape& s, const Eigen::Vecto
             const Vec3d c = f.eyes[k].center, x(1, 0, 0);
             const double up = turn_angle(m.landmark(a.neutral_shape, "ps" + l), m.landmark(posed, "ps" + l), c, x);
             const double down = turn_angle(m.landmark(a.neutral_shape, "pi" + l), m.landmark(posed, "pi" + l), c, x);
-            p.pose.upper_lid_deg[k] = -std::abs(up) * 180 / kPi;
-            p.pose.lower_lid_deg[k] = -std::abs(down) * 180 / kPi;
+            p.pose.upper_lid_deg[k] = -degrees(std::abs(up));
+            p.pose.lower_lid_deg[k] = -degrees(std::abs(down));
         }
         // Yaw toward +X (the subject's left) is positive: the left eye looks in toward -X.
         const double in = k == 0 ? -kLookYawDeg : kLookYawDeg;
@@ -122,7 +122,7 @@ Expression encode_shape(const Authoring& a, const ArkitShape& s, double min_moti
     const FaceSurface& f = a.face;
     // The posed net with the jaw's turn taken back out (the rebuild turns it in again).
     SplineSurface net = model_shape_net(m, posed);
-    turn_jaw(net, f.jaw, -sp.pose.jaw_deg * kPi / 180);
+    turn_jaw(net, f.jaw, -radians(sp.pose.jaw_deg));
     // The share of the dense motion the angles leave: a blinking eye's lids, and for the jaw the
     // lips (the lower lip follows the jaw in full, past the band's share that turn_jaw gives the
     // rest), go by their angles, so the motion fades out toward their seam the way the openings'
