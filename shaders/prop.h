@@ -29,7 +29,7 @@ private:
         if (!base_color_) return albedo_;
         if (sp.texture) return *sp.texture;
         const Vec3f t = texture_color(*base_color_, sp.uw);
-        return Vec3f(albedo_.x * t.x, albedo_.y * t.y, albedo_.z * t.z);
+        return albedo_ * t;
     }
 
     Vec3f albedo_;

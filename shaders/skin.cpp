@@ -17,7 +17,7 @@ Vec3f SkinShader::scatter(const ShadingPoint& sp, const Vec3f& wi, const Vec3f& 
     // light's may be past the terminator, where the wrap still brings some).
     const float transmitted = 1.0f - look_.specular.fresnel(sp.n.dot(wo));
     const Vec3f a = photo_at(sp);
-    const Vec3f diffuse(a.x * diffuse_cos.x, a.y * diffuse_cos.y, a.z * diffuse_cos.z);
+    const Vec3f diffuse = a * diffuse_cos;
     return diffuse * (transmitted / float(kPi)) + Vec3f(look_.specular.scatter(sp.n, wi, wo));
 }
 

@@ -178,7 +178,7 @@ void approximate_points(SplineSurface& s, const std::vector<OutlinePoint>& targe
             auto it = pull.find(sup.cp[k]);
             if (it == pull.end()) it = pull.emplace(sup.cp[k], std::make_pair(Vec3d(0.0), Vec3d(0.0))).first;
             auto& acc = it->second;
-            acc.first += Vec3d(r.x * mask.x, r.y * mask.y, r.z * mask.z) * (w2 * w / norm2);
+            acc.first += r * mask * (w2 * w / norm2);
             acc.second += mask * w2;
         }
     }

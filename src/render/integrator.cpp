@@ -85,8 +85,6 @@ float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f
 
 float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
 
-Vec3f mul(const Vec3f& a, const Vec3f& b) { return Vec3f(a.x * b.x, a.y * b.y, a.z * b.z); }
-
 // A run's light samples waiting for their shadow rays. Every camera sample's direct light is a
 // list of terms, one per emitter in the emitters' order; a term is a light with rays (its samples'
 // entries, each a value and a shadow ray) or one without (the preview's irradiance: a value).
@@ -169,7 +167,7 @@ void sample_emitter(const Emitter& e, bool mis, const ShadingPoint& sp, const Su
     if (f == Vec3f(0.0f)) return;
     if (mis && !ls.delta) f *= power_heuristic(ls.pdf, shader.direction_pdf(sp, wo, ls.wi));
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    batch.add(mul(f, ls.weight), Ray{origin, ls.wi, tfar, sp.time}, mis ? kEnvironmentRays : kShadowRays);
+    batch.add(f * ls.weight, Ray{origin, ls.wi, tfar, sp.time}, mis ? kEnvironmentRays : kShadowRays);
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
@@ -182,7 +180,7 @@ void sample_shader(const Emitter& e, const ShadingPoint& sp, const SurfaceShader
     if (le == Vec3f(0.0f)) return;
     const Vec3f f = shader.scatter(sp, wi, wo);
     if (f == Vec3f(0.0f)) return;
-    batch.add(mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf), Ray{origin, wi, INFINITY, sp.time},
+    batch.add(f * le * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf), Ray{origin, wi, INFINITY, sp.time},
               kEnvironmentRays);
 }
 
@@ -195,7 +193,7 @@ uint32_t gather_direct_light(const Lighting& L, const ShadingPoint& sp, const Su
     for (size_t k = 0; k < L.emitters.size(); ++k) {
         LightTerm term;
         if (const IrradianceSH* e = L.irradiance_of(k)) {
-            term.fixed = mul(shader.albedo(sp), e->at(sp.n)) * float(1.0 / kPi);
+            term.fixed = shader.albedo(sp) * e->at(sp.n) * float(1.0 / kPi);
             batch.terms.push_back(term);
             continue;
         }
