@@ -3,6 +3,7 @@
 #include "cli/export_command.h"
 #include "cli/resolution_option.h"
 #include "base/error.h"
+#include "base/file_read.h"
 #include "batch/atomic_output.h"
 #include "export/face_export.h"
 #include "io/expression_file.h"
@@ -10,7 +11,6 @@
 #include "io/shot_file.h"
 #include <nlohmann/json.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 
@@ -36,9 +36,7 @@ CLI::App* add_export_command(CLI::App& app, ExportRequest& r) {
 namespace {
 
 bool is_face_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "", "cannot read the file");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json j = nlohmann::json::parse(read_text_file(path, "file"), nullptr, false);
     return j.is_object() && j.contains("kao_face");
 }
 

@@ -1,10 +1,10 @@
 // EditServer: the routes of `kao edit` over cpp-httplib.
 #include "edit/edit_server.h"
 #include "base/error.h"
+#include "base/file_read.h"
 #include "edit/page_files.h"
 #include <httplib.h>
 #include <sys/socket.h>
-#include <fstream>
 #include <functional>
 #include <future>
 #include <iterator>
@@ -233,9 +233,12 @@ void EditServer::Routes::add() {
                }));
     server.Get(R"(/api/photo/(front|side))", locked([this](const httplib::Request& req, httplib::Response& res) {
                    const std::string path = session.photo_file(req.matches[1] == "front");
-                   std::ifstream in(path, std::ios::binary);
-                   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-                   if (!in && bytes.empty()) return send_error(res, 404, "cannot read " + path);
+                   std::string bytes;
+                   try {
+                       bytes = read_text_file(path, "photo");
+                   } catch (const InputError&) {
+                       return send_error(res, 404, "cannot read " + path);
+                   }
                    res.set_content(bytes, content_type(path).c_str());
                }));
 }

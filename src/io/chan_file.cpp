@@ -1,11 +1,10 @@
 // .chan reading: line by line, every column parsed as a number (locale-independent).
 #include "io/chan_file.h"
 #include "base/error.h"
-#include <cerrno>
+#include "base/file_read.h"
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace kao {
@@ -64,8 +63,7 @@ ChanSample sample_of(const std::vector<std::string>& words, const std::string& p
 }  // namespace
 
 ChanFile load_chan_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "", std::string("cannot read the .chan file: ") + std::strerror(errno));
+    std::istringstream in(read_text_file(path, ".chan file"));
     ChanFile file;
     size_t columns = 0;
     int line = 0;

@@ -2,12 +2,11 @@
 // tinygltf as a shared library, so there is no TINYGLTF_IMPLEMENTATION here).
 #include "io/gltf_model.h"
 #include "base/error.h"
+#include "base/file_read.h"
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <limits>
 
@@ -21,10 +20,7 @@ namespace {
 // The file
 
 std::vector<unsigned char> file_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(path, "", std::string("cannot read the glTF file: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    if (f.bad()) throw InputError(path, "", "cannot read the glTF file: read error");
+    std::vector<unsigned char> bytes = read_file_bytes(path, "glTF file");
     if (bytes.empty()) throw InputError(path, "", "empty file: expected glTF 2.0 (.gltf JSON or .glb binary)");
     if (bytes.size() > std::numeric_limits<uint32_t>::max())
         throw InputError(path, "", "larger than 4 GB, which glTF does not allow");

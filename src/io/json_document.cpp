@@ -3,10 +3,8 @@
 #include "io/json_document.h"
 #include "base/error.h"
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <optional>
 #include <set>
@@ -290,15 +288,6 @@ Vec3d JsonField::unit_color() const {
 
 JsonDocument::JsonDocument(const std::string& text, std::string file)
     : file_(std::move(file)), value_(parse_json(text, file_)) {}
-
-std::string read_text_file(const std::string& path, const std::string& kind) {
-    std::ifstream in(path, std::ios::binary);
-    const int error = errno;  // before the message's strings are built
-    if (!in) throw InputError(path, "", "cannot read the " + kind + ": " + std::strerror(error));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 JsonDocument load_json_file(const std::string& path, const std::string& kind) {
     return JsonDocument(read_text_file(path, kind), path);

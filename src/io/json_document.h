@@ -2,6 +2,7 @@
 // pointer, then JsonField, one value with its pointer, whose checks throw an InputError naming the
 // file, the pointer and what was expected.
 #pragma once
+#include "base/file_read.h"
 #include "base/math.h"
 #include <nlohmann/json.hpp>
 #include <cstddef>
@@ -89,9 +90,8 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
 std::string quoted_list(const std::vector<std::string>& names);
 
 // Reads and parses the file at `path`. `kind` names it if it cannot be read: "cannot read the
-// <kind>: <reason>", e.g. kind "shot file".
+// <kind>: <reason>", e.g. kind "shot file" (read_text_file, base/file_read.h, for a reader that
+// also needs the bytes).
 JsonDocument load_json_file(const std::string& path, const std::string& kind);
-// The file's bytes, failing as load_json_file does: for a reader that also needs the bytes.
-std::string read_text_file(const std::string& path, const std::string& kind);
 
 }  // namespace kao
