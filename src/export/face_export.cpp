@@ -5,20 +5,15 @@
 #include "io/color_config.h"
 #include "export/gltf_builder.h"
 #include "export/patch_atlas.h"
+#include "io/png_output.h"
 #include "io/preview_output.h"
 #include "batch/shot_binding.h"
 #include "render/film_camera.h"
 #include "scene/capture_take.h"
 #include "tessellate/dice.h"
 #include <Imath/ImathMatrixAlgo.h>
-#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 #include <algorithm>
-#include <atomic>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <cmath>
 #include <map>
 #include <set>
@@ -84,21 +79,7 @@ std::vector<unsigned char> png_bytes(std::vector<float> rgb, int width, int heig
     std::vector<unsigned char> px(rgb.size());
     for (size_t i = 0; i < rgb.size(); ++i)
         px[i] = static_cast<unsigned char>(std::lround(std::clamp(rgb[i], 0.0f, 1.0f) * 255.0f));
-    // Through a scratch file: OpenImageIO 2.4's PNG writer does not take an in-memory proxy.
-    static std::atomic<int> serial{0};
-    const std::filesystem::path file = std::filesystem::temp_directory_path() /
-        ("kao-export-" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + ".png");
-    auto png = OIIO::ImageOutput::create(file.string());
-    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    const bool ok = png && png->open(file.string(), spec) && png->write_image(OIIO::TypeDesc::UINT8, px.data()) &&
-                    png->close();
-    const std::string why = ok ? "" : (png ? png->geterror() : OIIO::geterror());
-    std::ifstream in(file, std::ios::binary);
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::error_code ignored;
-    std::filesystem::remove(file, ignored);
-    if (!ok || bytes.empty()) throw RenderError("cannot encode a PNG texture for the glTF export: " + why);
-    return bytes;
+    return encode_png(px, width, height, PngPacking::Small, "a texture of the glTF export");
 }
 
 // The shading point of (u, w) on a patch, as the integrator makes it for a mesh hit.

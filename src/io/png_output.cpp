@@ -78,19 +78,25 @@ unsigned char encode(float linear) {
 }
 
 // The pixels as a PNG at `path`, or, with `memory`, into it (the path then only names the
-// format) made for speed over size: the fastest deflate, no row filter (a third of the time).
-void write_rgb8(const std::string& path, int w, int h, const std::vector<unsigned char>& px,
-                OIIO::Filesystem::IOProxy* memory = nullptr) {
+// format); the error's text if it fails, else "".
+std::string write_rgb8(const std::string& path, int w, int h, const std::vector<unsigned char>& px,
+                       OIIO::Filesystem::IOProxy* memory, PngPacking packing) {
     auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw RenderError(path + ": cannot write a PNG: " + OIIO::geterror());
+    if (!out) return OIIO::geterror();
     OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    if (memory) {
+    if (packing == PngPacking::Fast) {
         spec.attribute("compression", "zip:1");
         spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
     }
     if ((memory && !out->set_ioproxy(memory)) || !out->open(path, spec) ||
         !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
-        throw RenderError(path + ": cannot write a PNG: " + out->geterror());
+        return out->geterror();
+    return "";
+}
+
+void write_png_file(const std::string& path, int w, int h, const std::vector<unsigned char>& px) {
+    const std::string error = write_rgb8(path, w, h, px, nullptr, PngPacking::Small);
+    if (!error.empty()) throw RenderError(path + ": cannot write a PNG: " + error);
 }
 
 std::vector<unsigned char> srgb8(const Image& image) {
@@ -108,15 +114,22 @@ void write_png(const std::string& path, const Film& frame, const Vec3f& bg) {
         const float* p = &film.rgba[4 * i];
         for (int c = 0; c < 3; ++c) px[3 * i + size_t(c)] = encode(p[c] + (1 - p[3]) * bg[c]);
     }
-    write_rgb8(path, film.width, film.height, px);
+    write_png_file(path, film.width, film.height, px);
 }
 
-void write_png(const std::string& path, const Image& image) { write_rgb8(path, image.width, image.height, srgb8(image)); }
+void write_png(const std::string& path, const Image& image) { write_png_file(path, image.width, image.height, srgb8(image)); }
 
 std::vector<unsigned char> png_bytes(const Image& image) {
+    return encode_png(srgb8(image), image.width, image.height, PngPacking::Fast, "a view");
+}
+
+std::vector<unsigned char> encode_png(const std::vector<unsigned char>& rgb8, int width, int height, PngPacking packing,
+                                      const std::string& what) {
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);
-    write_rgb8("image.png", image.width, image.height, srgb8(image), &memory);
+    const std::string error = write_rgb8("image.png", width, height, rgb8, &memory, packing);
+    if (!error.empty() || bytes.empty())
+        throw RenderError("cannot encode " + what + " as a PNG: " + (error.empty() ? "no bytes written" : error));
     return bytes;
 }
 

@@ -1,6 +1,7 @@
 // PNG output: the bytes made in memory decode to the file's pixels, the image's in sRGB,
 // and every 8-bit code is the sRGB curve's own (the writer finds it by table).
 #include "io/png_output.h"
+#include "base/file_read.h"
 #include "support/run_tool.h"
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -42,6 +43,18 @@ TEST(PngOutput, BytesInMemoryAreTheFilesPixels) {
     // 8-bit sRGB of the linear values.
     EXPECT_EQ(file[0], 0);
     EXPECT_EQ(file[3 * 36], 180);  // x = 36: linear 36 / 79 = 0.456, sRGB 0.705
+}
+
+// encode_png's Small packing is the file writer's: the same pixels give the file's very bytes
+// (the glTF export's textures are made so); Fast gives other bytes of the same pixels.
+TEST(PngOutput, SmallPackingInMemoryIsTheFileToTheByte) {
+    const test::ScratchDir dir("png_output_small");
+    write_png((dir / "a.png").string(), gradient(37, 21));
+    const std::vector<unsigned char> px = decoded(dir / "a.png", 37, 21);
+    ASSERT_EQ(px.size(), 37u * 21u * 3u);
+    const std::vector<unsigned char> small = encode_png(px, 37, 21, PngPacking::Small, "a test image");
+    EXPECT_EQ(std::string(small.begin(), small.end()), read_text_file((dir / "a.png").string(), "PNG file"));
+    EXPECT_EQ(decoded(encode_png(px, 37, 21, PngPacking::Fast, "a test image"), 37, 21), px);
 }
 
 // The sRGB curve's 8-bit code as the curve defines it (IEC 61966-2-1), to compare with.
