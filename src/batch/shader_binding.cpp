@@ -38,7 +38,9 @@ BoundShaders bind_shaders(const Shot& shot, const ColorConfig& color, DecodedPho
         b.owned.push_back(prop_shader(s.material));
         first_patch += s.patches.size();
     }
-    for (const FaceInstance& f : shot.faces) {
+    b.owned.resize(eye_slot(shot, 0, 0));  // the faces' parts' slots, each filled at its face_slot
+    for (size_t k = 0; k < shot.faces.size(); ++k) {
+        const FaceInstance& f = shot.faces[k];
         const FacePhotos& ph = f.description.photos;
         ProjectedPhoto front{photos.image(ph.front, color), *photos.silhouette(ph.front, color)};
         ProjectedPhoto side{photos.image(ph.side, color), *photos.silhouette(ph.side, color)};
@@ -49,11 +51,10 @@ BoundShaders bind_shaders(const Shot& shot, const ColorConfig& color, DecodedPho
         auto photo = std::make_shared<PhotoProjection>(std::move(front), std::move(side), f.reconstruction.mapping, f.transform.inverse(),
                                                        std::move(choice), uint32_t(first_patch));
         first_patch += photographed->patch_count();
-        // In slot order (face_slot): skin, cavity, teeth.
-        b.owned.push_back(std::make_unique<SkinShader>(
-            photo, f.skin == SkinShading::Photo ? SkinShader::Mode::Photo : SkinShader::Mode::Lit));
-        b.owned.push_back(std::make_unique<LambertShader>(Vec3f(0.05f, 0.012f, 0.012f)));
-        b.owned.push_back(std::make_unique<TeethShader>());
+        b.owned[face_slot(shot, k, FacePart::Skin)] = std::make_unique<SkinShader>(
+            photo, f.skin == SkinShading::Photo ? SkinShader::Mode::Photo : SkinShader::Mode::Lit);
+        b.owned[face_slot(shot, k, FacePart::Cavity)] = std::make_unique<LambertShader>(Vec3f(0.05f, 0.012f, 0.012f));
+        b.owned[face_slot(shot, k, FacePart::Teeth)] = std::make_unique<TeethShader>();
     }
     for (size_t k = 0; k < 2 * shot.faces.size(); ++k) b.owned.push_back(std::make_unique<EyeShader>());
     for (const Prop& p : shot.props)  // in slot order (prop_slot)

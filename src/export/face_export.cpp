@@ -423,7 +423,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
     std::vector<uint32_t> patch_face(patch_slot.size()), patch_tile(patch_slot.size());
     std::vector<std::vector<uint32_t>> tile_patch(shot.faces.size());
     for (uint32_t p = 0; p < patch_slot.size(); ++p) {
-        patch_face[p] = patch_slot[p] / kFacePartCount;  // posed_faces has no other surfaces
+        patch_face[p] = uint32_t(face_part_at(patch_slot[p]).face);  // posed_faces has no other surfaces
         patch_tile[p] = uint32_t(tile_patch[patch_face[p]].size());
         tile_patch[patch_face[p]].push_back(p);
     }
@@ -442,10 +442,10 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
     }
 
     std::vector<int> roots, morph_nodes, eye_nodes;
-    static const char* part_names[] = {"skin", "cavity", "teeth"};
     for (const auto& [slot, part] : split_by_slot(g.mesh, patch_slot, patch_tile, atlases, patch_face)) {
-        const size_t face = slot / kFacePartCount;
-        const std::string name = shot.faces[face].id + " " + part_names[slot % kFacePartCount];
+        const FacePartSlot at = face_part_at(slot);  // posed_faces has no other surfaces
+        const size_t face = at.face;
+        const std::string name = shot.faces[face].id + " " + face_part_name(at.part);
         tg::Node node;
         node.name = name;
         node.mesh = add_part_mesh(b, part, face_material[face], g, target_weights(shot, g.targets, frames.front()), name);

@@ -11,6 +11,7 @@
 #pragma once
 #include "face/eyes.h"
 #include "face/face_head.h"
+#include "face/face_part.h"
 #include "face/face_parameters.h"
 #include "face/mouth_interior.h"
 #include "face/openings.h"
@@ -56,10 +57,6 @@ struct FeatureFit {
     unsigned known = 0;
     double residual = 0;  // distance over the known axes
 };
-
-// What each patch of a built face is.
-enum class FacePart : uint32_t { Skin = 0, Cavity = 1, Teeth = 2 };
-constexpr uint32_t kFacePartCount = 3;
 
 // The patches of a built face, with their part and the reference patch of each (the same patch
 // as the photos show the face: the photo projection reads it, so the texture stays on the skin

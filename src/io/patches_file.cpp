@@ -25,7 +25,6 @@ nlohmann::json edge_json(const PatchNetwork& net, uint32_t p, int e, const std::
 
 nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>& parts,
                             const std::vector<EdgeRef>& g1_edges) {
-    static const char* const kPartNames[] = {"skin", "cavity", "teeth"};
     std::vector<char> g1(net.borders().size(), 0);
     for (const EdgeRef& e : g1_edges) g1[net.border_of(e.patch, e.edge)] = 1;
     nlohmann::json patches = nlohmann::json::array();
@@ -34,7 +33,7 @@ nlohmann::json patches_json(const PatchNetwork& net, const std::vector<FacePart>
         for (const Vec3d& c : net.patch(p).net()) cps.push_back(vec(c));
         nlohmann::json edges = nlohmann::json::array();
         for (int e = 0; e < 4; ++e) edges.push_back(edge_json(net, p, e, g1));
-        patches.push_back({{"control_points", cps}, {"edges", edges}, {"part", kPartNames[int(parts[p])]}});
+        patches.push_back({{"control_points", cps}, {"edges", edges}, {"part", face_part_name(parts[p])}});
     }
     return {{"kao_patches", 1},
             {"control_point_index", "i + 5*j, i along u"},
