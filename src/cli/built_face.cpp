@@ -1,12 +1,12 @@
 // BuiltFace: the face file's path to a face made for a face command.
 #include "cli/built_face.h"
 #include "io/face_from_file.h"
-#include <chrono>
+#include "base/stopwatch.h"
 
 namespace kao {
 
 BuiltFace build_face(const std::string& face_path, DecodedPhotos& photos, bool snap_outline, bool head_model) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     FaceFileChoices choices;
     choices.head_model = head_model;
     choices.snap_outline = snap_outline;
@@ -14,7 +14,7 @@ BuiltFace build_face(const std::string& face_path, DecodedPhotos& photos, bool s
     std::shared_ptr<const MadeFace> face = face_from_file(face_path, photos, choices, &record);
     std::string id = face->description.name;
     BuiltFace b{FaceInstance(std::move(id), std::move(face)), std::move(record), 0};
-    b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    b.seconds = clock.seconds();
     return b;
 }
 

@@ -11,6 +11,7 @@
 #include "base/cpu_count.h"
 #include "base/error.h"
 #include "base/exit_codes.h"
+#include "base/stopwatch.h"
 #include "batch/atomic_output.h"
 #include "batch/render_batch.h"
 #include "batch/stop_signals.h"
@@ -21,7 +22,6 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -148,10 +148,7 @@ int thread_count(const RenderRequest& r) {
 }
 
 // Start-up is measured from the program's start (static initialisation, before main).
-const auto g_process_start = std::chrono::steady_clock::now();
-double seconds_since_start() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - g_process_start).count();
-}
+const Stopwatch g_process_clock;
 
 int render_command(const RenderRequest& r) {
     StopRequest& stop = install_stop_signals();
@@ -163,7 +160,7 @@ int render_command(const RenderRequest& r) {
     Prepared p = prepare(r);
     log.emplace(std::cout, r.log_json);
     p.batch.stop = &stop;
-    log->started(p.batch.frames.size(), threads, seconds_since_start(), p.loaded->shot().path);
+    log->started(p.batch.frames.size(), threads, g_process_clock.seconds(), p.loaded->shot().path);
     warnings.attach(*log);
     const BatchTotals t = render_batch(*p.loaded, p.batch, *log);
     log->summary(t);

@@ -2,6 +2,7 @@
 #include "edit/face_preview.h"
 #include "edit/view_renderer.h"
 #include "base/error.h"
+#include "base/stopwatch.h"
 #include "face/neutral_input.h"
 #include "inspection/inspection_views.h"
 #include "io/face_file.h"
@@ -10,7 +11,6 @@
 #include "render/preview_fast.h"
 #include "surface/silhouette.h"
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace kao {
@@ -22,7 +22,7 @@ Vec3d photo_view(const PhotoMapping& m, bool front) { return front ? Vec3d(0, 0,
 
 // The view direction of a yaw and pitch in degrees: yaw 0, pitch 0 is the front.
 Vec3d view_direction(double yaw_deg, double pitch_deg) {
-    const double yaw = yaw_deg * kPi / 180, pitch = std::clamp(pitch_deg, -85.0, 85.0) * kPi / 180;
+    const double yaw = radians(yaw_deg), pitch = radians(std::clamp(pitch_deg, -85.0, 85.0));
     return Vec3d(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
 }
 
@@ -57,7 +57,7 @@ bool all_points_placed(const FaceDescription& face) {
 FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, bool head_model,
                          const FacePreview* keep_head_of)
     : face_(face), head_fitted_(!head_model) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     if (!all_points_placed(face_)) {
         // Still being placed: suggestions once the head can be fitted (two points on both photos
         // for S4.3, four for the fit); until then, none and no error.
@@ -88,9 +88,9 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
             framing_ = keep ? keep_head_of->framing_ : ViewFraming{points_centre(surface), head_height(surface)};
             if (keep) choice_ = keep_head_of->choice_;
             if (!choice_) {
-                const auto t = std::chrono::steady_clock::now();
+                const Stopwatch choosing;
                 choice_ = std::make_shared<const PhotoChoice>(choose_photos(photographed_skin(surface), face_.params.texture));
-                stages_["photo_choice"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+                stages_["photo_choice"] = choosing.seconds();
             }
         } catch (const InputError& e) {
             error_ = {{e.what(), e.where()}};
@@ -98,7 +98,7 @@ FacePreview::FacePreview(const FaceDescription& face, DecodedPhotos& photos, boo
             error_ = {{e.what(), ""}};
         }
     }
-    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds_ = clock.seconds();
 }
 
 void FacePreview::predict_unplaced(const FittedHead& fit, const HeadModel& model) {
@@ -116,13 +116,13 @@ void FacePreview::predict_unplaced(const FittedHead& fit, const HeadModel& model
 const std::vector<PhotoSegment>& FacePreview::outline(bool front) const {
     std::call_once(outlined_, [this] {
         if (!made_) return;
-        const auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch clock;
         // The skin as photographed, seen by both photos' cameras.
         const PhotoMapping& m = rec_.mapping;
         const auto segments = silhouette_segments(made_->neutral->skin_patches(true), {photo_view(m, true), photo_view(m, false)}, 4);
         outline_[0] = photo_pixels(segments[0], m, true);
         outline_[1] = photo_pixels(segments[1], m, false);
-        outline_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        outline_seconds_ = clock.seconds();
     });
     return outline_[front ? 0 : 1];
 }

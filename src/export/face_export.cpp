@@ -5,20 +5,15 @@
 #include "io/color_config.h"
 #include "export/gltf_builder.h"
 #include "export/patch_atlas.h"
+#include "io/png_output.h"
 #include "io/preview_output.h"
 #include "batch/shot_binding.h"
 #include "render/film_camera.h"
 #include "scene/capture_take.h"
 #include "tessellate/dice.h"
 #include <Imath/ImathMatrixAlgo.h>
-#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
-#include <unistd.h>
 #include <algorithm>
-#include <atomic>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <cmath>
 #include <map>
 #include <set>
@@ -84,21 +79,7 @@ std::vector<unsigned char> png_bytes(std::vector<float> rgb, int width, int heig
     std::vector<unsigned char> px(rgb.size());
     for (size_t i = 0; i < rgb.size(); ++i)
         px[i] = static_cast<unsigned char>(std::lround(std::clamp(rgb[i], 0.0f, 1.0f) * 255.0f));
-    // Through a scratch file: OpenImageIO 2.4's PNG writer does not take an in-memory proxy.
-    static std::atomic<int> serial{0};
-    const std::filesystem::path file = std::filesystem::temp_directory_path() /
-        ("kao-export-" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + ".png");
-    auto png = OIIO::ImageOutput::create(file.string());
-    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    const bool ok = png && png->open(file.string(), spec) && png->write_image(OIIO::TypeDesc::UINT8, px.data()) &&
-                    png->close();
-    const std::string why = ok ? "" : (png ? png->geterror() : OIIO::geterror());
-    std::ifstream in(file, std::ios::binary);
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::error_code ignored;
-    std::filesystem::remove(file, ignored);
-    if (!ok || bytes.empty()) throw RenderError("cannot encode a PNG texture for the glTF export: " + why);
-    return bytes;
+    return encode_png(px, width, height, PngPacking::Small, "a texture of the glTF export");
 }
 
 // The shading point of (u, w) on a patch, as the integrator makes it for a mesh hit.
@@ -253,9 +234,9 @@ int add_eye_mesh(GltfBuilder& b, const WorldSphere& s, int rings, int material, 
     const int segments = 2 * rings;
     PartMesh m;
     for (int i = 0; i <= rings; ++i) {
-        const double theta = M_PI * i / rings;
+        const double theta = kPi * i / rings;
         for (int j = 0; j <= segments; ++j) {
-            const double phi = 2 * M_PI * j / segments - M_PI;
+            const double phi = 2 * kPi * j / segments - kPi;
             const Vec3f n = e.forward * float(std::cos(theta)) +
                             (e.side * float(std::cos(phi)) + e.up * float(std::sin(phi))) * float(std::sin(theta));
             m.positions.push_back(n * float(s.radius));  // about the eye's node, at its centre
@@ -282,7 +263,7 @@ std::vector<float> bake_eye(const WorldSphere& s, const SurfaceShader& shader, i
     std::vector<float> rgb(size_t(width) * size_t(height) * 3);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
-            const double theta = M_PI * (y + 0.5) / height, phi = 2 * M_PI * (x + 0.5) / width - M_PI;
+            const double theta = kPi * (y + 0.5) / height, phi = 2 * kPi * (x + 0.5) / width - kPi;
             ShadingPoint sp;
             sp.n = sp.ng = sp.nref = e.forward * float(std::cos(theta)) +
                                      (e.side * float(std::cos(phi)) + e.up * float(std::sin(phi))) * float(std::sin(theta));
@@ -367,7 +348,7 @@ void add_lights(GltfBuilder& b, const ShotLights& lights, std::vector<int>& root
     for (size_t i = 0; i < lights.spheres.size(); ++i) {
         const SphereLight& s = lights.spheres[i];
         // Radiance over the disc it shows: the intensity of a point.
-        const tg::Light l = punctual("sphere " + std::to_string(i), "point", s.color, s.intensity * M_PI * s.radius * s.radius);
+        const tg::Light l = punctual("sphere " + std::to_string(i), "point", s.color, s.intensity * kPi * s.radius * s.radius);
         tg::Node n;
         n.name = l.name;
         n.translation = {s.position.x, s.position.y, s.position.z};
@@ -442,7 +423,7 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
     std::vector<uint32_t> patch_face(patch_slot.size()), patch_tile(patch_slot.size());
     std::vector<std::vector<uint32_t>> tile_patch(shot.faces.size());
     for (uint32_t p = 0; p < patch_slot.size(); ++p) {
-        patch_face[p] = patch_slot[p] / kFacePartCount;  // posed_faces has no other surfaces
+        patch_face[p] = uint32_t(face_part_at(patch_slot[p]).face);  // posed_faces has no other surfaces
         patch_tile[p] = uint32_t(tile_patch[patch_face[p]].size());
         tile_patch[patch_face[p]].push_back(p);
     }
@@ -461,10 +442,10 @@ FaceExportSummary write_face_gltf(const Shot& shot, const FaceExportOptions& opt
     }
 
     std::vector<int> roots, morph_nodes, eye_nodes;
-    static const char* part_names[] = {"skin", "cavity", "teeth"};
     for (const auto& [slot, part] : split_by_slot(g.mesh, patch_slot, patch_tile, atlases, patch_face)) {
-        const size_t face = slot / kFacePartCount;
-        const std::string name = shot.faces[face].id + " " + part_names[slot % kFacePartCount];
+        const FacePartSlot at = face_part_at(slot);  // posed_faces has no other surfaces
+        const size_t face = at.face;
+        const std::string name = shot.faces[face].id + " " + face_part_name(at.part);
         tg::Node node;
         node.name = name;
         node.mesh = add_part_mesh(b, part, face_material[face], g, target_weights(shot, g.targets, frames.front()), name);

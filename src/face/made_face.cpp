@@ -3,7 +3,7 @@
 #include "base/error.h"
 #include "face/head_outline.h"
 #include "face/neutral_input.h"
-#include <chrono>
+#include "base/stopwatch.h"
 #include <cmath>
 
 namespace kao {
@@ -16,13 +16,6 @@ PhotoSilhouette outline_rows(const PhotoSilhouette& s, int photo_width) {
     for (size_t r = 0; r < out.first.size(); ++r)
         if (out.first[r] <= 0 || out.last[r] >= photo_width - 1) out.first[r] = out.last[r] = -1;
     return out;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point& t) {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - t).count();
-    t = now;
-    return s;
 }
 
 }  // namespace
@@ -48,12 +41,12 @@ std::shared_ptr<const FaceHead> fit_face_head(const HeadModel& model, const Face
 MadeFace make_face(FaceDescription description, const FaceMaking& how, FaceMakingRecord* record) {
     FaceMakingRecord local;
     FaceMakingRecord& r = record ? *record : local;
-    auto t = std::chrono::steady_clock::now();
+    Stopwatch stage;
     MadeFace f;
     f.description = std::move(description);
     f.reconstruction = reconstruct_points(f.description.photos, f.description.path);
     f.warnings = f.reconstruction.warnings;
-    r.reconstruction_seconds = seconds_since(t);
+    r.reconstruction_seconds = stage.lap();
     f.front_silhouette = how.front_silhouette;
     f.side_silhouette = how.side_silhouette;
     f.head = how.head;
@@ -63,7 +56,7 @@ MadeFace make_face(FaceDescription description, const FaceMaking& how, FaceMakin
         r.head_fitted = true;
         f.warnings.insert(f.warnings.end(), r.fit.warnings.begin(), r.fit.warnings.end());
     }
-    r.head_fit_seconds = seconds_since(t);
+    r.head_fit_seconds = stage.lap();
     f.input = neutral_input(f.description, f.reconstruction, f.head);
     if (how.snap_outline) {
         if (!f.front_silhouette || !f.side_silhouette) throw std::logic_error("make_face: the outline snap needs both photos' silhouettes");
@@ -75,7 +68,7 @@ MadeFace make_face(FaceDescription description, const FaceMaking& how, FaceMakin
     f.neutral = std::make_shared<const FaceSurface>(build_face_surface(f.input));
     f.reference = f.neutral->patches().reference;
     for (const char* nk : {"nk_f", "nk_b", "nk_l", "nk_r"}) f.neck_pivot += f.neutral->landmark_point(nk) / 4.0;
-    r.surface_seconds = seconds_since(t);
+    r.surface_seconds = stage.lap();
     return f;
 }
 

@@ -4,6 +4,7 @@
 // run's shadow rays wait in a LightBatch and are traced together, and every sample's light is
 // summed in the order it would have been had each ray been traced alone.
 #include "render/integrator.h"
+#include "base/stopwatch.h"
 #include "render/sampler.h"
 #include "render/sampling.h"
 #include "image/overscan.h"
@@ -84,8 +85,6 @@ struct Lighting {
 float luminance(const Vec3f& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
 float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
-
-Vec3f mul(const Vec3f& a, const Vec3f& b) { return Vec3f(a.x * b.x, a.y * b.y, a.z * b.z); }
 
 // A run's light samples waiting for their shadow rays. Every camera sample's direct light is a
 // list of terms, one per emitter in the emitters' order; a term is a light with rays (its samples'
@@ -169,7 +168,7 @@ void sample_emitter(const Emitter& e, bool mis, const ShadingPoint& sp, const Su
     if (f == Vec3f(0.0f)) return;
     if (mis && !ls.delta) f *= power_heuristic(ls.pdf, shader.direction_pdf(sp, wo, ls.wi));
     const float tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-    batch.add(mul(f, ls.weight), Ray{origin, ls.wi, tfar, sp.time}, mis ? kEnvironmentRays : kShadowRays);
+    batch.add(f * ls.weight, Ray{origin, ls.wi, tfar, sp.time}, mis ? kEnvironmentRays : kShadowRays);
 }
 
 // One sample of the shader's reflection that escapes to emitter `e` (sky, environment).
@@ -182,7 +181,7 @@ void sample_shader(const Emitter& e, const ShadingPoint& sp, const SurfaceShader
     if (le == Vec3f(0.0f)) return;
     const Vec3f f = shader.scatter(sp, wi, wo);
     if (f == Vec3f(0.0f)) return;
-    batch.add(mul(f, le) * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf), Ray{origin, wi, INFINITY, sp.time},
+    batch.add(f * le * (power_heuristic(pdf, e.pdf(sp.p, sp.n, wi)) / pdf), Ray{origin, wi, INFINITY, sp.time},
               kEnvironmentRays);
 }
 
@@ -195,7 +194,7 @@ uint32_t gather_direct_light(const Lighting& L, const ShadingPoint& sp, const Su
     for (size_t k = 0; k < L.emitters.size(); ++k) {
         LightTerm term;
         if (const IrradianceSH* e = L.irradiance_of(k)) {
-            term.fixed = mul(shader.albedo(sp), e->at(sp.n)) * float(1.0 / kPi);
+            term.fixed = shader.albedo(sp) * e->at(sp.n) * float(1.0 / kPi);
             batch.terms.push_back(term);
             continue;
         }
@@ -528,7 +527,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
                       blur, tile_reach(scene, camera, radius, settings.cull_outside_scene)};
     RayTally frame;
     std::mutex frame_mutex;
-    const auto clock0 = std::chrono::steady_clock::now();
+    const Stopwatch wall_clock;
     const uint64_t ticks0 = ticks();
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, film.height, kTile, 0, film.width, kTile),
@@ -546,7 +545,7 @@ void render_image(const RayScene& scene, const ShutterCamera& camera, const std:
         });
     throw_if_stopped(settings.stop);
     if (!stats) return;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    const double wall = wall_clock.seconds();
     const uint64_t wall_ticks = ticks() - ticks0;
     const double seconds_per_tick = wall_ticks > 0 ? wall / double(wall_ticks) : 0.0;
     RayKindStats* kinds[kRayKinds] = {&stats->camera, &stats->pixel_centre, &stats->shadow, &stats->environment,

@@ -6,24 +6,24 @@
 namespace kao {
 
 uint32_t face_slot(const Shot& shot, size_t face, FacePart part) {
-    return uint32_t(shot.surfaces.size() + kFacePartCount * face + size_t(part));
+    return uint32_t(shot.surfaces.size()) + face_part_slot(face, part);
 }
 
 uint32_t eye_slot(const Shot& shot, size_t face, int eye) {
-    return uint32_t(shot.surfaces.size() + kFacePartCount * shot.faces.size() + 2 * face + size_t(eye));
+    return uint32_t(shot.surfaces.size()) + face_part_slot(shot.faces.size(), FacePart::Skin) + uint32_t(2 * face + size_t(eye));
 }
 
 uint32_t prop_slot(const Shot& shot, size_t prop, size_t material) {
-    size_t slot = shot.surfaces.size() + (kFacePartCount + 2) * shot.faces.size();
+    size_t slot = eye_slot(shot, shot.faces.size(), 0);  // after every face's parts and eyes
     for (size_t p = 0; p < prop; ++p) slot += shot.props[p].materials.size();
     return uint32_t(slot + material);
 }
 
 FramePart part_of_slot(const Shot& shot, uint32_t slot) {
-    const size_t surfaces = shot.surfaces.size(), face_parts = kFacePartCount * shot.faces.size();
+    const size_t surfaces = shot.surfaces.size(), face_parts = face_part_slot(shot.faces.size(), FacePart::Skin);
     if (slot < surfaces) return FramePart::Prop;
     if (slot < surfaces + face_parts) {
-        switch (FacePart((slot - surfaces) % kFacePartCount)) {
+        switch (face_part_at(uint32_t(slot - surfaces)).part) {
         case FacePart::Skin: return FramePart::Skin;
         case FacePart::Cavity: return FramePart::Cavity;
         case FacePart::Teeth: return FramePart::Teeth;

@@ -16,6 +16,7 @@
 #include "ray_ceiling.h"
 #include "image_error.h"
 #include "base/exit_codes.h"
+#include "base/stopwatch.h"
 #include "face/face_surface.h"
 #include "face/neutral_input.h"
 #include "expression/expression.h"
@@ -33,16 +34,12 @@
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <tbb/task_arena.h>
-#include <chrono>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // --face: kao build's stages, repeated rebuilds after moving one point, and as many rebuilds with
 // every expression of the ARKit library at weight 0.3, timed as an animated frame's (the blend,
@@ -51,14 +48,13 @@ int bench_face(const std::string& face_path, int rebuilds) {
 
     // The face made as every command makes it (io/face_from_file), then the S3 build as every
     // animated frame will run it.
-    using clock = Clock;
-    const auto t0 = clock::now();
+    kao::Stopwatch stage;
     kao::shared_head_model();  // loaded once per process: timed apart from the fit
-    const auto t1 = clock::now();
+    const double model_seconds = stage.lap();
     kao::DecodedPhotos photos;
     kao::FaceMakingRecord record;
     const std::shared_ptr<const kao::MadeFace> made = kao::face_from_file(face_path, photos, {}, &record);
-    const double making = std::chrono::duration<double>(clock::now() - t1).count();
+    const double making = stage.lap();
     const kao::FaceDescription& face = made->description;
     const kao::PhotoReconstruction& rec = made->reconstruction;
     const kao::FaceBuildInput& first = made->input;
@@ -73,16 +69,15 @@ int bench_face(const std::string& face_path, int rebuilds) {
         // The head is fitted once per face: a moved point does not refit it.
         kao::FaceBuildInput in = kao::neutral_input(face, rec, first.head);
         in.points[size_t(k) % in.points.size()].position.y += 1e-3 * neutral.face_width;  // a moved point
-        const auto a = clock::now();
+        kao::Stopwatch rebuild;
         s = kao::build_face_surface(in);
-        times.push_back(std::chrono::duration<double>(clock::now() - a).count());
-        const auto b = clock::now();
+        times.push_back(rebuild.lap());
         std::vector<kao::WeightedExpression> blend;
         for (const kao::Expression& e : arkit) blend.push_back({&e, 0.3});
         const kao::FaceBuildInput posed = kao::posed_input(kao::neutral_input(face, rec, first.head), neutral, blend);
-        all_weights_decode.push_back(std::chrono::duration<double>(clock::now() - b).count());
+        all_weights_decode.push_back(rebuild.seconds());
         s = kao::build_face_surface(posed);
-        all_weights.push_back(std::chrono::duration<double>(clock::now() - b).count());
+        all_weights.push_back(rebuild.seconds());
     }
     std::sort(times.begin(), times.end());
     std::sort(all_weights.begin(), all_weights.end());
@@ -91,7 +86,7 @@ int bench_face(const std::string& face_path, int rebuilds) {
     nlohmann::json j = {{"face", face_path},
                 // The face file, its photos' silhouettes and S4.3: the making less the fit and build.
                 {"load_and_reconstruct_seconds", making - record.head_fit_seconds - record.surface_seconds},
-                {"head_model_load_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                {"head_model_load_seconds", model_seconds},
                 {"head_fit_seconds", record.head_fit_seconds},
                 {"first_build_seconds", record.surface_seconds},
                 {"fit_and_build_seconds", record.head_fit_seconds + record.surface_seconds},
@@ -135,16 +130,15 @@ int bench_animated(const std::string& shot_path) {
         if (!face.animation) continue;
         const kao::FaceAnimation& a = *face.animation;
         for (int frame = shot.frame_start; frame <= shot.frame_end; ++frame) {
-            const auto t0 = Clock::now();
+            const kao::Stopwatch whole;
+            kao::Stopwatch stage;
             const kao::FaceBuildInput in = kao::posed_input(face.face->input, *face.face->neutral, a.blend_at(frame));
-            decode.push_back(seconds_since(t0));
-            const auto t1 = Clock::now();
+            decode.push_back(stage.lap());
             const kao::FaceSurface posed = kao::build_face_surface(in);
-            rebuild.push_back(seconds_since(t1));
-            const auto t2 = Clock::now();
+            rebuild.push_back(stage.lap());
             const kao::FacePatches patches = posed.patches(false);  // the reference is the neutral's
-            assemble.push_back(seconds_since(t2));
-            total.push_back(seconds_since(t0));
+            assemble.push_back(stage.lap());
+            total.push_back(whole.seconds());
             if (total.back() > slowest_seconds) slowest_seconds = total.back(), slowest = frame;
         }
     }
@@ -188,25 +182,24 @@ int bench_preview(const std::string& shot_path, int first, int frames, int width
     for (int f = first; f < first + frames; ++f) run.push_back(f);
     // The baseline in the same run: frame after frame, each prepared only once the one before it
     // is traced.
-    const auto t_alone = Clock::now();
+    const kao::Stopwatch alone;
     for (int f : run) renderer->render(f);
-    const double wall_alone = seconds_since(t_alone);
+    const double wall_alone = alone.seconds();
     // The preview as kao renders a run: each frame prepared while the one before it is traced.
     std::vector<double> evaluate, tessellate, bvh, trace, frame_seconds;
     std::optional<kao::Film> preview;
     size_t triangles = 0;
-    const auto t0 = Clock::now();
-    auto t = t0;
+    const kao::Stopwatch whole;
+    kao::Stopwatch frame_clock;
     renderer->render_run(run, [&](int, kao::FrameResult&& r) {
-        frame_seconds.push_back(seconds_since(t));
-        t = Clock::now();
+        frame_seconds.push_back(frame_clock.lap());
         evaluate.push_back(r.seconds.evaluate);
         tessellate.push_back(r.seconds.tessellate);
         bvh.push_back(r.seconds.bvh);
         trace.push_back(r.seconds.trace);
         if (!preview) preview = std::move(r.film), triangles = r.triangles;
     });
-    const double wall = seconds_since(t0);
+    const double wall = whole.seconds();
     const kao::ShotBinding full_bound = kao::bind_shot(full_shot, photos);
     const kao::FrameResult full = full_bound.renderer()->render(first);
     if (!out.empty()) {  // the two frames compared, to look at
@@ -297,13 +290,13 @@ nlohmann::json bench_frame(const kao::Shot& shot, kao::DecodedPhotos& photos, co
     measuring.camera_packing = rays.camera_rays == "single" ? kao::RayPacking::Single : kao::RayPacking::Packets8;
     renderer->set_measuring(measuring);
     const kao::FrameResult r = renderer->render(frame);
-    const auto t0 = std::chrono::steady_clock::now();
+    const kao::Stopwatch write_clock;
     kao::ExrMetadata meta;
     meta.rate = shot.rate;
     meta.world_to_camera = r.world_to_camera;
     meta.world_to_ndc = r.world_to_ndc;
     kao::write_exr(out, r.film, meta, kao::ExrCompression::Zip);
-    const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double write = write_clock.seconds();
 
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
@@ -420,7 +413,7 @@ int main(int argc, char** argv) {
             return 0;
         });
     try {
-        auto t0 = std::chrono::steady_clock::now();
+        const kao::Stopwatch load_clock;
         kao::DecodedPhotos photos;
         kao::Shot shot = kao::load_shot(shot_path, photos);
         shot.format.width = width;
@@ -428,7 +421,7 @@ int main(int argc, char** argv) {
         if (preview_fast) kao::make_preview_fast(shot.settings);
         shot.settings.sample_seed = seed;
         if (frame == 0) frame = (shot.frame_start + shot.frame_end) / 2;
-        const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double load = load_clock.seconds();
         if (sample_counts.empty()) sample_counts = {preview_fast ? shot.settings.samples : samples};  // the preview: 1
         for (size_t k = 0; k < sample_counts.size(); ++k) {
             // One JSON line per count; each its own binding, as kao render's start-up makes it.
