@@ -5,6 +5,7 @@
 #include "face/landmarks.h"
 #include "io/head_model_file.h"
 #include <gtest/gtest.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -35,8 +36,30 @@ TEST(HeadModelFile, LoadsTheModelWithItsModesShapesLandmarksAndChart) {
     EXPECT_GT(left, 10 * right);
     size_t charted = 0;
     for (int v = 0; v < m.vertex_count; ++v) charted += m.charted[size_t(v)] != 0;
-    EXPECT_GT(charted, 9000u);
+    EXPECT_GT(charted, 8000u);
     for (int v = 6706; v < 8168; ++v) EXPECT_FALSE(m.charted[size_t(v)]) << "ear vertex " << v;
+}
+
+// The chart leaves out the narrow face's inner sheets (the lips' inner faces, the nostrils, the
+// lids' margins; tools/make-head-chart, step 5): no triangle of the face (vertices 0-6705) left in
+// it is turned over in (u, w). The chart before had 1664 such triangles, and the net fitted through
+// both sheets at once had a notch by each nose wing and a cleft in the lips [issue 27].
+TEST(HeadModelFile, TheChartTurnsNoTriangleOfTheFaceOver) {
+    const HeadModel& m = model();
+    int face = 0, folded = 0;
+    for (const auto& t : m.triangles) {
+        if (t[0] >= 6706 || t[1] >= 6706 || t[2] >= 6706) continue;
+        if (!m.charted[size_t(t[0])] || !m.charted[size_t(t[1])] || !m.charted[size_t(t[2])]) continue;
+        const Vec2d a = m.chart[size_t(t[0])];
+        Vec2d b = m.chart[size_t(t[1])], c = m.chart[size_t(t[2])];
+        b.x -= std::round(b.x - a.x);
+        c.x -= std::round(c.x - a.x);
+        ++face;
+        // Counter-clockwise seen from outside is clockwise in (u, w): u runs left, w down.
+        folded += (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) >= 0;
+    }
+    EXPECT_GT(face, 9000);
+    EXPECT_EQ(folded, 0);
 }
 
 // The vendored GLB is the shared data's, byte for byte (so the loaded shapes are the GLB's).

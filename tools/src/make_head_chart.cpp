@@ -13,7 +13,15 @@
 //      from the final surface, nor those more than --neck-margin-cm below the neck's base ring
 //      (the plane through the four nk landmarks): the model's shoulders and its slanted cut flare
 //      out there, and charting them bent the net's last rows into a shelf that folded under the
-//      neck. Below the ring a face's net is a straight tube (face/neck_end).
+//      neck. Below the ring a face's net is a straight tube (face/neck_end);
+//   5. nor are the narrow face's inner sheets, which kao's skin does not have: the lips' inner
+//      faces curling into the mouth, the nostrils' walls, the lids' margins turning in toward the
+//      eyeballs. Projected onto kao's skin they land back to front, over the outer skin's own
+//      vertices, and a net fitted through both sheets at once comes out lumpy there: a notch by
+//      each nose wing, a cleft and a pursed look in the lips (issue 27). A triangle of the narrow
+//      face (vertices 0-6705) whose (u, w) image is turned over against its 3D one, seen from
+//      outside, leaves its vertices out, repeated until none is left folded. The scalp's few
+//      folded triangles, at the ears' roots, are skin and stay.
 #include "base/error.h"
 #include "base/exit_codes.h"
 #include "face/face_surface.h"
@@ -23,6 +31,7 @@
 #include "io/head_model_file.h"
 #include <CLI/CLI.hpp>
 #include <tbb/parallel_for.h>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -97,6 +106,36 @@ struct Chart {
 
 constexpr int kEarsBegin = 6706, kEarsEnd = 8168;
 
+// The twice-signed area of a triangle's (u, w) image, u unwrapped across the periodic seam. The
+// model's triangles turn counter-clockwise seen from outside; u runs toward the subject's left and
+// w down, so an unfolded chart turns each one clockwise: a negative area.
+double chart_area(const std::vector<Vec2d>& uw, const std::array<int, 3>& t) {
+    const Vec2d a = uw[size_t(t[0])];
+    Vec2d b = uw[size_t(t[1])], c = uw[size_t(t[2])];
+    b.x -= std::round(b.x - a.x);
+    c.x -= std::round(c.x - a.x);
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// Leaves the narrow face's inner sheets out of `c` (header, step 5); returns how many vertices.
+int drop_inner_sheets(const HeadModel& m, Chart& c) {
+    int dropped = 0;
+    // Each pass leaves out every vertex of every triangle folded at its start, so a fold's whole
+    // fan goes at once, not only its first triangle's corners.
+    for (bool folded = true; folded;) {
+        std::vector<int> out;
+        for (const auto& t : m.triangles) {
+            const bool face = t[0] < kEarsBegin && t[1] < kEarsBegin && t[2] < kEarsBegin;
+            if (!face || !c.charted[size_t(t[0])] || !c.charted[size_t(t[1])] || !c.charted[size_t(t[2])]) continue;
+            if (chart_area(c.uw, t) < 0) continue;
+            out.insert(out.end(), t.begin(), t.end());
+        }
+        for (int k : out) dropped += c.charted[size_t(k)], c.charted[size_t(k)] = 0;
+        folded = !out.empty();
+    }
+    return dropped;
+}
+
 Chart project(const SplineSurface& skin, const std::vector<Vec3d>& vertices, double reach, const std::vector<char>& chartable) {
     const SurfaceSamples samples(skin, 1200, 800, reach);
     Chart c{std::vector<Vec2d>(vertices.size()), std::vector<char>(vertices.size(), 0), std::vector<double>(vertices.size(), 1e300)};
@@ -142,6 +181,7 @@ int run(const std::string& dir, int rounds, double drop_cm, double bending, doub
         std::cout << "round " << r << ": " << n << " of " << vertices.size() << " vertices charted, mean distance "
                   << sum / std::max(n, 1) << " cm\n";
     }
+    std::cout << drop_inner_sheets(m, chart) << " vertices of the face's inner sheets left out\n";
     write_head_chart(dir + "/kao-chart.json", chart.uw, chart.charted);
     std::cout << "wrote " << dir << "/kao-chart.json\n";
     return 0;
