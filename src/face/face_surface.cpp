@@ -243,6 +243,23 @@ void apply_corrections(SplineSurface& s, const FaceBuildInput& in) {
     }
 }
 
+// Whether `s`'s last row is one point: the neck's closed end (face/neck_end).
+bool neck_closed(const SplineSurface& s) {
+    const int end = s.nw() - 1;
+    for (int i = 1; i < s.nu(); ++i)
+        if (s.control(i, end) != s.control(0, end)) return false;
+    return true;
+}
+
+// The last row made one point again, its mean: the smoothing levels and the solve move each
+// column by its own few units in the last place there, which would leave a pinhole.
+void close_neck(SplineSurface& s) {
+    const int nu = s.nu(), end = s.nw() - 1;
+    Vec3d mean(0.0);
+    for (int i = 0; i < nu; ++i) mean += s.control(i, end) / double(nu);
+    for (int i = 0; i < nu; ++i) s.control(i, end) = mean;
+}
+
 // An expression blend's dense motion [S2.4], added to a built spline's control points (the
 // shared spline's or an opening side's: they share the fine grid).
 void add_skin_motion(SplineSurface& s, const FaceBuildInput& in) {
@@ -250,8 +267,14 @@ void add_skin_motion(SplineSurface& s, const FaceBuildInput& in) {
     if (in.skin_motion.size() != size_t(s.nu()) * size_t(s.nw()))
         throw RenderError("skin motion for " + std::to_string(in.skin_motion.size()) + " control points on a grid of " +
                           std::to_string(s.nu()) + " x " + std::to_string(s.nw()));
-    for (int j = 1; j < s.nw(); ++j)  // row 0 is the crown's pole
-        for (int i = 0; i < s.nu(); ++i) s.control(i, j) += in.skin_motion[size_t(i) + size_t(s.nu()) * size_t(j)];
+    const int nu = s.nu(), end = s.nw() - 1;
+    for (int j = 1; j < end; ++j)  // row 0 is the crown's pole
+        for (int i = 0; i < nu; ++i) s.control(i, j) += in.skin_motion[size_t(i) + size_t(nu) * size_t(j)];
+    // A closed neck's end (face/neck_end), one point, moves as one, by its columns' mean motion:
+    // each column's frame turns with the column, and decoded alone the point would split.
+    const bool closed = neck_closed(s);
+    for (int i = 0; i < nu; ++i) s.control(i, end) += in.skin_motion[size_t(i) + size_t(nu) * size_t(end)];
+    if (closed) close_neck(s);
 }
 
 // The openings' two sides: copies of the shared spline; the seam's own points solved on the
@@ -432,6 +455,7 @@ SplineSurface build_shared_spline(const FaceBuildInput& in, ControlSet& frozen, 
     global = level;
     frozen = solve_points(level, in);
     apply_corrections(level, in);
+    if (in.head && neck_closed(in.head->net)) close_neck(level);
     return level;
 }
 

@@ -153,7 +153,7 @@ SplineSurface net_with_neck(const HeadModel& model, const std::vector<Vec3d>& ve
     std::vector<Vec3d> targets;
     for (const std::string& name : model.net_fitter->landmarks()) targets.push_back(target(name));
     const NeckRing ring = neck_ring(target("nk_f"), target("nk_b"), target("nk_l"), target("nk_r"));
-    return with_tube_neck(model.net_fitter->fit(vertices, pole, targets, pulls), ring, face_layout().node.at("nk_f").y);
+    return with_closed_neck(model.net_fitter->fit(vertices, pole, targets, pulls), ring, face_layout().node.at("nk_f").y);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The neck's base ring and the tube below it (see neck_end.h).
+// The neck's base ring, and the tube below it closed at its end (see neck_end.h).
 #include "face/neck_end.h"
 #include <stdexcept>
 #include <vector>
@@ -7,6 +7,25 @@ namespace kao {
 
 namespace {
 constexpr int kSmoothingPassesPerRow = 6;  // of a periodic [1 2 1] / 4 filter around the neck
+constexpr double kBottomInset = 0.5;       // the next-to-last row's share of the tube's radius
+
+// Closes the tube's end into a pole on its axis: the last row becomes the last section's centre
+// and the row before it that section drawn in toward it, both level with the last row, so the
+// surface rounds off over the last spans into a flat bottom whose normal points down the neck
+// (G1 at the pole, as at the crown). Needs at least three rows below the ring.
+void close_bottom(SplineSurface& net, const NeckRing& ring, int last) {
+    const int nu = net.nu(), end = net.nw() - 1;
+    if (end - 2 <= last) return;
+    Vec3d centre(0.0);
+    for (int i = 0; i < nu; ++i) centre += net.control(i, end) / double(nu);
+    for (int i = 0; i < nu; ++i) {
+        const Vec3d& p = net.control(i, end);
+        const Vec3d off = p - centre;
+        net.control(i, end - 1) = centre + (off - ring.normal * off.dot(ring.normal)) * kBottomInset;
+        net.control(i, end) = centre;
+    }
+}
+
 }  // namespace
 
 NeckRing neck_ring(const Vec3d& front, const Vec3d& back, const Vec3d& left, const Vec3d& right) {
@@ -17,7 +36,7 @@ NeckRing neck_ring(const Vec3d& front, const Vec3d& back, const Vec3d& left, con
     return {n, n.dot((front + back + left + right) * 0.25)};
 }
 
-SplineSurface with_tube_neck(SplineSurface net, const NeckRing& ring, double ring_w) {
+SplineSurface with_closed_neck(SplineSurface net, const NeckRing& ring, double ring_w) {
     const QuarticSpline& w = net.w();
     int last = -1;  // the last row at or above the ring
     while (last + 1 < net.nw() && w.greville(last + 1) <= ring_w) ++last;
@@ -41,6 +60,7 @@ SplineSurface with_tube_neck(SplineSurface net, const NeckRing& ring, double rin
         const Vec3d down = ring.normal * (-rate * (w.greville(j) - w.greville(last)));
         for (int i = 0; i < nu; ++i) net.control(i, j) = section[size_t(i)] + down;
     }
+    close_bottom(net, ring, last);
     return net;
 }
 

@@ -1,6 +1,7 @@
-// The neck's open end [S3.1]: below the ring through the four neck landmarks, the fitted head's
-// net is a tube that ends in a cut parallel to the ring, no wider than the neck, instead of the
-// shelf and fold that the head model's shoulders bent the last rows into.
+// The neck's end [S3.1]: below the ring through the four neck landmarks, the fitted head's net is
+// a tube no wider than the neck, instead of the shelf and fold that the head model's shoulders
+// bent the last rows into, and it is closed: its last row is one point, level with the row before
+// it, a flat bottom below the ring (the open end let a camera below the chin see into the head).
 #include "face/neck_end.h"
 #include "face/face_head.h"
 #include "face/face_layout.h"
@@ -30,7 +31,7 @@ int last_row_above(const SplineSurface& s, double w) {
     return j;
 }
 
-TEST(NeckEnd, TheFittedHeadsNeckEndsInALevelCutNoWiderThanTheRing) {
+TEST(NeckEnd, TheFittedHeadsNeckEndsClosedInALevelBottomNoWiderThanTheRing) {
     const std::vector<FeaturePoint> points = test::model_neutral_points();
     FaceParameters params;
     const auto head = fit_face_head(*shared_head_model(), points, params);
@@ -63,8 +64,13 @@ TEST(NeckEnd, TheFittedHeadsNeckEndsInALevelCutNoWiderThanTheRing) {
         for (int i = 0; i < net.nu(); ++i) a = std::min(a, ring.height(net.control(i, last))), b = std::max(b, ring.height(net.control(i, last)));
         return b - a;
     }();
-    EXPECT_LT(hi, 0.0) << "the cut is below the ring";
-    EXPECT_LE(hi - lo, spread_at_ring + 1e-9) << "the cut is as level as the ring row is";
+    EXPECT_LT(hi, 0.0) << "the bottom is below the ring";
+    EXPECT_LE(hi - lo, spread_at_ring + 1e-9) << "the bottom is as level as the ring row is";
+    // Closed: the last row is one point, and the row before it lies level with it (the bottom's
+    // tangent plane at the pole is the ring's: G1 there).
+    for (int i = 1; i < net.nu(); ++i) EXPECT_EQ(net.control(i, end), net.control(0, end)) << "column " << i;
+    for (int i = 0; i < net.nu(); ++i)
+        EXPECT_NEAR(ring.height(net.control(i, end - 1)), ring.height(net.control(0, end)), 1e-9) << "column " << i;
     // Below the ring nothing flares out past the ring row (the model's shoulders did, by several cm).
     for (int j = last + 1; j < net.nw(); ++j)
         for (int i = 0; i < net.nu(); ++i) EXPECT_LE(off_axis(net.control(i, j)), ring_reach + 1e-9) << "row " << j << " column " << i;
