@@ -67,15 +67,38 @@ HeadNetFitter::HeadNetFitter(const std::vector<Vec2d>& chart, const std::vector<
     n.setFromTriplets(normal.begin(), normal.end());
     bending_pole_.resize(unknowns_, 1);
     bending_pole_.setFromTriplets(pole_terms.begin(), pole_terms.end());
-    solver_.compute(n);
+    // The crown's first row is the pole plus two free vectors, pole + a cos(2 pi g) + b sin(2 pi g)
+    // at each column's Greville abscissa g: a ring in a plane through the pole, so the surface
+    // has one tangent plane there (G1). Left free, the row bent the crown into a cone with
+    // ridges running off its point (issue 27).
+    std::vector<Eigen::Triplet<double>> reduce;
+    for (int i = 0; i < nu; ++i) {
+        const double angle = 2 * kPi * grid_.u().greville(i);
+        reduce.emplace_back(index(i, 1), 0, std::cos(angle));
+        reduce.emplace_back(index(i, 1), 1, std::sin(angle));
+    }
+    for (int k = nu; k < unknowns_; ++k) reduce.emplace_back(k, 2 + k - nu, 1.0);
+    reduce_.resize(unknowns_, 2 + unknowns_ - nu);
+    reduce_.setFromTriplets(reduce.begin(), reduce.end());
+    Eigen::VectorXd first_row = Eigen::VectorXd::Zero(unknowns_);
+    first_row.head(nu).setOnes();
+    pole_column_ = n * first_row + Eigen::VectorXd(bending_pole_);
+    const Eigen::SparseMatrix<double> reduced = reduce_.transpose() * n * reduce_;
+    solver_.compute(reduced);
     if (solver_.info() != Eigen::Success) throw RenderError("the head net's normal equations could not be factored");
+}
+
+Eigen::MatrixXd HeadNetFitter::full(const Eigen::MatrixXd& y, const Vec3d& pole) const {
+    Eigen::MatrixXd x = reduce_ * y;
+    for (int i = 0; i < grid_.nu(); ++i) x.row(i) += Eigen::RowVector3d(pole.x, pole.y, pole.z);
+    return x;
 }
 
 // The pulls' rows w_k (n_k . S(uw_k) - offset_k)^2 added to the solved x (unknowns x 3) = N^-1 B:
 // with a_k the pull's basis row, Z = N^-1 [a_k], G_kj = (a_k . Z_j)(n_k . n_j) and r_k the pull's
 // miss on x, the solution of the larger system is x - sum_k lambda_k Z_k n_k^T with
 // (W^-1 + G) lambda = r.
-void HeadNetFitter::apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& pole, Eigen::MatrixXd& x) const {
+void HeadNetFitter::apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& pole, Eigen::MatrixXd& y) const {
     const long k = long(pulls.size());
     if (k == 0) return;
     std::vector<Basis> basis;
@@ -84,8 +107,10 @@ void HeadNetFitter::apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& 
         basis.push_back(basis_at(pulls[size_t(c)].uw));
         for (const auto& [p, w] : basis.back().unknowns) a(p, c) += w;
     }
-    const Eigen::MatrixXd z = solver_.solve(a);
-    const Eigen::MatrixXd az = a.transpose() * z;
+    const Eigen::MatrixXd ar = reduce_.transpose() * a;
+    const Eigen::MatrixXd z = solver_.solve(ar);
+    const Eigen::MatrixXd az = ar.transpose() * z;
+    const Eigen::MatrixXd x = full(y, pole);
     Eigen::MatrixXd g(k, k);
     Eigen::VectorXd r(k);
     for (long c = 0; c < k; ++c) {
@@ -99,7 +124,7 @@ void HeadNetFitter::apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& 
     const Eigen::VectorXd lambda = g.ldlt().solve(r);
     for (long c = 0; c < k; ++c) {
         const Vec3d& n = pulls[size_t(c)].normal;
-        for (int axis = 0; axis < 3; ++axis) x.col(axis) -= (lambda[c] * n[axis]) * z.col(c);
+        for (int axis = 0; axis < 3; ++axis) y.col(axis) -= (lambda[c] * n[axis]) * z.col(c);
     }
 }
 
@@ -118,14 +143,10 @@ SplineSurface HeadNetFitter::fit(const std::vector<Vec3d>& vertices, const Vec3d
             rhs(p, 2) += wp * t.z;
         }
     }
-    for (int k = 0; k < bending_pole_.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(bending_pole_, k); it; ++it) {
-            rhs(it.row(), 0) -= it.value() * pole.x;
-            rhs(it.row(), 1) -= it.value() * pole.y;
-            rhs(it.row(), 2) -= it.value() * pole.z;
-        }
-    Eigen::MatrixXd x = solver_.solve(rhs);
-    apply_pulls(pulls, pole, x);
+    rhs -= pole_column_ * Eigen::RowVector3d(pole.x, pole.y, pole.z);
+    Eigen::MatrixXd y = solver_.solve(Eigen::MatrixXd(reduce_.transpose() * rhs));
+    apply_pulls(pulls, pole, y);
+    const Eigen::MatrixXd x = full(y, pole);
     const int nu = out.nu();
     for (int i = 0; i < nu; ++i) out.control(i, 0) = pole;
     for (int j = 1; j < out.nw(); ++j)

@@ -1,11 +1,12 @@
 // The fitted head as the face's global shape [S3.1; docs/ARCHITECTURE.md: global shape, step 2]:
 // the fine control net of the face layout whose surface comes closest, in least squares, to a
-// fitted head's vertices at their chart (u, w), with a bending term (second differences of the control net around the head and down it)
-// that carries the shape over what the model does not cover: the openings, the ears' place, the
-// crown around its pole. The crown's pole is held at the vertex landmark, and where the fitted head
-// met the photos' outlines the net is pulled onto them too (the bending would draw the jaw and the
-// skull in, off the silhouettes the fit reached). The chart and the knots are the same for every
-// face, so the normal equations are factored once per fitter and a face costs three
+// fitted head's vertices at their chart (u, w), with a bending term (second differences of the
+// control net around the head and down it) that carries the shape over what the model does not
+// cover: the openings, the ears' place, the crown around its pole. The crown's pole is held at
+// the vertex landmark, its first row a ring in one plane through it (G1), and where the fitted
+// head met the photos' outlines the net is pulled onto them too (the bending would draw the jaw
+// and the skull in, off the silhouettes the fit reached). The chart and the knots are the same
+// for every face, so the normal equations are factored once per fitter and a face costs three
 // back-substitutions, and one per outline pull.
 #pragma once
 #include "face/head_fit.h"
@@ -45,7 +46,7 @@ public:
 
     static constexpr double kDefaultBending = 5.0;
     static constexpr double kDefaultLandmarkWeight = 20.0;
-    static constexpr double kDefaultPullWeight = 20.0;
+    static constexpr double kDefaultPullWeight = 80.0;
 
 private:
     // A point's row of basis weights on the unknowns, and the pole's share.
@@ -54,7 +55,10 @@ private:
         double pole = 0;
     };
     Basis basis_at(const Vec2d& uw) const;
-    void apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& pole, Eigen::MatrixXd& x) const;
+    // The pulls applied to the reduced unknowns `y` (see reduce_).
+    void apply_pulls(const std::vector<NetPull>& pulls, const Vec3d& pole, Eigen::MatrixXd& y) const;
+    // The net's unknowns (rows 1 on, unknowns x 3) of the reduced ones.
+    Eigen::MatrixXd full(const Eigen::MatrixXd& y, const Vec3d& pole) const;
 
     struct Row {
         int vertex;  // a model vertex, or -1 - k for landmark k
@@ -65,6 +69,12 @@ private:
     SplineSurface grid_;  // the fine knots (all control points at the origin)
     std::vector<Row> rows_;
     Eigen::SparseMatrix<double> bending_pole_;  // the bending term's column of the pole
+    // The unknowns x (rows 1 on) from the reduced ones y = (a, b, rows 2 on): x = reduce_ y plus
+    // the pole on row 1, whose points are pole + a cos + b sin (a G1 crown pole); the factor is
+    // of reduce_^T N reduce_, and pole_column_ is what the pole adds to the normal equations'
+    // right-hand side (N's row-1 columns summed, and the bending term's pole column).
+    Eigen::SparseMatrix<double> reduce_;
+    Eigen::VectorXd pole_column_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
     int unknowns_ = 0;
     double pull_weight_ = kDefaultPullWeight;

@@ -7,7 +7,10 @@
 #include "face/landmarks.h"
 #include "io/head_model_file.h"
 #include "support/model_points.h"
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
 
 namespace kao {
 namespace {
@@ -38,6 +41,48 @@ TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
     EXPECT_LT(built, 0.25);  // cm, on a head about 25 cm tall
     EXPECT_LT(light, 0.05);
     EXPECT_LT(light, built);
+}
+
+// The crown's pole is G1 [issue 27]: the net's first row lies in one plane through the pole, so
+// the surface has one tangent plane there; fitted freely, the row bent the crown into a cone whose
+// point and ridges showed in every view from above. The surface's normals just off the pole then
+// agree all around it.
+TEST(HeadNet, TheCrownsFirstRowLiesInOnePlaneThroughThePole) {
+    const HeadModel& m = model();
+    std::vector<Vec3d> vertices(size_t(m.vertex_count));
+    for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
+    std::vector<Vec3d> targets;
+    for (const std::string& name : m.net_fitter->landmarks()) targets.push_back(m.landmark(m.neutral, name));
+    const Vec3d pole = m.landmark(m.neutral, "v");
+    const SplineSurface net = m.net_fitter->fit(vertices, pole, targets);
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    double reach = 0;
+    for (int i = 0; i < net.nu(); ++i) {
+        const Vec3d d = net.control(i, 1) - pole;
+        const Eigen::Vector3d e(d.x, d.y, d.z);
+        scatter += e * e.transpose();
+        reach = std::max(reach, d.length());
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+    const Eigen::Vector3d n = eig.eigenvectors().col(0);  // the least spread: the plane's normal
+    double off = 0;
+    for (int i = 0; i < net.nu(); ++i) {
+        const Vec3d d = net.control(i, 1) - pole;
+        off = std::max(off, std::abs(n.dot(Eigen::Vector3d(d.x, d.y, d.z))));
+    }
+    EXPECT_GT(reach, 0.1);              // cm: a ring, not a point
+    EXPECT_LT(off, 1e-9 * reach);       // in one plane through the pole
+    EXPECT_GT(std::abs(n.y()), 0.7);    // the crown's plane, facing up
+    // Just off the pole, the normals all around agree (they fanned out over a cone before).
+    auto normal = [&](double u, double w) {
+        const double h = 1e-6;
+        const Vec3d du = net.evaluate(std::fmod(u + h, 1.0), w) - net.evaluate(u, w);
+        const Vec3d dw = net.evaluate(u, w + h) - net.evaluate(u, w);
+        return du.cross(dw).normalized();
+    };
+    const double w = 0.25 * net.w().greville(1);
+    const Vec3d first = normal(0.0, w);
+    for (int k = 1; k < 16; ++k) EXPECT_GT(normal(k / 16.0, w).dot(first), std::cos(radians(10.0))) << "u " << k / 16.0;
 }
 
 // A pull draws the net onto its plane (the Woodbury update solves the system with the pull's row

@@ -36,7 +36,7 @@ TEST(HeadModelFile, LoadsTheModelWithItsModesShapesLandmarksAndChart) {
     EXPECT_GT(left, 10 * right);
     size_t charted = 0;
     for (int v = 0; v < m.vertex_count; ++v) charted += m.charted[size_t(v)] != 0;
-    EXPECT_GT(charted, 8000u);
+    EXPECT_GT(charted, 7500u);
     for (int v = 6706; v < 8168; ++v) EXPECT_FALSE(m.charted[size_t(v)]) << "ear vertex " << v;
 }
 

@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     double neck_margin_cm = 0.0;
     // The chart's rounds want the net close to the vertices (a light bending term), so that each
     // projection lands where the vertex is; a face's build bends more (HeadNetFitter's default).
-    double bending = 0.02;
+    double bending = 0.001;
     app.add_option("--model", dir, "The head model's folder (default: scenes/head-model)");
     app.add_option("--rounds", rounds, "Rounds of fit and re-projection")->check(CLI::Range(1, 20));
     app.add_option("--bending", bending, "The bending weight of the rounds' net fits")->check(CLI::PositiveNumber);
