@@ -17,6 +17,20 @@ namespace {
 
 const HeadModel& model() { return *shared_head_model(); }
 
+// The model's neutral head as a fit's input: its vertices, its landmarks' targets (in the order
+// the model's fitter wants them) and its pole.
+struct NeutralHead {
+    std::vector<Vec3d> vertices, targets;
+    Vec3d pole;
+};
+NeutralHead neutral_head(const HeadModel& m) {
+    NeutralHead h;
+    for (int v = 0; v < m.vertex_count; ++v) h.vertices.push_back(m.vertex(m.neutral, v));
+    for (const std::string& name : m.net_fitter->landmarks()) h.targets.push_back(m.landmark(m.neutral, name));
+    h.pole = m.landmark(m.neutral, "v");
+    return h;
+}
+
 // The net of the neutral head lies on its charted vertices: within 0.25 cm on average with the
 // build's bending term, closer with the light one the chart's rounds use (tools/make-head-chart).
 TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
@@ -48,13 +62,9 @@ TEST(HeadNet, TheNeutralHeadsNetLiesOnItsVertices) {
 // point and ridges showed in every view from above. The surface's normals just off the pole then
 // agree all around it.
 TEST(HeadNet, TheCrownsFirstRowLiesInOnePlaneThroughThePole) {
-    const HeadModel& m = model();
-    std::vector<Vec3d> vertices(size_t(m.vertex_count));
-    for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
-    std::vector<Vec3d> targets;
-    for (const std::string& name : m.net_fitter->landmarks()) targets.push_back(m.landmark(m.neutral, name));
-    const Vec3d pole = m.landmark(m.neutral, "v");
-    const SplineSurface net = m.net_fitter->fit(vertices, pole, targets);
+    const NeutralHead h = neutral_head(model());
+    const Vec3d& pole = h.pole;
+    const SplineSurface net = model().net_fitter->fit(h.vertices, pole, h.targets);
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     double reach = 0;
     for (int i = 0; i < net.nu(); ++i) {
@@ -90,11 +100,9 @@ TEST(HeadNet, TheCrownsFirstRowLiesInOnePlaneThroughThePole) {
 // stays where it was.
 TEST(HeadNet, APullDrawsTheNetOntoItsPlane) {
     const HeadModel& m = model();
-    std::vector<Vec3d> vertices(size_t(m.vertex_count));
-    for (int v = 0; v < m.vertex_count; ++v) vertices[size_t(v)] = m.vertex(m.neutral, v);
-    std::vector<Vec3d> targets;
-    for (const std::string& name : m.net_fitter->landmarks()) targets.push_back(m.landmark(m.neutral, name));
-    const Vec3d pole = m.landmark(m.neutral, "v");
+    const NeutralHead h = neutral_head(m);
+    const std::vector<Vec3d>&vertices = h.vertices, &targets = h.targets;
+    const Vec3d& pole = h.pole;
     const SplineSurface plain = m.net_fitter->fit(vertices, pole, targets);
     const Vec2d uw = face_layout().node.at("zy_l") + Vec2d(0.0, 0.03), far = face_layout().node.at("zy_r");
     const Vec3d at = plain.evaluate(uw.x, uw.y), normal = Vec3d(1, 0, 0);
