@@ -78,8 +78,7 @@ TEST(ClosedNeck, FromBelowTheChinEveryHeadShowsTheOutsideOfItsSkin) {
             EXPECT_GT(seen.outside, 1000) << face << " from " << below << " degrees below: the head is in view";
             // Not yet none: a few rays (0 to 5 of 1300 to 1800 when this was written) meet small
             // folds low on the neck's sides, the crease issue 27 still lists. The open tube showed
-            // its inside to about as many rays as saw the outside (690 to 700 of 1400 from 70
-            // degrees below).
+            // its inside to 440 to 700 rays, against 620 to 1370 that saw the outside.
             EXPECT_LE(seen.inside, seen.outside / 200) << face << " from " << below << " degrees below";
         }
     }
